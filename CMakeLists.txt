@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+
+# The single place where the library version is set; manikin.h gets it via version.h.in.
+project(manikin VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Statistical 3-D human body meshes from body measurements")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(MANIKIN_BUILD_TESTS "Build the test suite" ON)
+option(MANIKIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MANIKIN_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(MANIKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(MANIKIN_SPARSE_BACKEND "CHOLMOD" CACHE STRING
+    "Sparse Cholesky backend: CHOLMOD (SuiteSparse; its supernodal module is GPL) or EIGEN (no GPL code)")
+set_property(CACHE MANIKIN_SPARSE_BACKEND PROPERTY STRINGS CHOLMOD EIGEN)
+set(MANIKIN_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+    "Folder holding the shared reference data (spec/, data/); read at run time, never copied")
+
+include(ManikinDependencies)
+include(ManikinWarnings)
+
+if(MANIKIN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+
+if(MANIKIN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  #add_subdirectory(sdk-examples/c)
+endif()
+if(MANIKIN_BUILD_BENCHMARKS)
+  #add_subdirectory(bench)
+endif()
+if(MANIKIN_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+include(ManikinInstall)

@@ -1,0 +1,47 @@
+# The C++ core is compiled once into an object library and linked into libmanikin.so and
+# libmanikin.a. Each capability folder adds its sources with target_sources(manikin_obj ...).
+add_library(manikin_obj OBJECT)
+target_include_directories(manikin_obj
+  PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(manikin_obj PRIVATE MANIKIN_BUILDING_LIBRARY)
+target_link_libraries(manikin_obj
+  PUBLIC  Eigen3::Eigen
+  PRIVATE manikin_warnings PkgConfig::ARPACK nanoflann::nanoflann PNG::PNG)
+if(MANIKIN_SPARSE_BACKEND STREQUAL "CHOLMOD")
+  target_link_libraries(manikin_obj PUBLIC manikin_cholmod)
+  target_compile_definitions(manikin_obj PUBLIC MANIKIN_WITH_CHOLMOD=1)
+endif()
+
+configure_file(${PROJECT_SOURCE_DIR}/include/manikin/version.h.in
+               ${PROJECT_BINARY_DIR}/include/manikin/version.h @ONLY)
+
+add_subdirectory(core)
+add_subdirectory(mesh)
+add_subdirectory(io)
+add_subdirectory(linalg)
+add_subdirectory(capi)
+
+set(MANIKIN_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/capi/manikin.map)
+
+add_library(manikin SHARED $<TARGET_OBJECTS:manikin_obj>)
+target_link_libraries(manikin PRIVATE manikin_obj)
+target_include_directories(manikin PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(manikin PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINK_DEPENDS ${MANIKIN_VERSION_SCRIPT})
+target_link_options(manikin PRIVATE "LINKER:--version-script=${MANIKIN_VERSION_SCRIPT}" "LINKER:--no-undefined")
+
+add_library(manikin_static STATIC $<TARGET_OBJECTS:manikin_obj>)
+target_link_libraries(manikin_static PUBLIC $<BUILD_INTERFACE:manikin_obj>)
+target_include_directories(manikin_static PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(manikin_static PROPERTIES OUTPUT_NAME manikin)
+
+add_library(manikin::manikin ALIAS manikin)
+add_library(manikin::manikin_static ALIAS manikin_static)
+
+add_subdirectory(cli)

@@ -1,0 +1,55 @@
+// manikin: command-line front end of the library.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "cli_common.h"
+#include "manikin/manikin.h"
+
+namespace cli {
+int info_command(const Args& args);
+int convert_command(const Args& args);
+}  // namespace cli
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(const cli::Args&);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"info", cli::info_command, "counts, bounding box, genus, watertightness and problems of a mesh file"},
+    {"convert", cli::convert_command, "convert a mesh between OBJ, PLY, STL and OFF"},
+};
+
+void print_help(std::FILE* to) {
+  std::fprintf(to, "manikin %s: 3-D human body meshes from body measurements\n\nusage: manikin <command> [arguments]\n\ncommands:\n",
+               mnk_version());
+  for (const auto& c : kCommands) std::fprintf(to, "  %-10s %s\n", c.name, c.summary);
+  std::fprintf(to, "\n'manikin <command> --help' describes a command.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_help(stderr);
+    return cli::kUsage;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_help(stdout);
+    return cli::kOk;
+  }
+  if (name == "--version") {
+    std::printf("manikin %s (%s)\n", mnk_version(), mnk_build_info());
+    return cli::kOk;
+  }
+  for (const auto& c : kCommands)
+    if (name == c.name) return c.run(cli::Args(argv + 2, argv + argc));
+  std::fprintf(stderr, "manikin: unknown command '%s'\n\n", name.c_str());
+  print_help(stderr);
+  return cli::kUsage;
+}

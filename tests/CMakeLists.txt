@@ -1,0 +1,25 @@
+# Tests mirror src/: tests/<capability>/ holds the tests of src/<capability>/.
+include(GoogleTest)
+
+add_library(manikin_test_support STATIC support/test_meshes.cpp)
+target_link_libraries(manikin_test_support PUBLIC manikin_static)
+target_include_directories(manikin_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(manikin_test_support PUBLIC MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")
+
+# manikin_add_gtest(NAME src1.cpp ...): a GoogleTest program against the static library, with
+# the core's internal headers visible. Tests find ../shared through MANIKIN_SHARED_DIR.
+function(manikin_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE manikin_test_support GTest::gtest GTest::gtest_main manikin_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
+endfunction()
+
+add_subdirectory(mesh)
+add_subdirectory(io)
+add_subdirectory(linalg)
+#add_subdirectory(capi)
+#add_subdirectory(header)
+#add_subdirectory(cli)
+#add_subdirectory(install)
+#add_subdirectory(abi)
