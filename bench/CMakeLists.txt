@@ -1,0 +1,15 @@
+# Google Benchmark programs: `build/bench/<name>` (run them on an idle machine; they report
+# medians over repetitions and an in-run baseline where the issue names one).
+function(manikin_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE manikin_bench_support benchmark::benchmark manikin_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")
+endfunction()
+
+add_library(manikin_bench_support STATIC ${PROJECT_SOURCE_DIR}/tests/support/test_meshes.cpp)
+target_link_libraries(manikin_bench_support PUBLIC manikin_static)
+target_include_directories(manikin_bench_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(manikin_bench_support PUBLIC MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")
+
+manikin_add_benchmark(mesh_io_bench mesh_io_bench.cpp)
