@@ -1,0 +1,80 @@
+// The virtual tape measure. Construction does the per-topology work once (adjacency, landmark
+// resolution, item definitions checked against the landmarks); measure() evaluates a body
+// given only its vertex positions, so that thousands of bodies of one topology are cheap.
+//
+// Thread-safety: a Tape is immutable after construction; any number of threads may call
+// measure() on one Tape at once.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "measure/density.h"
+#include "measure/items.h"
+#include "measure/landmarks.h"
+#include "mesh/tri_mesh.h"
+
+namespace mnk::measure {
+
+// Per-item outcome. Values are pinned (they appear in the C API as MNK_ITEM_*).
+enum class ItemStatus {
+  Ok = 0,
+  NotMeasured = 1,         // conditioning variable (gender, age): no value on a mesh
+  OpenMesh = 2,            // volume or weight of a mesh with boundary edges
+  PlaneMisses = 3,         // the slicing plane does not cut the body near the anchor
+  SeveralLoops = 4,        // two or more slice loops are equally close to the anchor
+  LoopOpen = 5,            // the slice or path runs into the mesh boundary
+  DegenerateLandmark = 6,  // a landmark lies on a zero-area face, or a plane is undefined
+  PathNotFound = 7,        // no surface path joins two waypoints
+  EmptyRegion = 8,         // a breadth region holds no vertex
+  InvalidBody = 9,         // V has the wrong size or non-finite coordinates
+};
+
+const char* item_status_name(ItemStatus s);
+
+struct ItemResult {
+  double value = std::numeric_limits<double>::quiet_NaN();  // in the item's unit; NaN unless Ok
+  ItemStatus status = ItemStatus::NotMeasured;
+  std::string message;  // empty when Ok; otherwise what went wrong and where
+};
+
+struct MeasureResult {
+  std::vector<int> items;             // indices into Tape::items()
+  std::vector<ItemResult> results;    // one per entry of `items`
+};
+
+class Tape {
+ public:
+  // F: #F by 3 faces of the template topology (consistently oriented, edge-manifold; it may be
+  // open), n_vertices: #V. landmarks: points on that topology. items: definitions; every
+  // landmark they name must be in `landmarks` (NotFoundError otherwise). density: weight model.
+  Tape(const MatrixX3i& F, Eigen::Index n_vertices, LandmarkSet landmarks,
+       std::vector<ItemDef> items = standard_items(), DensityModel density = {});
+  ~Tape();
+  Tape(Tape&&) noexcept;
+  Tape& operator=(Tape&&) noexcept;
+
+  const std::vector<ItemDef>& items() const;
+  const LandmarkSet& landmarks() const;
+  // Index of item `id`, or -1.
+  int find_item(std::string_view id) const;
+
+  // V: #V by 3 vertex positions in mm, Y up (the template frame, src/body/template.h).
+  // Every item, or the chosen item indices. Never throws for a bad body: a wrong-sized V makes
+  // every result InvalidBody. Throws InvalidInputError for an item index out of range.
+  MeasureResult measure(const MatrixX3d& V) const;
+  MeasureResult measure(const MatrixX3d& V, const std::vector<int>& items) const;
+
+  // Positions of all landmarks on body V (#landmarks by 3).
+  MatrixX3d landmark_positions(const MatrixX3d& V) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mnk::measure
