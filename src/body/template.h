@@ -39,6 +39,10 @@ struct Template {
 // when the body is not a closed, consistently oriented manifold.
 Template load_template(const std::string& shared_dir);
 
+// The same without the surface landmarks of landmarks.csv (joint points only): what the
+// landmark placement rules (landmark_rules.h) start from.
+Template load_template_geometry(const std::string& shared_dir);
+
 // The same affine map applied to any positions in base.obj units (e.g. base + target offsets):
 // V_dm #V by 3 decimetres, Y up -> body frame.
 MatrixX3d to_body_frame(const MatrixX3d& V_dm, const Template& t);

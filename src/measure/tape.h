@@ -20,6 +20,10 @@
 
 namespace mnk::measure {
 
+namespace detail {
+struct TapeImpl;  // per-topology precomputation (tape.cpp)
+}
+
 // Per-item outcome. Values are pinned (they appear in the C API as MNK_ITEM_*).
 enum class ItemStatus {
   Ok = 0,
@@ -73,8 +77,7 @@ class Tape {
   MatrixX3d landmark_positions(const MatrixX3d& V) const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<detail::TapeImpl> impl_;
 };
 
 }  // namespace mnk::measure

@@ -1,0 +1,216 @@
+// The 29 items of ../shared/docs/anthropometry.md as tape definitions over the template's
+// landmarks (src/body/landmarks.csv; left-side landmarks end in _l). One row per item, in the
+// document's order. Left-side items are taken on the body's left (+X); ANSUR II measures most
+// of them on the right, which is the same on a symmetric body.
+#include <cmath>
+
+#include "measure/items.h"
+
+namespace mnk::measure {
+
+namespace {
+
+PointRef P(std::string a) { return PointRef{{std::move(a)}}; }
+Bound B(std::string a, double offset = 0) { return Bound{P(std::move(a)), offset}; }
+
+Definition height(std::string p) {
+  Definition d;
+  d.kind = Kind::Height;
+  d.points = {P(std::move(p))};
+  return d;
+}
+
+Definition distance(std::string a, std::string b, Projection proj = Projection::None) {
+  Definition d;
+  d.kind = Kind::Distance;
+  d.points = {P(std::move(a)), P(std::move(b))};
+  d.projection = proj;
+  return d;
+}
+
+Definition path(std::vector<std::string> waypoints, bool closed = false) {
+  Definition d;
+  d.kind = Kind::SurfacePath;
+  for (auto& w : waypoints) d.points.push_back(P(std::move(w)));
+  d.closed = closed;
+  return d;
+}
+
+Definition horizontal_girth(std::string anchor, double offset = 0) {
+  Definition d;
+  d.kind = Kind::Girth;
+  d.points = {P(std::move(anchor))};
+  d.plane = PlaneKind::Horizontal;
+  d.plane_offset = offset;
+  return d;
+}
+
+Definition searched_girth(std::string anchor, Search s, Bound lo, Bound hi) {
+  Definition d = horizontal_girth(std::move(anchor));
+  d.search = s;
+  d.range_lo = std::move(lo);
+  d.range_hi = std::move(hi);
+  return d;
+}
+
+Definition kind_only(Kind k) {
+  Definition d;
+  d.kind = k;
+  return d;
+}
+
+}  // namespace
+
+double iso_limit_mm(IsoClass c) {
+  switch (c) {
+    case IsoClass::Height: case IsoClass::SmallGirth: case IsoClass::Breadth: return 4;
+    case IsoClass::SegmentLength: case IsoClass::Depth: return 5;
+    case IsoClass::LargeGirth: return 9;
+    case IsoClass::Foot: case IsoClass::Head: return 2;
+    case IsoClass::Hand: return 1;
+    case IsoClass::None: return 0;
+  }
+  return 0;
+}
+
+const char* iso_class_name(IsoClass c) {
+  switch (c) {
+    case IsoClass::Height: return "height";
+    case IsoClass::SmallGirth: return "small girth";
+    case IsoClass::Breadth: return "breadth";
+    case IsoClass::SegmentLength: return "segment length";
+    case IsoClass::Depth: return "body depth";
+    case IsoClass::LargeGirth: return "large girth";
+    case IsoClass::Foot: return "foot";
+    case IsoClass::Head: return "head";
+    case IsoClass::Hand: return "hand";
+    case IsoClass::None: return "-";
+  }
+  return "-";
+}
+
+const std::vector<ItemDef>& standard_items() {
+  static const std::vector<ItemDef> items = [] {
+    std::vector<ItemDef> v;
+    auto add = [&](std::string id, std::string name, std::string unit, std::string ansur, IsoClass c,
+                   Definition d, std::string how) {
+      v.push_back(ItemDef{std::move(id), std::move(name), std::move(unit), std::move(ansur), c, std::move(d),
+                          std::move(how)});
+    };
+    using I = IsoClass;
+    add("gender", "gender", "-", "Gender", I::None, kind_only(Kind::Conditioning), "model input, not measured");
+    add("age", "age", "years", "Age", I::None, kind_only(Kind::Conditioning), "model input, not measured");
+    add("ankle_circumference", "ankle circumference", "mm", "anklecircumference", I::SmallGirth,
+        searched_girth("malleolus_lat_l", Search::Min, B("malleolus_lat_l", 15), B("malleolus_lat_l", 150)),
+        "minimum horizontal hull girth of the left leg from 15 to 150 mm above the lateral malleolus");
+    add("spine_to_shoulder", "spine-to-shoulder", "mm", "derived: sleevelengthspinewrist - sleeveoutseam",
+        I::SegmentLength, path({"cervicale", "acromion_l"}), "surface path cervicale -> acromion");
+    add("spine_to_elbow", "spine-to-elbow", "mm", "derived: spine_to_shoulder + shoulderelbowlength",
+        I::SegmentLength, path({"cervicale", "acromion_l", "olecranon_l"}),
+        "surface path cervicale -> acromion -> olecranon");
+    add("arm_length_spine_wrist", "arm length, spine to wrist", "mm", "sleevelengthspinewrist", I::SegmentLength,
+        path({"cervicale", "acromion_l", "olecranon_l", "wrist_ulnar_l"}),
+        "surface path cervicale -> acromion -> olecranon -> ulnar styloid");
+    add("arm_length_shoulder_wrist", "arm length, shoulder to wrist", "mm", "sleeveoutseam", I::SegmentLength,
+        path({"acromion_l", "olecranon_l", "wrist_ulnar_l"}), "surface path acromion -> olecranon -> ulnar styloid");
+    add("arm_length_shoulder_elbow", "arm length, shoulder to elbow", "mm", "shoulderelbowlength", I::SegmentLength,
+        path({"acromion_l", "olecranon_l"}), "surface path acromion -> olecranon");
+    {
+      Definition d;
+      d.kind = Kind::Girth;
+      d.plane = PlaneKind::ThroughPoints;
+      d.points = {P("acromion_l"), P("acromion_l"), P("axilla_front_l"), P("axilla_back_l")};
+      add("armscye_circumference", "armscye circumference", "mm", "", I::SmallGirth, d,
+          "hull girth of the arm in the plane through acromion and the front and back axilla points");
+    }
+    {
+      Definition d;
+      d.kind = Kind::Breadth;
+      d.axis = Axis::X;
+      d.region.lo[1] = B("tragion_l", -15);
+      d.region.hi[1] = B("tragion_l", 15);
+      d.region.lo[2] = B("tragion_l", 10);
+      add("bizygomatic_breadth", "bizygomatic breadth", "mm", "bizygomaticbreadth", I::Head, d,
+          "maximum x extent of the face within 15 mm of tragion height, in front of the ears");
+    }
+    add("chest_circumference", "chest circumference", "mm", "chestcircumference", I::LargeGirth,
+        horizontal_girth("bust_point_l"), "horizontal hull girth of the torso at bust point height");
+    add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, horizontal_girth("axilla_front_l", -5),
+        "horizontal hull girth of the torso 5 mm below the anterior axilla point");
+    add("crotch_height", "crotch height", "mm", "crotchheight", I::Height, height("crotch"), "floor to crotch");
+    add("face_length", "face length", "mm", "mentonsellionlength", I::Head, distance("menton", "sellion"),
+        "straight distance menton - sellion");
+    add("foot_length", "foot length", "mm", "footlength", I::Foot, distance("heel_l", "toe_tip_l", Projection::Horizontal),
+        "heel to toe tip, projected on the floor");
+    {
+      Definition d;
+      d.kind = Kind::Breadth;
+      d.axis = Axis::X;
+      d.region.lo[1] = B("tragion_l", 10);
+      add("head_breadth", "head breadth", "mm", "headbreadth", I::Head, d,
+          "maximum x extent of the head more than 10 mm above tragion (above the ears)");
+    }
+    {
+      Definition d;
+      d.kind = Kind::Girth;
+      d.plane = PlaneKind::ThroughTwoContainingAxis;
+      d.axis = Axis::X;
+      d.points = {P("glabella"), P("glabella"), P("opisthocranion")};
+      add("head_circumference", "head circumference", "mm", "headcircumference", I::Head, d,
+          "hull girth in the plane through glabella and opisthocranion containing the left-right axis");
+    }
+    add("head_length", "head length", "mm", "headlength", I::Head, distance("glabella", "opisthocranion"),
+        "straight distance glabella - opisthocranion");
+    add("hip_circumference", "hip circumference, maximum", "mm", "buttockcircumference", I::LargeGirth,
+        searched_girth("buttock_point", Search::Max, B("buttock_point", -40), B("buttock_point", 40)),
+        "maximum horizontal hull girth within 40 mm of the buttocks' maximum protrusion");
+    add("knee_height", "knee height", "mm", "kneeheightmidpatella", I::Height, height("knee_l"),
+        "floor to mid-patella");
+    {
+      Definition d;
+      d.kind = Kind::Girth;
+      d.plane = PlaneKind::ThroughPoints;
+      d.points = {P("cervicale"), P("cervicale"), P("suprasternale"), P("neck_lateral_l"), P("neck_lateral_r")};
+      add("neck_base_circumference", "neck base circumference", "mm", "neckcircumferencebase", I::SmallGirth, d,
+          "hull girth in the least-squares plane of cervicale, suprasternale and the lateral neck points");
+    }
+    {
+      Definition d;
+      d.kind = Kind::Breadth;
+      d.axis = Axis::X;
+      d.region.lo[1] = B("axilla_front_l");
+      d.region.hi[1] = B("acromion_l");
+      add("shoulder_breadth", "shoulder breadth", "mm", "bideltoidbreadth", I::Breadth, d,
+          "maximum x extent between anterior axilla and acromion heights (across the deltoids)");
+    }
+    add("stature", "stature", "mm", "stature", I::Height, height("top_of_head"), "floor to the top of the head");
+    add("thigh_circumference", "thigh circumference", "mm", "thighcircumference", I::LargeGirth,
+        searched_girth("trochanterion_l", Search::Max, B("crotch", -60), B("crotch", -10)),
+        "maximum horizontal hull girth of the left thigh from 60 to 10 mm below the crotch");
+    {
+      Definition d;
+      d.kind = Kind::Reach;
+      d.points = {P("joint_l_shoulder"), P("joint_l_elbow"), P("joint_l_hand"), P("thumb_tip_l")};
+      d.region.lo[1] = B("axilla_back_l");
+      d.region.hi[1] = B("acromion_l");
+      d.region.lo[0] = B("acromion_r");
+      d.region.hi[0] = B("acromion_l");
+      add("thumb_tip_reach", "thumb tip reach", "mm", "thumbtipreach", I::SegmentLength, d,
+          "back wall (most posterior upper-back point) to shoulder joint depth + straightened arm "
+          "shoulder -> elbow -> wrist joint centres -> thumb tip");
+    }
+    add("vertical_trunk_circumference", "vertical trunk circumference", "mm", "verticaltrunkcircumferenceusa",
+        I::LargeGirth, path({"shoulder_mid_l", "bust_point_l", "crotch", "buttock_l"}, true),
+        "closed surface path mid-shoulder -> bust point -> crotch -> buttock -> mid-shoulder");
+    add("waist_front_length", "waist front length", "mm", "waistfrontlengthsitting", I::SegmentLength,
+        path({"suprasternale", "omphalion"}), "surface path suprasternale -> omphalion (standing)");
+    add("weight", "weight", "kg", "weightkg / 10", I::None, kind_only(Kind::Weight),
+        "enclosed volume x density model (density.h)");
+    add("waist_circumference", "waist circumference", "mm", "waistcircumference", I::LargeGirth,
+        horizontal_girth("omphalion"), "horizontal hull girth at omphalion height");
+    return v;
+  }();
+  return items;
+}
+
+}  // namespace mnk::measure

@@ -1,0 +1,141 @@
+#include "measure/slice.h"
+
+#include <cmath>
+
+#include "measure/hull.h"
+
+namespace mnk::measure {
+
+Eigen::Vector3d Plane::u() const {
+  // The world axis least aligned with n, made orthogonal to it.
+  Eigen::Index k;
+  n.cwiseAbs().minCoeff(&k);
+  Eigen::Vector3d e = Eigen::Vector3d::Zero();
+  e[k] = 1.0;
+  return (e - n.dot(e) * n).normalized();
+}
+
+Eigen::Vector3d Plane::w() const { return n.cross(u()); }
+
+void SliceScratch::begin(std::size_t n_faces) {
+  if (stamp.size() != n_faces) {
+    stamp.assign(n_faces, 0);
+    current = 0;
+  }
+  if (++current == 0) {  // wrapped: reset
+    std::fill(stamp.begin(), stamp.end(), 0);
+    current = 1;
+  }
+}
+
+Eigen::Vector3d edge_crossing(const MatrixX3d& V, const Plane& p, int32_t a, int32_t b) {
+  // Parametrize from the lower index so that both faces of an edge get the same point.
+  if (a > b) std::swap(a, b);
+  const Eigen::Vector3d xa = V.row(a).transpose(), xb = V.row(b).transpose();
+  const double da = p.distance(xa), db = p.distance(xb);
+  const double t = da / (da - db);
+  return xa + t * (xb - xa);
+}
+
+int crossed_edges(const MatrixX3d& V, const MatrixX3i& F, const Plane& p, Eigen::Index f, int k_out[2]) {
+  bool s[3];
+  for (int k = 0; k < 3; ++k) s[k] = positive_side(p, V.row(F(f, k)).transpose());
+  int n = 0;
+  for (int k = 0; k < 3; ++k)
+    if (s[k] != s[(k + 1) % 3]) k_out[n++] = k;
+  return n;
+}
+
+namespace {
+
+int32_t other_face(const Topology& topo, int32_t e, int32_t f) {
+  const auto& ef = topo.edge_faces();
+  return ef(e, 0) == f ? ef(e, 1) : ef(e, 0);
+}
+
+// Walks from face f0 leaving through its local edge k0, appending crossing points, until it
+// returns to f0 (true) or hits the boundary (false). Marks the faces it passes.
+bool walk(const MatrixX3d& V, const Topology& topo, const Plane& p, int32_t f0, int k0,
+          std::vector<Eigen::Vector3d>& out, SliceScratch& scratch) {
+  const auto& F = topo.faces();
+  const auto& FE = topo.face_edges();
+  int32_t f = f0;
+  int k = k0;
+  for (Eigen::Index step = 0; step <= F.rows(); ++step) {
+    const int32_t e = FE(f, k);
+    out.push_back(edge_crossing(V, p, F(f, k), F(f, (k + 1) % 3)));
+    const int32_t g = other_face(topo, e, f);
+    if (g < 0) return false;
+    if (g == f0) return true;
+    scratch.stamp[g] = scratch.current;
+    int ks[2];
+    crossed_edges(V, F, p, g, ks);
+    // Leave g through the crossed edge that is not e.
+    k = FE(g, ks[0]) == e ? ks[1] : ks[0];
+    f = g;
+  }
+  return false;  // unreachable on a manifold: every face is passed at most once
+}
+
+}  // namespace
+
+std::vector<SliceLoop> slice_loops(const MatrixX3d& V, const Topology& topo, const Plane& p,
+                                   const std::vector<int32_t>& candidates, SliceScratch& scratch) {
+  const auto& F = topo.faces();
+  scratch.begin(static_cast<std::size_t>(F.rows()));
+  std::vector<SliceLoop> loops;
+  auto visit = [&](int32_t f) {
+    if (scratch.stamp[f] == scratch.current) return;
+    int ks[2];
+    if (crossed_edges(V, F, p, f, ks) != 2) return;
+    scratch.stamp[f] = scratch.current;
+    SliceLoop loop;
+    if (!walk(V, topo, p, f, ks[1], loop.points, scratch)) {
+      // Open: walk the other way from f and prepend, so the points stay in order.
+      std::vector<Eigen::Vector3d> back;
+      walk(V, topo, p, f, ks[0], back, scratch);
+      loop.points.insert(loop.points.begin(), back.rbegin(), back.rend());
+      loop.closed = false;
+    }
+    loops.push_back(std::move(loop));
+  };
+  if (candidates.empty())
+    for (Eigen::Index f = 0; f < F.rows(); ++f) visit(static_cast<int32_t>(f));
+  else
+    for (int32_t f : candidates) visit(f);
+  return loops;
+}
+
+double planar_distance(const SliceLoop& loop, const Plane& p, const Eigen::Vector3d& q) {
+  const Eigen::Vector3d u = p.u(), w = p.w();
+  const Eigen::Vector2d q2(u.dot(q), w.dot(q));
+  const std::size_t n = loop.points.size();
+  if (n == 0) return INFINITY;
+  bool inside = false;
+  double best = INFINITY;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    if (j == 0 && !loop.closed) break;
+    const Eigen::Vector2d a(u.dot(loop.points[i]), w.dot(loop.points[i]));
+    const Eigen::Vector2d b(u.dot(loop.points[j]), w.dot(loop.points[j]));
+    if ((a.y() > q2.y()) != (b.y() > q2.y()) &&
+        q2.x() < a.x() + (q2.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      inside = !inside;
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((q2 - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - q2).norm());
+  }
+  if (n == 1) best = (Eigen::Vector2d(u.dot(loop.points[0]), w.dot(loop.points[0])) - q2).norm();
+  return inside && loop.closed ? 0.0 : best;
+}
+
+double hull_perimeter(const SliceLoop& loop, const Plane& p) {
+  const Eigen::Vector3d u = p.u(), w = p.w();
+  std::vector<Eigen::Vector2d> pts;
+  pts.reserve(loop.points.size());
+  for (const auto& x : loop.points) pts.emplace_back(u.dot(x), w.dot(x));
+  return convex_hull_perimeter(std::move(pts));
+}
+
+}  // namespace mnk::measure

@@ -1,0 +1,444 @@
+#include "measure/tape.h"
+
+#include <algorithm>
+#include <cmath>
+#include <Eigen/Dense>
+
+#include "core/error.h"
+#include "measure/slice.h"
+#include "measure/surface_path.h"
+#include "measure/volume.h"
+#include "mesh/topology.h"
+
+namespace mnk::measure {
+
+const char* item_status_name(ItemStatus s) {
+  switch (s) {
+    case ItemStatus::Ok: return "ok";
+    case ItemStatus::NotMeasured: return "not measured";
+    case ItemStatus::OpenMesh: return "open mesh";
+    case ItemStatus::PlaneMisses: return "plane misses the body";
+    case ItemStatus::SeveralLoops: return "several loops";
+    case ItemStatus::LoopOpen: return "loop not closed";
+    case ItemStatus::DegenerateLandmark: return "degenerate landmark";
+    case ItemStatus::PathNotFound: return "no surface path";
+    case ItemStatus::EmptyRegion: return "empty region";
+    case ItemStatus::InvalidBody: return "invalid body";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Landmark indices of a PointRef, resolved once.
+using Ref = std::vector<int>;
+
+struct ResolvedItem {
+  std::vector<Ref> points;
+  Ref lo[3], hi[3];  // region bounds (empty: unbounded)
+  Ref range_lo, range_hi;
+  std::vector<int> surface_landmarks;  // every surface landmark the item depends on
+};
+
+// How far (mm, in the slicing plane) the chosen loop may be from the anchor, and how much
+// closer than any other loop it must be.
+constexpr double kMaxAnchorDistance = 60.0;
+constexpr double kLoopSeparation = 2.0;
+constexpr double kDegenerateArea = 1e-9;  // mm^2
+constexpr double kBucket = 10.0;          // mm, height buckets of the horizontal-slice index
+
+ItemResult fail(ItemStatus s, std::string msg) {
+  ItemResult r;
+  r.status = s;
+  r.message = std::move(msg);
+  return r;
+}
+
+ItemResult ok(double v) {
+  ItemResult r;
+  r.status = ItemStatus::Ok;
+  r.value = v;
+  return r;
+}
+
+}  // namespace
+
+struct detail::TapeImpl {
+  Topology topo;
+  LandmarkSet landmarks;
+  std::vector<ItemDef> items;
+  DensityModel density;
+  bool closed;
+  std::vector<ResolvedItem> resolved;
+  std::vector<std::vector<int32_t>> landmark_faces;  // neighbourhood of each surface landmark
+
+  TapeImpl(const MatrixX3i& F, Eigen::Index nv, LandmarkSet lm, std::vector<ItemDef> it, DensityModel d)
+      : topo(F, nv), landmarks(std::move(lm)), items(std::move(it)), density(d) {
+    closed = topo.boundary_edge_count() == 0;
+    for (const auto& l : landmarks.all()) {
+      for (const auto& [v, w] : l.weights)
+        if (v >= nv) throw TopologyError("landmark " + l.id + " uses vertex " + std::to_string(v) + " of " + std::to_string(nv));
+      if (l.face >= F.rows()) throw TopologyError("landmark " + l.id + " lies on face " + std::to_string(l.face) + " of " + std::to_string(F.rows()));
+      landmark_faces.push_back(l.face >= 0 ? face_neighbourhood(topo, l.face) : std::vector<int32_t>{});
+    }
+    for (const auto& item : items) resolved.push_back(resolve(item));
+  }
+
+  Ref ref(const PointRef& p, const std::string& item, ResolvedItem& r) const {
+    if (p.landmarks.empty()) throw InvalidInputError("item " + item + ": an empty point reference");
+    Ref out;
+    for (const auto& id : p.landmarks) {
+      const int i = landmarks.find(id);
+      if (i < 0) throw NotFoundError("item " + item + " names landmark '" + id + "', which the landmark set lacks");
+      out.push_back(i);
+      if (landmarks[i].face >= 0) r.surface_landmarks.push_back(i);
+    }
+    return out;
+  }
+
+  ResolvedItem resolve(const ItemDef& item) const {
+    ResolvedItem r;
+    const Definition& d = item.def;
+    for (const auto& p : d.points) r.points.push_back(ref(p, item.id, r));
+    for (int a = 0; a < 3; ++a) {
+      if (!d.region.lo[a].point.landmarks.empty()) r.lo[a] = ref(d.region.lo[a].point, item.id, r);
+      if (!d.region.hi[a].point.landmarks.empty()) r.hi[a] = ref(d.region.hi[a].point, item.id, r);
+    }
+    if (!d.range_lo.point.landmarks.empty()) r.range_lo = ref(d.range_lo.point, item.id, r);
+    if (!d.range_hi.point.landmarks.empty()) r.range_hi = ref(d.range_hi.point, item.id, r);
+    auto need = [&](std::size_t n, const char* what) {
+      if (r.points.size() < n)
+        throw InvalidInputError("item " + item.id + ": " + what + " needs " + std::to_string(n) + " points");
+    };
+    switch (d.kind) {
+      case Kind::Height: need(1, "a height"); break;
+      case Kind::Distance: need(2, "a distance"); break;
+      case Kind::Girth:
+        need(d.plane == PlaneKind::Horizontal ? 1 : d.plane == PlaneKind::ThroughPoints ? 4 : 3, "a girth");
+        if (d.search != Search::None && (d.plane != PlaneKind::Horizontal || r.range_lo.empty() || r.range_hi.empty()))
+          throw InvalidInputError("item " + item.id + ": a max/min search needs a horizontal plane and a range");
+        break;
+      case Kind::SurfacePath:
+        need(2, "a surface path");
+        for (const auto& p : r.points)
+          if (p.size() != 1 || landmarks[p[0]].face < 0)
+            throw InvalidInputError("item " + item.id + ": surface path waypoints must be single surface landmarks");
+        break;
+      case Kind::Reach: need(4, "a reach"); break;
+      default: break;
+    }
+    std::sort(r.surface_landmarks.begin(), r.surface_landmarks.end());
+    r.surface_landmarks.erase(std::unique(r.surface_landmarks.begin(), r.surface_landmarks.end()),
+                              r.surface_landmarks.end());
+    return r;
+  }
+};
+
+namespace {
+
+// Everything one measure() call computes once and shares between items.
+struct Body {
+  const MatrixX3d& V;
+  const detail::TapeImpl& t;
+  MatrixX3d L;  // landmark positions
+  double floor = 0;
+  std::vector<std::vector<int32_t>> buckets;  // horizontal-slice index, built on first use
+  double bucket_y0 = 0;
+  SliceScratch scratch;
+
+  Body(const MatrixX3d& V_, const detail::TapeImpl& t_) : V(V_), t(t_) {
+    L.resize(static_cast<Eigen::Index>(t.landmarks.size()), 3);
+    for (std::size_t i = 0; i < t.landmarks.size(); ++i) L.row(i) = landmark_position(t.landmarks[i], V).transpose();
+    floor = V.col(1).minCoeff();
+  }
+
+  Eigen::Vector3d at(const Ref& r) const {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int i : r) p += L.row(i).transpose();
+    return p / static_cast<double>(r.size());
+  }
+
+  const std::vector<int32_t>& faces_at_height(double y) {
+    const auto& F = t.topo.faces();
+    if (buckets.empty()) {
+      bucket_y0 = floor;
+      const auto n = static_cast<std::size_t>((V.col(1).maxCoeff() - floor) / kBucket) + 1;
+      buckets.resize(n);
+      for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (int k = 0; k < 3; ++k) lo = std::min(lo, V(F(f, k), 1)), hi = std::max(hi, V(F(f, k), 1));
+        const auto b0 = static_cast<std::size_t>((lo - bucket_y0) / kBucket);
+        const auto b1 = std::min(n - 1, static_cast<std::size_t>((hi - bucket_y0) / kBucket));
+        for (std::size_t b = b0; b <= b1; ++b) buckets[b].push_back(static_cast<int32_t>(f));
+      }
+    }
+    static const std::vector<int32_t> none{-1};
+    if (y < bucket_y0) return none;
+    const auto b = static_cast<std::size_t>((y - bucket_y0) / kBucket);
+    return b < buckets.size() ? buckets[b] : none;
+  }
+
+  Eigen::Vector3d normal_near(int landmark) const {
+    const auto& F = t.topo.faces();
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (int32_t f : t.landmark_faces[landmark]) {
+      const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+      n += (b - a).cross(c - a);
+    }
+    return n.normalized();
+  }
+};
+
+ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal) {
+  static const std::vector<int32_t> all;
+  const std::vector<int32_t>& cand = horizontal ? b.faces_at_height(p.c) : all;
+  if (!cand.empty() && cand[0] < 0) return fail(ItemStatus::PlaneMisses, "the plane lies outside the body's height range");
+  const auto loops = slice_loops(b.V, b.t.topo, p, cand, b.scratch);
+  if (loops.empty()) return fail(ItemStatus::PlaneMisses, "the plane does not cut the body");
+  std::size_t best = 0;
+  std::vector<double> d(loops.size());
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    d[i] = planar_distance(loops[i], p, anchor);
+    if (d[i] < d[best]) best = i;
+  }
+  if (d[best] > kMaxAnchorDistance)
+    return fail(ItemStatus::PlaneMisses, "the nearest slice loop is " + std::to_string(d[best]) + " mm from the anchor");
+  for (std::size_t i = 0; i < loops.size(); ++i)
+    if (i != best && d[i] <= d[best] + kLoopSeparation)
+      return fail(ItemStatus::SeveralLoops, std::to_string(loops.size()) + " slice loops, two of them within " +
+                                                std::to_string(kLoopSeparation) + " mm of the anchor");
+  if (!loops[best].closed) return fail(ItemStatus::LoopOpen, "the slice loop runs into the mesh boundary");
+  return ok(hull_perimeter(loops[best], p));
+}
+
+ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
+  const Definition& d = item.def;
+  const Eigen::Vector3d anchor = b.at(r.points[0]);
+  Plane p;
+  if (d.plane == PlaneKind::Horizontal) {
+    p.n = Eigen::Vector3d::UnitY();
+    p.c = anchor.y() + d.plane_offset;
+  } else {
+    std::vector<Eigen::Vector3d> pts;
+    for (std::size_t i = 1; i < r.points.size(); ++i) pts.push_back(b.at(r.points[i]));
+    Eigen::Vector3d n;
+    double scale = 0;
+    for (const auto& q : pts) scale = std::max(scale, (q - pts[0]).norm());
+    if (d.plane == PlaneKind::ThroughTwoContainingAxis) {
+      n = (pts[1] - pts[0]).cross(Eigen::Vector3d::Unit(static_cast<int>(d.axis)));
+    } else if (pts.size() == 3) {
+      n = (pts[1] - pts[0]).cross(pts[2] - pts[0]);
+    } else {  // least-squares plane of 4 or more points
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (const auto& q : pts) c += q;
+      c /= static_cast<double>(pts.size());
+      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+      for (const auto& q : pts) M += (q - c) * (q - c).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
+      n = es.eigenvectors().col(0) * scale * scale;
+      if (es.eigenvalues()[1] < 1e-12 * scale * scale) n.setZero();  // collinear points
+    }
+    if (scale < 1e-6 || n.norm() < 1e-9 * scale * scale)
+      return fail(ItemStatus::DegenerateLandmark, "the plane points of " + item.id + " are coincident or collinear");
+    p.n = n.normalized();
+    if (p.n.y() < 0 || (p.n.y() == 0 && p.n.z() < 0)) p.n = -p.n;  // deterministic orientation
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& q : pts) c += q;
+    p.c = p.n.dot(c / static_cast<double>(pts.size())) + d.plane_offset;
+  }
+  if (d.search == Search::None) return slice_girth(b, p, anchor, d.plane == PlaneKind::Horizontal);
+
+  // Max or min over horizontal planes in [lo, hi]: a scan, then golden-section refinement.
+  const double lo = b.at(r.range_lo).y() + d.range_lo.offset, hi = b.at(r.range_hi).y() + d.range_hi.offset;
+  if (!(hi > lo)) return fail(ItemStatus::DegenerateLandmark, "the search range of " + item.id + " is empty");
+  const double sign = d.search == Search::Max ? 1.0 : -1.0;
+  auto eval = [&](double y, ItemResult& out) {
+    Plane q = p;
+    q.c = y;
+    out = slice_girth(b, q, anchor, true);
+    return out.status == ItemStatus::Ok ? sign * out.value : -INFINITY;
+  };
+  constexpr int kScan = 17;
+  double best_y = lo, best = -INFINITY;
+  ItemResult best_r, tmp, first_fail;
+  for (int i = 0; i < kScan; ++i) {
+    const double y = lo + (hi - lo) * i / (kScan - 1);
+    const double v = eval(y, tmp);
+    if (v > best) best = v, best_y = y, best_r = tmp;
+    if (tmp.status != ItemStatus::Ok && first_fail.message.empty()) first_fail = tmp;
+  }
+  if (!std::isfinite(best)) return first_fail;
+  const double step = (hi - lo) / (kScan - 1);
+  double a = std::max(lo, best_y - step), c = std::min(hi, best_y + step);
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  double x1 = c - g * (c - a), x2 = a + g * (c - a);
+  ItemResult r1, r2;
+  double f1 = eval(x1, r1), f2 = eval(x2, r2);
+  for (int it = 0; it < 12; ++it) {
+    if (f1 > f2) {
+      c = x2, x2 = x1, f2 = f1, r2 = r1;
+      x1 = c - g * (c - a);
+      f1 = eval(x1, r1);
+    } else {
+      a = x1, x1 = x2, f1 = f2, r1 = r2;
+      x2 = a + g * (c - a);
+      f2 = eval(x2, r2);
+    }
+  }
+  if (f1 > best) best = f1, best_r = r1;
+  if (f2 > best) best = f2, best_r = r2;
+  return best_r;
+}
+
+ItemResult breadth_like(Body& b, const ItemDef& item, const ResolvedItem& r, int axis, double& lo_out, double& hi_out) {
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = r.lo[a].empty() ? -INFINITY : b.at(r.lo[a])[a] + item.def.region.lo[a].offset;
+    hi[a] = r.hi[a].empty() ? INFINITY : b.at(r.hi[a])[a] + item.def.region.hi[a].offset;
+  }
+  double mn = INFINITY, mx = -INFINITY;
+  for (Eigen::Index v = 0; v < b.V.rows(); ++v) {
+    const double x = b.V(v, 0), y = b.V(v, 1), z = b.V(v, 2);
+    if (x < lo[0] || x > hi[0] || y < lo[1] || y > hi[1] || z < lo[2] || z > hi[2]) continue;
+    mn = std::min(mn, b.V(v, axis));
+    mx = std::max(mx, b.V(v, axis));
+  }
+  if (!(mx >= mn)) return fail(ItemStatus::EmptyRegion, "no vertex lies in the region of " + item.id);
+  lo_out = mn;
+  hi_out = mx;
+  return ok(mx - mn);
+}
+
+ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r) {
+  const std::size_t n = r.points.size();
+  const std::size_t segments = item.def.closed ? n : n - 1;
+  double total = 0;
+  for (std::size_t s = 0; s < segments; ++s) {
+    const int ia = r.points[s][0], ib = r.points[(s + 1) % n][0];
+    const SurfaceAnchor a{b.L.row(ia).transpose(), b.t.landmark_faces[ia]};
+    const SurfaceAnchor c{b.L.row(ib).transpose(), b.t.landmark_faces[ib]};
+    const PathResult pr = shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized());
+    if (!pr.ok) {
+      const bool boundary = pr.why.find("boundary") != std::string::npos;
+      return fail(boundary ? ItemStatus::LoopOpen : ItemStatus::PathNotFound,
+                  b.t.landmarks[ia].id + " -> " + b.t.landmarks[ib].id + ": " + pr.why);
+    }
+    total += pr.length;
+  }
+  return ok(total);
+}
+
+ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r) {
+  const auto& F = b.t.topo.faces();
+  for (int l : r.surface_landmarks) {
+    const int32_t f = b.t.landmarks[l].face;
+    const Eigen::Vector3d p0 = b.V.row(F(f, 0)), p1 = b.V.row(F(f, 1)), p2 = b.V.row(F(f, 2));
+    if (0.5 * (p1 - p0).cross(p2 - p0).norm() < kDegenerateArea)
+      return fail(ItemStatus::DegenerateLandmark, "landmark " + b.t.landmarks[l].id + " lies on face " +
+                                                      std::to_string(f) + ", which has zero area on this body");
+  }
+  const Definition& d = item.def;
+  switch (d.kind) {
+    case Kind::Conditioning:
+      return fail(ItemStatus::NotMeasured, item.id + " is a conditioning variable, not a body dimension");
+    case Kind::Height:
+      return ok(b.at(r.points[0]).y() - b.floor);
+    case Kind::Distance: {
+      Eigen::Vector3d v = b.at(r.points[1]) - b.at(r.points[0]);
+      if (d.projection == Projection::Horizontal) v.y() = 0;
+      if (d.projection == Projection::Vertical) v = Eigen::Vector3d(0, v.y(), 0);
+      return ok(v.norm());
+    }
+    case Kind::Breadth: {
+      double lo, hi;
+      return breadth_like(b, item, r, static_cast<int>(d.axis), lo, hi);
+    }
+    case Kind::Girth:
+      return girth(b, item, r);
+    case Kind::SurfacePath:
+      return surface_path(b, item, r);
+    case Kind::Volume:
+    case Kind::Weight: {
+      if (!b.t.closed)
+        return fail(ItemStatus::OpenMesh, "the mesh has " + std::to_string(b.t.topo.boundary_edge_count()) +
+                                              " boundary edges: it encloses no volume");
+      const double litres = enclosed_volume(b.V, F) * 1e-6;
+      return ok(d.kind == Kind::Volume ? litres : litres * b.t.density.kg_per_litre);
+    }
+    case Kind::Reach: {
+      // Standing body, arm straightened forward: the shoulder joint centre's horizontal depth in
+      // front of the back wall (the most posterior point of the region), plus the straightened
+      // arm: shoulder -> elbow -> wrist joint centres -> thumb tip.
+      double lo, hi;
+      ItemResult wall = breadth_like(b, item, r, 2, lo, hi);
+      if (wall.status != ItemStatus::Ok) return wall;
+      const Eigen::Vector3d s = b.at(r.points[0]), e = b.at(r.points[1]), w = b.at(r.points[2]), tip = b.at(r.points[3]);
+      return ok((s.z() - lo) + (e - s).norm() + (w - e).norm() + (tip - w).norm());
+    }
+  }
+  return fail(ItemStatus::NotMeasured, "unknown kind");
+}
+
+}  // namespace
+
+Tape::Tape(const MatrixX3i& F, Eigen::Index n_vertices, LandmarkSet landmarks, std::vector<ItemDef> items,
+           DensityModel density)
+    : impl_(std::make_unique<detail::TapeImpl>(F, n_vertices, std::move(landmarks), std::move(items), density)) {
+  if (!(density.kg_per_litre > 0) || !std::isfinite(density.kg_per_litre))
+    throw InvalidInputError("density must be a positive number of kg per litre");
+}
+
+Tape::~Tape() = default;
+Tape::Tape(Tape&&) noexcept = default;
+Tape& Tape::operator=(Tape&&) noexcept = default;
+
+const std::vector<ItemDef>& Tape::items() const { return impl_->items; }
+const LandmarkSet& Tape::landmarks() const { return impl_->landmarks; }
+
+int Tape::find_item(std::string_view id) const {
+  for (std::size_t i = 0; i < impl_->items.size(); ++i)
+    if (impl_->items[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+MeasureResult Tape::measure(const MatrixX3d& V) const {
+  std::vector<int> all(impl_->items.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return measure(V, all);
+}
+
+MeasureResult Tape::measure(const MatrixX3d& V, const std::vector<int>& items) const {
+  for (int i : items)
+    if (i < 0 || static_cast<std::size_t>(i) >= impl_->items.size())
+      throw InvalidInputError("item index " + std::to_string(i) + " is outside [0, " +
+                              std::to_string(impl_->items.size()) + ")");
+  MeasureResult out;
+  out.items = items;
+  out.results.resize(items.size());
+  std::string bad;
+  if (V.rows() != impl_->topo.vertex_count())
+    bad = "the body has " + std::to_string(V.rows()) + " vertices, the topology " +
+          std::to_string(impl_->topo.vertex_count());
+  else if (!V.allFinite())
+    bad = "the body has non-finite coordinates";
+  if (!bad.empty()) {
+    for (auto& r : out.results) r = fail(ItemStatus::InvalidBody, bad);
+    return out;
+  }
+  Body body(V, *impl_);
+  for (std::size_t k = 0; k < items.size(); ++k)
+    out.results[k] = evaluate(body, impl_->items[items[k]], impl_->resolved[items[k]]);
+  return out;
+}
+
+MatrixX3d Tape::landmark_positions(const MatrixX3d& V) const {
+  if (V.rows() != impl_->topo.vertex_count())
+    throw TopologyError("the body has " + std::to_string(V.rows()) + " vertices, the topology " +
+                        std::to_string(impl_->topo.vertex_count()));
+  MatrixX3d L(static_cast<Eigen::Index>(impl_->landmarks.size()), 3);
+  for (std::size_t i = 0; i < impl_->landmarks.size(); ++i)
+    L.row(i) = landmark_position(impl_->landmarks[i], V).transpose();
+  return L;
+}
+
+}  // namespace mnk::measure

@@ -1,0 +1,5 @@
+manikin_add_gtest(body_tests template_test.cpp landmarks_test.cpp)
+target_compile_definitions(body_tests PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(manikin_landmark_tool landmark_tool.cpp)
+target_link_libraries(manikin_landmark_tool PRIVATE manikin_test_support manikin_warnings)
+target_compile_definitions(manikin_landmark_tool PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,1 @@
+manikin_add_gtest(measure_tests template_values_test.cpp)
