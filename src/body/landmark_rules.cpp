@@ -5,6 +5,8 @@
 
 #include "body/joint_points.h"
 #include "core/error.h"
+#include "measure/slice.h"
+#include "mesh/topology.h"
 
 namespace mnk::body {
 
@@ -128,9 +130,9 @@ measure::LandmarkSet place_landmarks(const Template& g) {
         "most posterior midline vertex between crotch and pelvis-joint heights");
 
   // Shoulder girdle.
-  P.put_pair("acromion", P.extreme("acromion", left([&](const Vec& p) { return std::abs(p.x() - sh.x()) < 15 && std::abs(p.z() - sh.z()) < 60; }),
+  P.put_pair("acromion", P.extreme("acromion", left([&](const Vec& p) { return p.x() > sh.x() + 5 && p.x() < sh.x() + 20 && std::abs(p.z() - sh.z()) < 60; }),
                                    [](const Vec& p) { return p.y(); }),
-             "highest vertex within 15 mm (x) and 60 mm (z) of the shoulder joint centre");
+             "highest vertex 5-20 mm lateral of the shoulder joint centre (and within 60 mm of it in z)");
   P.put_pair("neck_lateral", P.extreme("neck_lateral", left([&](const Vec& p) {
                                          return std::abs(p.y() - neck.y()) < 10 && std::abs(p.z() - neck.z()) < 40 && p.x() < clav.x() + 70;
                                        }),
@@ -141,23 +143,40 @@ measure::LandmarkSet place_landmarks(const Template& g) {
   P.put_pair("shoulder_mid", P.extreme("shoulder_mid", left([&](const Vec& p) { return std::abs(p.x() - xm) < 8 && std::abs(p.z() - sh.z()) < 80; }),
                                        [](const Vec& p) { return p.y(); }),
              "highest vertex within 8 mm (x) of halfway between lateral neck point and acromion");
-  // Armpit apex: the highest downward-facing vertex under the shoulder, between torso and arm.
+  // Armpit apex: the highest horizontal slice in which the left arm is a loop of its own
+  // (bisection between the elbow and shoulder joints), and the vertex nearest that loop's most
+  // medial point.
   {
-    const auto& V = g.mesh.V;
-    const auto& F = g.mesh.F;
-    MatrixX3d N = MatrixX3d::Zero(V.rows(), 3);
-    for (Eigen::Index f = 0; f < F.rows(); ++f) {
-      const Vec a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
-      const Vec n = (b - a).cross(c - a);
-      for (int k = 0; k < 3; ++k) N.row(F(f, k)) += n.transpose();
+    mnk::Topology topo(g.mesh.F, g.mesh.V.rows());
+    measure::SliceScratch scratch;
+    auto arm_loop = [&](double y, measure::SliceLoop& out) {
+      measure::Plane p;
+      p.c = y;
+      for (auto& l : measure::slice_loops(g.mesh.V, topo, p, {}, scratch)) {
+        double x0 = INFINITY;
+        for (const auto& q : l.points) x0 = std::min(x0, q.x());
+        if (x0 > 0 && l.closed) {
+          out = std::move(l);
+          return true;
+        }
+      }
+      return false;
+    };
+    double lo = el.y() + 60, hi = sh.y();
+    measure::SliceLoop loop;
+    if (!arm_loop(lo, loop) || arm_loop(hi, loop)) throw MeshError("landmark rule for axilla: no arm/torso split between elbow and shoulder");
+    for (int it = 0; it < 40; ++it) {
+      const double m = 0.5 * (lo + hi);
+      (arm_loop(m, loop) ? lo : hi) = m;
     }
-    N.rowwise().normalize();
-    const int32_t apex = P.extreme("axilla", [&](const Vec& p, int32_t v) {
-      return p.x() > sh.x() - 60 && p.x() < sh.x() + 20 && p.y() < sh.y() && p.y() > el.y() && std::abs(p.z() - sh.z()) < 40 &&
-             N(v, 1) < -0.5;
-    }, [](const Vec& p) { return p.y(); });
+    arm_loop(lo, loop);
+    Vec medial = loop.points[0];
+    for (const auto& q : loop.points)
+      if (q.x() < medial.x()) medial = q;
+    const int32_t apex = P.extreme("axilla", [](const Vec&, int32_t) { return true; },
+                                   [&](const Vec& p) { return -(p - medial).norm(); });
     const Vec ax = P.x(apex);
-    P.put_pair("axilla", apex, "highest downward-facing vertex (normal y < -0.5) under the shoulder joint, 60 mm medial to 20 mm lateral");
+    P.put_pair("axilla", apex, "armpit apex: vertex nearest the most medial point of the highest horizontal slice in which the arm is its own loop");
     P.put_pair("axilla_front", P.extreme("axilla_front", left([&](const Vec& p) { return std::abs(p.y() - ax.y()) < 10 && std::abs(p.x() - ax.x()) < 15; }),
                                          [](const Vec& p) { return p.z(); }),
                "most forward vertex within 10 mm of the armpit apex's height and 15 mm of its x");
@@ -167,10 +186,10 @@ measure::LandmarkSet place_landmarks(const Template& g) {
   }
   const Vec axf = P.at("axilla_front_l");
   P.put_pair("bust_point", P.extreme("bust_point", left([&](const Vec& p) {
-                                       return p.x() > 20 && p.x() < sh.x() - 20 && p.y() > sp2.y() && p.y() < axf.y();
+                                       return p.x() > 0.4 * sh.x() && p.x() < sh.x() - 40 && p.y() > sp2.y() && p.y() < axf.y();
                                      }),
                                      [](const Vec& p) { return p.z(); }),
-             "most forward vertex of the chest: x in [20, shoulder joint x - 20], between spine-2 and axilla heights");
+             "most forward vertex of the chest: x in [0.4 x shoulder joint x, shoulder joint x - 40 mm], between spine-2 and axilla heights");
 
   // Arm and hand.
   auto within = [](const Vec& c, double r) { return [c, r](const Vec& p) { return (p - c).norm() < r; }; };

@@ -115,14 +115,9 @@ const std::vector<ItemDef>& standard_items() {
         path({"acromion_l", "olecranon_l", "wrist_ulnar_l"}), "surface path acromion -> olecranon -> ulnar styloid");
     add("arm_length_shoulder_elbow", "arm length, shoulder to elbow", "mm", "shoulderelbowlength", I::SegmentLength,
         path({"acromion_l", "olecranon_l"}), "surface path acromion -> olecranon");
-    {
-      Definition d;
-      d.kind = Kind::Girth;
-      d.plane = PlaneKind::ThroughPoints;
-      d.points = {P("acromion_l"), P("acromion_l"), P("axilla_front_l"), P("axilla_back_l")};
-      add("armscye_circumference", "armscye circumference", "mm", "", I::SmallGirth, d,
-          "hull girth of the arm in the plane through acromion and the front and back axilla points");
-    }
+    add("armscye_circumference", "armscye circumference", "mm", "", I::SmallGirth,
+        path({"acromion_l", "axilla_front_l", "axilla_l", "axilla_back_l"}, true),
+        "closed surface path acromion -> anterior axilla -> armpit apex -> posterior axilla -> acromion");
     {
       Definition d;
       d.kind = Kind::Breadth;
@@ -135,8 +130,8 @@ const std::vector<ItemDef>& standard_items() {
     }
     add("chest_circumference", "chest circumference", "mm", "chestcircumference", I::LargeGirth,
         horizontal_girth("bust_point_l"), "horizontal hull girth of the torso at bust point height");
-    add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, horizontal_girth("axilla_front_l", -5),
-        "horizontal hull girth of the torso 5 mm below the anterior axilla point");
+    add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, horizontal_girth("axilla_l", -10),
+        "horizontal hull girth of the torso 10 mm below the armpit apex (axilla)");
     add("crotch_height", "crotch height", "mm", "crotchheight", I::Height, height("crotch"), "floor to crotch");
     add("face_length", "face length", "mm", "mentonsellionlength", I::Head, distance("menton", "sellion"),
         "straight distance menton - sellion");
@@ -146,9 +141,9 @@ const std::vector<ItemDef>& standard_items() {
       Definition d;
       d.kind = Kind::Breadth;
       d.axis = Axis::X;
-      d.region.lo[1] = B("tragion_l", 10);
+      d.region.lo[1] = B("tragion_l", 35);
       add("head_breadth", "head breadth", "mm", "headbreadth", I::Head, d,
-          "maximum x extent of the head more than 10 mm above tragion (above the ears)");
+          "maximum x extent of the head more than 35 mm above tragion (above the ears)");
     }
     {
       Definition d;
@@ -166,22 +161,17 @@ const std::vector<ItemDef>& standard_items() {
         "maximum horizontal hull girth within 40 mm of the buttocks' maximum protrusion");
     add("knee_height", "knee height", "mm", "kneeheightmidpatella", I::Height, height("knee_l"),
         "floor to mid-patella");
-    {
-      Definition d;
-      d.kind = Kind::Girth;
-      d.plane = PlaneKind::ThroughPoints;
-      d.points = {P("cervicale"), P("cervicale"), P("suprasternale"), P("neck_lateral_l"), P("neck_lateral_r")};
-      add("neck_base_circumference", "neck base circumference", "mm", "neckcircumferencebase", I::SmallGirth, d,
-          "hull girth in the least-squares plane of cervicale, suprasternale and the lateral neck points");
-    }
+    add("neck_base_circumference", "neck base circumference", "mm", "neckcircumferencebase", I::SmallGirth,
+        path({"cervicale", "neck_lateral_l", "suprasternale", "neck_lateral_r"}, true),
+        "closed surface path cervicale -> lateral neck point -> suprasternale -> lateral neck point");
     {
       Definition d;
       d.kind = Kind::Breadth;
       d.axis = Axis::X;
-      d.region.lo[1] = B("axilla_front_l");
+      d.region.lo[1] = B("acromion_l", -60);
       d.region.hi[1] = B("acromion_l");
       add("shoulder_breadth", "shoulder breadth", "mm", "bideltoidbreadth", I::Breadth, d,
-          "maximum x extent between anterior axilla and acromion heights (across the deltoids)");
+          "maximum x extent from acromion height to 60 mm below it (across the deltoids)");
     }
     add("stature", "stature", "mm", "stature", I::Height, height("top_of_head"), "floor to the top of the head");
     add("thigh_circumference", "thigh circumference", "mm", "thighcircumference", I::LargeGirth,
