@@ -1,1 +1,1 @@
-manikin_add_gtest(measure_tests template_values_test.cpp primitives_test.cpp)
+manikin_add_gtest(measure_tests template_values_test.cpp primitives_test.cpp robustness_test.cpp)
