@@ -22,6 +22,7 @@ add_subdirectory(io)
 add_subdirectory(linalg)
 add_subdirectory(body)
 add_subdirectory(measure)
+add_subdirectory(render)
 add_subdirectory(capi)
 
 set(MANIKIN_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/capi/manikin.map)

@@ -10,6 +10,8 @@
 #include "manikin/version.h"
 #include "manikin/common.h"
 #include "manikin/mesh.h"
+#include "manikin/measure.h"
+#include "manikin/render.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -9,6 +9,9 @@
 namespace cli {
 int info_command(const Args& args);
 int convert_command(const Args& args);
+int template_command(const Args& args);
+int measure_command(const Args& args);
+int render_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -22,6 +25,9 @@ struct Command {
 const Command kCommands[] = {
     {"info", cli::info_command, "counts, bounding box, genus, watertightness and problems of a mesh file"},
     {"convert", cli::convert_command, "convert a mesh between OBJ, PLY, STL and OFF"},
+    {"template", cli::template_command, "write the template body (mm, floor at 0, Y or Z up)"},
+    {"measure", cli::measure_command, "measure the 29 body-size items of a body (table or --json)"},
+    {"render", cli::render_command, "render a body to PNG, front or side, optionally with landmarks"},
 };
 
 void print_help(std::FILE* to) {

@@ -1,0 +1,58 @@
+// The tape on the template body: all 29 items, one kind at a time, and the per-topology setup.
+// Baseline in the same run: one pass over the faces (the enclosed volume), the least any
+// whole-body measurement can cost.
+// Run: build/bench/measure_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "body/template.h"
+#include "measure/tape.h"
+#include "measure/volume.h"
+#include "support/test_data.h"
+
+namespace {
+
+const mnk::body::Template& tmpl() {
+  static const mnk::body::Template t = mnk::body::load_template(mnk::test::shared_dir());
+  return t;
+}
+
+const mnk::measure::Tape& tape() {
+  static const mnk::measure::Tape t(tmpl().mesh.F, tmpl().mesh.V.rows(), tmpl().landmarks);
+  return t;
+}
+
+void BM_BaselineVolumePass(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(mnk::measure::enclosed_volume(tmpl().mesh.V, tmpl().mesh.F));
+}
+BENCHMARK(BM_BaselineVolumePass)->Unit(benchmark::kMillisecond);
+
+void BM_TapeSetup(benchmark::State& state) {
+  for (auto _ : state)
+    benchmark::DoNotOptimize(mnk::measure::Tape(tmpl().mesh.F, tmpl().mesh.V.rows(), tmpl().landmarks));
+}
+BENCHMARK(BM_TapeSetup)->Unit(benchmark::kMillisecond);
+
+void BM_MeasureAll29(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(tape().measure(tmpl().mesh.V));
+}
+BENCHMARK(BM_MeasureAll29)->Unit(benchmark::kMillisecond);
+
+// One kind: the items of that kind only.
+void BM_MeasureKind(benchmark::State& state) {
+  const auto kind = static_cast<mnk::measure::Kind>(state.range(0));
+  std::vector<int> items;
+  for (std::size_t i = 0; i < tape().items().size(); ++i)
+    if (tape().items()[i].def.kind == kind) items.push_back(static_cast<int>(i));
+  state.SetLabel(std::to_string(items.size()) + " items");
+  for (auto _ : state) benchmark::DoNotOptimize(tape().measure(tmpl().mesh.V, items));
+}
+BENCHMARK(BM_MeasureKind)
+    ->ArgName("kind")
+    ->Arg(static_cast<int>(mnk::measure::Kind::Girth))
+    ->Arg(static_cast<int>(mnk::measure::Kind::SurfacePath))
+    ->Arg(static_cast<int>(mnk::measure::Kind::Breadth))
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,16 @@
+// Handles of the measurement C API (internal).
+#pragma once
+
+#include <memory>
+
+#include "body/template.h"
+#include "measure/tape.h"
+
+struct mnk_template {
+  mnk::body::Template t;
+};
+
+struct mnk_tape {
+  std::unique_ptr<mnk::measure::Tape> tape;
+  std::vector<std::string> iso_names;  // per item, so that item_info can lend C strings
+};

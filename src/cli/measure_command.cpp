@@ -1,0 +1,116 @@
+// manikin measure BODY [--json] [--items a,b,...] [--density KG_PER_L] [--shared DIR]
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "cli_common.h"
+#include "manikin/manikin.h"
+#include "shared_dir.h"
+
+namespace cli {
+
+namespace {
+
+std::string json_string(const char* s) {
+  std::string out = "\"";
+  for (; *s; ++s) {
+    const unsigned char c = static_cast<unsigned char>(*s);
+    if (c == '"' || c == '\\') out += '\\', out += static_cast<char>(c);
+    else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else out += static_cast<char>(c);
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+int measure_command(const Args& args) {
+  const std::string usage = "manikin measure BODY [--json] [--items ID,ID,...] [--density KG_PER_L] [--shared DIR]";
+  std::string in, shared, item_list;
+  bool json = false;
+  mnk_tape_options to = MNK_TAPE_OPTIONS_INIT;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help") {
+      std::printf("usage: %s\nMeasures the 29 body-size items on a body with the template's topology (mm, Y up,\n"
+                  "e.g. written by 'manikin template'). Each item has a status; failed items have no value.\n", usage.c_str());
+      return kOk;
+    } else if (a == "--json") {
+      json = true;
+    } else if ((a == "--items" || a == "--density" || a == "--shared") && i + 1 == args.size()) {
+      return usage_error("measure", a + " needs a value", usage);
+    } else if (a == "--items") {
+      item_list = args[++i];
+    } else if (a == "--density") {
+      to.density_kg_per_l = std::atof(args[++i].c_str());
+    } else if (a == "--shared") {
+      shared = args[++i];
+    } else if (a.rfind("-", 0) != 0 && in.empty()) {
+      in = a;
+    } else {
+      return usage_error("measure", "unexpected argument '" + a + "'", usage);
+    }
+  }
+  if (in.empty()) return usage_error("measure", "no mesh file given", usage);
+
+  mnk_mesh* mesh = nullptr;
+  mnk_template* t = nullptr;
+  mnk_tape* tape = nullptr;
+  int result = kOk;
+  if (mnk_mesh_read(&mesh, in.c_str(), nullptr) != MNK_OK) return report_failure("cannot read " + in);
+  if (mnk_template_load(&t, shared_dir(shared).c_str()) != MNK_OK || mnk_tape_new(&tape, t, &to) != MNK_OK) {
+    result = report_failure("cannot make the tape");
+  } else {
+    std::vector<size_t> items;
+    for (std::size_t b = 0; b < item_list.size();) {
+      std::size_t e = item_list.find(',', b);
+      if (e == std::string::npos) e = item_list.size();
+      size_t idx = 0;
+      if (mnk_tape_find_item(tape, item_list.substr(b, e - b).c_str(), &idx) != MNK_OK) {
+        result = report_failure("--items");
+        break;
+      }
+      items.push_back(idx);
+      b = e + 1;
+    }
+    if (items.empty() && result == kOk)
+      for (size_t k = 0; k < mnk_tape_item_count(tape); ++k) items.push_back(k);
+    std::vector<mnk_item_value> values(items.size());
+    if (result == kOk && mnk_tape_measure(tape, mesh, items.data(), items.size(), values.data()) != MNK_OK)
+      result = report_failure("cannot measure " + in);
+    if (result == kOk) {
+      if (json) std::printf("{\n  \"file\": %s,\n  \"items\": [\n", json_string(in.c_str()).c_str());
+      else std::printf("%-30s %10s %-5s  %-32s %-15s %s\n", "item", "value", "unit", "ANSUR II", "ISO class", "status");
+      for (size_t k = 0; k < items.size(); ++k) {
+        mnk_item_info info;
+        mnk_tape_item_info(tape, items[k], &info);
+        const mnk_item_value& v = values[k];
+        if (json) {
+          std::printf("    {\"id\": %s, \"name\": %s, \"unit\": %s, \"ansur\": %s, \"iso_class\": %s, \"value\": ",
+                      json_string(info.id).c_str(), json_string(info.name).c_str(), json_string(info.unit).c_str(),
+                      json_string(info.ansur_column).c_str(), json_string(info.iso_class).c_str());
+          if (v.status == MNK_ITEM_OK) std::printf("%.3f", v.value); else std::printf("null");
+          std::printf(", \"status\": %s, \"message\": %s}%s\n", json_string(mnk_item_status_string(v.status)).c_str(),
+                      json_string(v.message).c_str(), k + 1 < items.size() ? "," : "");
+        } else {
+          char value[32] = "-";
+          if (v.status == MNK_ITEM_OK) std::snprintf(value, sizeof value, "%.1f", v.value);
+          std::printf("%-30s %10s %-5s  %-32s %-15s %s%s%s\n", info.id, value, info.unit, info.ansur_column,
+                      info.iso_class, mnk_item_status_string(v.status), v.message[0] ? ": " : "", v.message);
+        }
+      }
+      if (json) std::printf("  ]\n}\n");
+    }
+  }
+  mnk_tape_free(tape);
+  mnk_template_free(t);
+  mnk_mesh_free(mesh);
+  return result;
+}
+
+}  // namespace cli

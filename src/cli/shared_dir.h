@@ -1,0 +1,17 @@
+// Where the CLI finds ../shared (the MakeHuman data the template is built from).
+#pragma once
+
+#include <cstdlib>
+#include <string>
+
+namespace cli {
+
+// --shared DIR if given (non-empty `option`), else $MANIKIN_SHARED_DIR, else the folder the
+// build was configured with.
+inline std::string shared_dir(const std::string& option) {
+  if (!option.empty()) return option;
+  if (const char* env = std::getenv("MANIKIN_SHARED_DIR"); env && *env) return env;
+  return MANIKIN_DEFAULT_SHARED_DIR;
+}
+
+}  // namespace cli
