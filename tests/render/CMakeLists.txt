@@ -1,0 +1,1 @@
+manikin_add_gtest(render_tests render_test.cpp)
