@@ -2,6 +2,7 @@
 
 #include "body/landmark_rules.h"
 #include "body/landmark_table.h"
+#include "core/error.h"
 #include "support/test_data.h"
 
 namespace {

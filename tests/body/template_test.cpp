@@ -72,8 +72,11 @@ TEST(Template, JointPointsReproduceTheJointCubes) {
     std::string id = std::string("joint_") + name;
     for (auto& c : id) if (c == '-') c = '_';
     const Eigen::Vector3d p = mnk::measure::landmark_position(L[L.index(id)], t.mesh.V);
-    for (const auto& j : t.joints)
-      if (j.name == name) EXPECT_LT((p - j.position).norm(), 1e-6) << name;
+    for (const auto& j : t.joints) {
+      if (j.name == name) {
+        EXPECT_LT((p - j.position).norm(), 1e-6) << name;
+      }
+    }
   }
 }
 
