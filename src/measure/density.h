@@ -5,9 +5,9 @@
 namespace mnk::measure {
 
 struct DensityModel {
-  // Whole-body density in kg per litre. 1.0 is the value the thesis-era literature uses for a
-  // body with lungs at normal volume (soft tissue ~1.06, fat ~0.90, lung air lowers the mean);
-  // the population issue calibrates it against ANSUR II weights.
+  // Whole-body density in kg per litre. 1.0 is a placeholder between lean tissue (~1.06-1.10)
+  // and fat (~0.90), lowered by the air in the lungs; the population issue calibrates it against
+  // ANSUR II weights and the volumes of the fitted bodies.
   double kg_per_litre = 1.0;
 };
 

@@ -46,6 +46,7 @@ constexpr double kMaxAnchorDistance = 60.0;
 constexpr double kLoopSeparation = 2.0;
 constexpr double kDegenerateArea = 1e-9;  // mm^2
 constexpr double kBucket = 10.0;          // mm, height buckets of the horizontal-slice index
+constexpr double kMaxBuckets = 4096;
 
 ItemResult fail(ItemStatus s, std::string msg) {
   ItemResult r;
@@ -143,7 +144,7 @@ struct Body {
   MatrixX3d L;  // landmark positions
   double floor = 0;
   std::vector<std::vector<int32_t>> buckets;  // horizontal-slice index, built on first use
-  double bucket_y0 = 0;
+  double bucket_y0 = 0, bucket_h = kBucket;
   SliceScratch scratch;
 
   Body(const MatrixX3d& V_, const detail::TapeImpl& t_) : V(V_), t(t_) {
@@ -161,21 +162,26 @@ struct Body {
   const std::vector<int32_t>& faces_at_height(double y) {
     const auto& F = t.topo.faces();
     if (buckets.empty()) {
+      // kBucket mm buckets, at most kMaxBuckets of them (a body with a stray far vertex must
+      // not allocate without bound).
       bucket_y0 = floor;
-      const auto n = static_cast<std::size_t>((V.col(1).maxCoeff() - floor) / kBucket) + 1;
+      const double range = V.col(1).maxCoeff() - floor;
+      const auto n = static_cast<std::size_t>(std::min(kMaxBuckets, std::floor(range / kBucket) + 1));
+      bucket_h = std::max(kBucket, range / static_cast<double>(n) * (1 + 1e-12));
       buckets.resize(n);
       for (Eigen::Index f = 0; f < F.rows(); ++f) {
         double lo = INFINITY, hi = -INFINITY;
         for (int k = 0; k < 3; ++k) lo = std::min(lo, V(F(f, k), 1)), hi = std::max(hi, V(F(f, k), 1));
-        const auto b0 = static_cast<std::size_t>((lo - bucket_y0) / kBucket);
-        const auto b1 = std::min(n - 1, static_cast<std::size_t>((hi - bucket_y0) / kBucket));
+        const auto b0 = std::min(n - 1, static_cast<std::size_t>((lo - bucket_y0) / bucket_h));
+        const auto b1 = std::min(n - 1, static_cast<std::size_t>((hi - bucket_y0) / bucket_h));
         for (std::size_t b = b0; b <= b1; ++b) buckets[b].push_back(static_cast<int32_t>(f));
       }
     }
     static const std::vector<int32_t> none{-1};
     if (y < bucket_y0) return none;
-    const auto b = static_cast<std::size_t>((y - bucket_y0) / kBucket);
-    return b < buckets.size() ? buckets[b] : none;
+    const auto b = static_cast<std::size_t>((y - bucket_y0) / bucket_h);
+    // An empty bucket (a gap between parts of the body) means no face crosses y.
+    return b < buckets.size() && !buckets[b].empty() ? buckets[b] : none;
   }
 
   Eigen::Vector3d normal_near(int landmark) const {
@@ -192,7 +198,7 @@ struct Body {
 ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal) {
   static const std::vector<int32_t> all;
   const std::vector<int32_t>& cand = horizontal ? b.faces_at_height(p.c) : all;
-  if (!cand.empty() && cand[0] < 0) return fail(ItemStatus::PlaneMisses, "the plane lies outside the body's height range");
+  if (!cand.empty() && cand[0] < 0) return fail(ItemStatus::PlaneMisses, "no face of the body crosses the plane's height");
   const auto loops = slice_loops(b.V, b.t.topo, p, cand, b.scratch);
   if (loops.empty()) return fail(ItemStatus::PlaneMisses, "the plane does not cut the body");
   std::size_t best = 0;

@@ -129,6 +129,16 @@ TEST(Robustness, SurfacePathIntoTheBoundaryOrAcrossAGap) {
   EXPECT_EQ(r.results[0].status, ItemStatus::PathNotFound) << r.results[0].message;
 }
 
+TEST(Robustness, AStrayFarVertexCostsNoUnboundedMemory) {
+  // The horizontal-slice index has a bounded number of buckets whatever the body's height.
+  auto m = mnk::test::elliptic_cylinder(100, 100, 64, 10, 200, true);
+  const Tape tape(m.F, m.V.rows(), LandmarkSet({landmark_near(m, "a", {100, 100, 0})}), {girth_item("g", "a")});
+  m.V(m.V.rows() - 1, 1) = 1e15;  // the top cap's centre
+  const auto r = tape.measure(m.V);
+  EXPECT_EQ(r.results[0].status, ItemStatus::Ok) << r.results[0].message;
+  EXPECT_NEAR(r.results[0].value, 2 * M_PI * 100, 1.0);
+}
+
 TEST(Robustness, WrongSizedOrNonFiniteBody) {
   const auto m = mnk::test::elliptic_cylinder(100, 100, 64, 10, 200, true);
   const Tape tape(m.F, m.V.rows(), LandmarkSet{}, {kind_item("volume", Kind::Volume)});
