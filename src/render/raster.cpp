@@ -76,19 +76,22 @@ Image render(const MatrixX3d& V, const MatrixX3i& F, const std::vector<Eigen::Ve
       }
   }
 
+  // Hidden dots first, so that a visible dot is never covered by one behind the surface.
   const int radius = std::max(2, o.height / 220);
-  for (const auto& d : dots) {
-    const Eigen::Vector3d p = px(to_view(d, o.view));
-    const int cx = static_cast<int>(p.x()), cy = static_cast<int>(p.y());
-    if (cx < 0 || cy < 0 || cx >= img.width || cy >= img.height) continue;
-    const bool visible = p.z() >= depth[static_cast<std::size_t>(cy) * img.width + cx] - 3.0;  // mm
-    const int r = visible ? radius : std::max(1, radius / 2);
-    const uint8_t col[3] = {static_cast<uint8_t>(visible ? 220 : 120), 0, static_cast<uint8_t>(visible ? 30 : 60)};
-    for (int y = cy - r; y <= cy + r; ++y)
-      for (int x = cx - r; x <= cx + r; ++x)
-        if (x >= 0 && y >= 0 && x < img.width && y < img.height && (x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r)
-          std::copy(col, col + 3, &img.rgb[(static_cast<std::size_t>(y) * img.width + x) * 3]);
-  }
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& d : dots) {
+      const Eigen::Vector3d p = px(to_view(d, o.view));
+      const int cx = static_cast<int>(p.x()), cy = static_cast<int>(p.y());
+      if (cx < 0 || cy < 0 || cx >= img.width || cy >= img.height) continue;
+      const bool visible = p.z() >= depth[static_cast<std::size_t>(cy) * img.width + cx] - 3.0;  // mm
+      if (visible != (pass == 1)) continue;
+      const int r = visible ? radius : std::max(1, radius / 2);
+      const uint8_t col[3] = {static_cast<uint8_t>(visible ? 220 : 120), 0, static_cast<uint8_t>(visible ? 30 : 60)};
+      for (int y = cy - r; y <= cy + r; ++y)
+        for (int x = cx - r; x <= cx + r; ++x)
+          if (x >= 0 && y >= 0 && x < img.width && y < img.height && (x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r)
+            std::copy(col, col + 3, &img.rgb[(static_cast<std::size_t>(y) * img.width + x) * 3]);
+    }
   return img;
 }
 
