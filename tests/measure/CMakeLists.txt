@@ -1,2 +1,18 @@
 manikin_add_gtest(measure_tests template_values_test.cpp primitives_test.cpp robustness_test.cpp symmetry_test.cpp
                   measure_capi_test.cpp)
+
+# The CLI end to end: write the template, measure it, render it.
+set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${cli_dir})
+add_test(NAME cli_template COMMAND manikin_cli template -o ${cli_dir}/template.obj)
+add_test(NAME cli_measure COMMAND manikin_cli measure ${cli_dir}/template.obj --json)
+add_test(NAME cli_measure_items COMMAND manikin_cli measure ${cli_dir}/template.obj --items stature,weight)
+add_test(NAME cli_measure_unknown_item COMMAND manikin_cli measure ${cli_dir}/template.obj --items nope)
+add_test(NAME cli_render COMMAND manikin_cli render ${cli_dir}/template.obj -o ${cli_dir}/side.png --landmarks --view side)
+set_tests_properties(cli_template PROPERTIES FIXTURES_SETUP template_obj)
+set_tests_properties(cli_measure cli_measure_items cli_measure_unknown_item cli_render PROPERTIES FIXTURES_REQUIRED template_obj)
+set_tests_properties(cli_template cli_measure cli_measure_items cli_measure_unknown_item cli_render PROPERTIES
+                     ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
+set_tests_properties(cli_measure PROPERTIES PASS_REGULAR_EXPRESSION "\"id\": \"stature\", \"name\": \"stature\", \"unit\": \"mm\", \"ansur\": \"stature\", \"iso_class\": \"height\", \"value\": 1665\\.89")
+set_tests_properties(cli_measure_items PROPERTIES PASS_REGULAR_EXPRESSION "weight +54\\.9 kg")
+set_tests_properties(cli_measure_unknown_item PROPERTIES WILL_FAIL TRUE)

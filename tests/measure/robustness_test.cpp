@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "core/error.h"
 #include "measure/shapes.h"
 #include "measure/tape.h"
+#include "body/template.h"
 #include "support/test_data.h"
 
 namespace {
@@ -159,6 +161,23 @@ TEST(Robustness, DefinitionsAreCheckedAgainstTheLandmarks) {
   bad.def.points = {PointRef{{"a"}}};
   EXPECT_THROW(Tape(m.F, m.V.rows(), LandmarkSet({landmark_near(m, "a", {100, 100, 0})}), {bad}), mnk::InvalidInputError);
   EXPECT_THROW(Tape(m.F, m.V.rows(), LandmarkSet{}, {}, DensityModel{-1}), mnk::InvalidInputError);
+}
+
+TEST(Robustness, ConcurrentMeasurementsAreIdenticalAndDeterministic) {
+  const auto t = mnk::body::load_template(mnk::test::shared_dir());
+  const Tape tape(t.mesh.F, t.mesh.V.rows(), t.landmarks);
+  MeasureResult a, b;
+  std::thread ta([&] { a = tape.measure(t.mesh.V); });
+  std::thread tb([&] { b = tape.measure(t.mesh.V); });
+  ta.join();
+  tb.join();
+  const MeasureResult c = tape.measure(t.mesh.V);
+  for (std::size_t k = 0; k < a.results.size(); ++k) {
+    EXPECT_EQ(a.results[k].status, b.results[k].status);
+    if (a.results[k].status != ItemStatus::Ok) continue;
+    EXPECT_EQ(a.results[k].value, b.results[k].value) << tape.items()[k].id;  // bitwise
+    EXPECT_EQ(a.results[k].value, c.results[k].value) << tape.items()[k].id;
+  }
 }
 
 }  // namespace
