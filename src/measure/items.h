@@ -64,6 +64,12 @@ struct Definition {
   Search search = Search::None;  // Girth: max or min over the range below (horizontal planes)
   Bound range_lo, range_hi;      // Girth search range in y
   bool closed = false;           // SurfacePath: return to the first waypoint
+  // Girth: the chosen loop must lie inside this region, else LoopOutsideRegion (an arm or a
+  // hand merged with the torso makes one loop that reaches beyond, e.g., the acromions).
+  Region loop_region;
+  // Girth: +1 keeps the part of the loop with x >= 0, -1 the part with x <= 0, closing it along
+  // the mid-sagittal plane (two touching thighs slice as one loop; a tape goes between them).
+  int clip_side = 0;
 };
 
 enum class IsoClass {

@@ -53,6 +53,19 @@ Definition searched_girth(std::string anchor, Search s, Bound lo, Bound hi) {
   return d;
 }
 
+// The girth's loop must stay between two landmarks' x (plus margins): a torso loop that reaches
+// past them has an arm or a hand merged into it.
+Definition within_x(Definition d, std::string right, std::string left, double margin = 0) {
+  d.loop_region.lo[0] = B(std::move(right), -margin);
+  d.loop_region.hi[0] = B(std::move(left), margin);
+  return d;
+}
+
+Definition left_half(Definition d) {
+  d.clip_side = 1;
+  return d;
+}
+
 Definition kind_only(Kind k) {
   Definition d;
   d.kind = k;
@@ -101,7 +114,7 @@ const std::vector<ItemDef>& standard_items() {
     add("gender", "gender", "-", "Gender", I::None, kind_only(Kind::Conditioning), "model input, not measured");
     add("age", "age", "years", "Age", I::None, kind_only(Kind::Conditioning), "model input, not measured");
     add("ankle_circumference", "ankle circumference", "mm", "anklecircumference", I::SmallGirth,
-        searched_girth("malleolus_lat_l", Search::Min, B("malleolus_lat_l", 15), B("malleolus_lat_l", 150)),
+        left_half(searched_girth("malleolus_lat_l", Search::Min, B("malleolus_lat_l", 15), B("malleolus_lat_l", 150))),
         "minimum horizontal hull girth of the left leg from 15 to 150 mm above the lateral malleolus");
     add("spine_to_shoulder", "spine-to-shoulder", "mm", "derived: sleevelengthspinewrist - sleeveoutseam",
         I::SegmentLength, path({"cervicale", "acromion_l"}), "surface path cervicale -> acromion");
@@ -129,8 +142,9 @@ const std::vector<ItemDef>& standard_items() {
           "maximum x extent of the face within 15 mm of tragion height, in front of the ears");
     }
     add("chest_circumference", "chest circumference", "mm", "chestcircumference", I::LargeGirth,
-        horizontal_girth("bust_point_l"), "horizontal hull girth of the torso at bust point height");
-    add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, horizontal_girth("axilla_l", -10),
+        within_x(horizontal_girth("bust_point_l"), "acromion_r", "acromion_l"),
+        "horizontal hull girth of the torso at bust point height");
+    add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, within_x(horizontal_girth("axilla_l", -10), "acromion_r", "acromion_l"),
         "horizontal hull girth of the torso 10 mm below the armpit apex (axilla)");
     add("crotch_height", "crotch height", "mm", "crotchheight", I::Height, height("crotch"), "floor to crotch");
     add("face_length", "face length", "mm", "mentonsellionlength", I::Head, distance("menton", "sellion"),
@@ -157,7 +171,8 @@ const std::vector<ItemDef>& standard_items() {
     add("head_length", "head length", "mm", "headlength", I::Head, distance("glabella", "opisthocranion"),
         "straight distance glabella - opisthocranion");
     add("hip_circumference", "hip circumference, maximum", "mm", "buttockcircumference", I::LargeGirth,
-        searched_girth("buttock_point", Search::Max, B("buttock_point", -40), B("buttock_point", 40)),
+        within_x(searched_girth("buttock_point", Search::Max, B("buttock_point", -40), B("buttock_point", 40)),
+                 "trochanterion_r", "trochanterion_l", 40),
         "maximum horizontal hull girth within 40 mm of the buttocks' maximum protrusion");
     add("knee_height", "knee height", "mm", "kneeheightmidpatella", I::Height, height("knee_l"),
         "floor to mid-patella");
@@ -175,8 +190,9 @@ const std::vector<ItemDef>& standard_items() {
     }
     add("stature", "stature", "mm", "stature", I::Height, height("top_of_head"), "floor to the top of the head");
     add("thigh_circumference", "thigh circumference", "mm", "thighcircumference", I::LargeGirth,
-        searched_girth("trochanterion_l", Search::Max, B("crotch", -60), B("crotch", -10)),
-        "maximum horizontal hull girth of the left thigh from 60 to 10 mm below the crotch");
+        left_half(searched_girth("trochanterion_l", Search::Max, B("crotch", -60), B("crotch", -10))),
+        "maximum horizontal hull girth of the left thigh from 60 to 10 mm below the crotch (clipped at the "
+        "midline if the thighs touch)");
     {
       Definition d;
       d.kind = Kind::Reach;
@@ -197,7 +213,7 @@ const std::vector<ItemDef>& standard_items() {
     add("weight", "weight", "kg", "weightkg / 10", I::None, kind_only(Kind::Weight),
         "enclosed volume x density model (density.h)");
     add("waist_circumference", "waist circumference", "mm", "waistcircumference", I::LargeGirth,
-        horizontal_girth("omphalion"), "horizontal hull girth at omphalion height");
+        within_x(horizontal_girth("omphalion"), "acromion_r", "acromion_l"), "horizontal hull girth at omphalion height");
     return v;
   }();
   return items;

@@ -130,11 +130,23 @@ double planar_distance(const SliceLoop& loop, const Plane& p, const Eigen::Vecto
   return inside && loop.closed ? 0.0 : best;
 }
 
-double hull_perimeter(const SliceLoop& loop, const Plane& p) {
+double hull_perimeter(const SliceLoop& loop, const Plane& p, int side) {
   const Eigen::Vector3d u = p.u(), w = p.w();
   std::vector<Eigen::Vector2d> pts;
   pts.reserve(loop.points.size());
-  for (const auto& x : loop.points) pts.emplace_back(u.dot(x), w.dot(x));
+  auto add = [&](const Eigen::Vector3d& x) { pts.emplace_back(u.dot(x), w.dot(x)); };
+  const std::size_t n = loop.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& a = loop.points[i];
+    if (side == 0) {
+      add(a);
+      continue;
+    }
+    const Eigen::Vector3d& b = loop.points[(i + 1) % n];
+    const double sa = side * a.x(), sb = side * b.x();
+    if (sa >= 0) add(a);
+    if ((sa >= 0) != (sb >= 0)) add(a + (sa / (sa - sb)) * (b - a));  // crossing of x = 0
+  }
   return convex_hull_perimeter(std::move(pts));
 }
 

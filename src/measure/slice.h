@@ -52,7 +52,9 @@ std::vector<SliceLoop> slice_loops(const MatrixX3d& V, const Topology& topo, con
 // inside, else the distance to the nearest segment.
 double planar_distance(const SliceLoop& loop, const Plane& p, const Eigen::Vector3d& q);
 
-// Perimeter of the convex hull of the loop's points, measured in the plane.
-double hull_perimeter(const SliceLoop& loop, const Plane& p);
+// Perimeter of the convex hull of the loop's points, measured in the plane. side = +1 or -1
+// first clips the (closed) loop to the half-space side * x >= 0, adding the points where it
+// crosses x = 0; side = 0 uses the whole loop.
+double hull_perimeter(const SliceLoop& loop, const Plane& p, int side = 0);
 
 }  // namespace mnk::measure

@@ -24,6 +24,7 @@ const char* item_status_name(ItemStatus s) {
     case ItemStatus::PathNotFound: return "no surface path";
     case ItemStatus::EmptyRegion: return "empty region";
     case ItemStatus::InvalidBody: return "invalid body";
+    case ItemStatus::LoopOutsideRegion: return "loop outside its region";
   }
   return "unknown";
 }
@@ -37,6 +38,7 @@ struct ResolvedItem {
   std::vector<Ref> points;
   Ref lo[3], hi[3];  // region bounds (empty: unbounded)
   Ref range_lo, range_hi;
+  Ref loop_lo[3], loop_hi[3];  // girth loop region bounds
   std::vector<int> surface_landmarks;  // every surface landmark the item depends on
 };
 
@@ -104,6 +106,8 @@ struct detail::TapeImpl {
     for (int a = 0; a < 3; ++a) {
       if (!d.region.lo[a].point.landmarks.empty()) r.lo[a] = ref(d.region.lo[a].point, item.id, r);
       if (!d.region.hi[a].point.landmarks.empty()) r.hi[a] = ref(d.region.hi[a].point, item.id, r);
+      if (!d.loop_region.lo[a].point.landmarks.empty()) r.loop_lo[a] = ref(d.loop_region.lo[a].point, item.id, r);
+      if (!d.loop_region.hi[a].point.landmarks.empty()) r.loop_hi[a] = ref(d.loop_region.hi[a].point, item.id, r);
     }
     if (!d.range_lo.point.landmarks.empty()) r.range_lo = ref(d.range_lo.point, item.id, r);
     if (!d.range_hi.point.landmarks.empty()) r.range_hi = ref(d.range_hi.point, item.id, r);
@@ -195,7 +199,20 @@ struct Body {
   }
 };
 
-ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal) {
+// Bounds of a region on this body: lo/hi per axis (infinite when unbounded).
+void region_bounds(const Body& b, const Region& reg, const Ref* lo_ref, const Ref* hi_ref, double lo[3], double hi[3]) {
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = lo_ref[a].empty() ? -INFINITY : b.at(lo_ref[a])[a] + reg.lo[a].offset;
+    hi[a] = hi_ref[a].empty() ? INFINITY : b.at(hi_ref[a])[a] + reg.hi[a].offset;
+  }
+}
+
+struct GirthSpec {
+  double lo[3], hi[3];  // loop region
+  int clip_side;
+};
+
+ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal, const GirthSpec& g) {
   static const std::vector<int32_t> all;
   const std::vector<int32_t>& cand = horizontal ? b.faces_at_height(p.c) : all;
   if (!cand.empty() && cand[0] < 0) return fail(ItemStatus::PlaneMisses, "no face of the body crosses the plane's height");
@@ -214,12 +231,25 @@ ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, b
       return fail(ItemStatus::SeveralLoops, std::to_string(loops.size()) + " slice loops, two of them within " +
                                                 std::to_string(kLoopSeparation) + " mm of the anchor");
   if (!loops[best].closed) return fail(ItemStatus::LoopOpen, "the slice loop runs into the mesh boundary");
-  return ok(hull_perimeter(loops[best], p));
+  for (const auto& q : loops[best].points)
+    for (int a = 0; a < 3; ++a)
+      if (q[a] < g.lo[a] || q[a] > g.hi[a])
+        return fail(ItemStatus::LoopOutsideRegion, std::string("the slice loop reaches ") + "xyz"[a] + " = " +
+                                                       std::to_string(q[a]) + " mm, outside its region [" +
+                                                       std::to_string(g.lo[a]) + ", " + std::to_string(g.hi[a]) +
+                                                       "]: parts of the body merged");
+  const double len = hull_perimeter(loops[best], p, g.clip_side);
+  if (!(len > 0))
+    return fail(ItemStatus::PlaneMisses, "the slice loop lies entirely on the other side of the mid-sagittal plane");
+  return ok(len);
 }
 
 ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
   const Definition& d = item.def;
   const Eigen::Vector3d anchor = b.at(r.points[0]);
+  GirthSpec gs;
+  region_bounds(b, d.loop_region, r.loop_lo, r.loop_hi, gs.lo, gs.hi);
+  gs.clip_side = d.clip_side;
   Plane p;
   if (d.plane == PlaneKind::Horizontal) {
     p.n = Eigen::Vector3d::UnitY();
@@ -252,7 +282,7 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
     for (const auto& q : pts) c += q;
     p.c = p.n.dot(c / static_cast<double>(pts.size())) + d.plane_offset;
   }
-  if (d.search == Search::None) return slice_girth(b, p, anchor, d.plane == PlaneKind::Horizontal);
+  if (d.search == Search::None) return slice_girth(b, p, anchor, d.plane == PlaneKind::Horizontal, gs);
 
   // Max or min over horizontal planes in [lo, hi]: a scan, then golden-section refinement.
   const double lo = b.at(r.range_lo).y() + d.range_lo.offset, hi = b.at(r.range_hi).y() + d.range_hi.offset;
@@ -261,7 +291,7 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
   auto eval = [&](double y, ItemResult& out) {
     Plane q = p;
     q.c = y;
-    out = slice_girth(b, q, anchor, true);
+    out = slice_girth(b, q, anchor, true, gs);
     return out.status == ItemStatus::Ok ? sign * out.value : -INFINITY;
   };
   constexpr int kScan = 17;
@@ -298,10 +328,7 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
 
 ItemResult breadth_like(Body& b, const ItemDef& item, const ResolvedItem& r, int axis, double& lo_out, double& hi_out) {
   double lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = r.lo[a].empty() ? -INFINITY : b.at(r.lo[a])[a] + item.def.region.lo[a].offset;
-    hi[a] = r.hi[a].empty() ? INFINITY : b.at(r.hi[a])[a] + item.def.region.hi[a].offset;
-  }
+  region_bounds(b, item.def.region, r.lo, r.hi, lo, hi);
   double mn = INFINITY, mx = -INFINITY;
   for (Eigen::Index v = 0; v < b.V.rows(); ++v) {
     const double x = b.V(v, 0), y = b.V(v, 1), z = b.V(v, 2);

@@ -36,6 +36,7 @@ enum class ItemStatus {
   PathNotFound = 7,        // no surface path joins two waypoints
   EmptyRegion = 8,         // a breadth region holds no vertex
   InvalidBody = 9,         // V has the wrong size or non-finite coordinates
+  LoopOutsideRegion = 10,  // the girth's loop leaves its region (parts of the body merged)
 };
 
 const char* item_status_name(ItemStatus s);

@@ -81,6 +81,29 @@ TEST(Girth, ConcaveSectionGivesTheHullNotTheLoop) {
   EXPECT_GT(loop_length - g, 15.0);  // the loop (886 mm) is longer than the tape (868 mm)
 }
 
+TEST(Girth, TouchingThighsAreClippedAtTheMidline) {
+  // The same two-disc outline, now seen as two thighs touching along x = 0: with clip_side = +1
+  // the tape goes round the right disc and straight across the contact (chord from (0, -80) to
+  // (0, 80)): arc 2 (pi - alpha) r plus chord 2 r sin(alpha).
+  const double r = 100, d = 120, alpha = std::acos(d / (2 * r)), arc = 2 * M_PI - 2 * alpha;
+  auto outline = [=](double t) {
+    const double s = t * 2 * arc;
+    if (s < arc) {
+      const double phi = -(M_PI - alpha) + s;
+      return Eigen::Vector2d(d / 2 + r * std::cos(phi), r * std::sin(phi));
+    }
+    const double phi = alpha + (s - arc);
+    return Eigen::Vector2d(-d / 2 + r * std::cos(phi), r * std::sin(phi));
+  };
+  const auto m = mnk::test::prism(outline, 400, 10, 100, false, 0.0);
+  LandmarkSet L({landmark_near(m, "a", {d / 2 + r, 55, 0})});
+  ItemDef it = girth_item("a");
+  it.def.clip_side = 1;
+  EXPECT_NEAR(measure_one(m, L, it), arc * r + 2 * r * std::sin(alpha), 0.3);
+  it.def.clip_side = -1;  // the anchor's loop is the whole outline; its left half is the other disc
+  EXPECT_NEAR(measure_one(m, L, it), arc * r + 2 * r * std::sin(alpha), 0.3);
+}
+
 TEST(SurfacePath, CylinderHelixWithinHalfAPercent) {
   const double r = 100;
   const auto m = mnk::test::elliptic_cylinder(r, r, 160, 60, 400, true, 0.0);

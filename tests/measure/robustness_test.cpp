@@ -85,6 +85,18 @@ TEST(Robustness, SeveralLoopsEquallyNearTheAnchor) {
   EXPECT_TRUE(std::isnan(r.results[0].value));
 }
 
+TEST(Robustness, LoopLeavingItsRegionIsReported) {
+  // A torso girth whose loop reaches past its x bounds (as when an arm merges with the torso).
+  const auto m = mnk::test::elliptic_cylinder(100, 100, 64, 10, 200, true);
+  LandmarkSet L({landmark_near(m, "a", {100, 100, 0}), landmark_near(m, "side", {50, 100, 86.6})});
+  ItemDef it = girth_item("g", "a");
+  it.def.loop_region.hi[0] = Bound{PointRef{{"side"}}, 0.0};
+  const Tape tape(m.F, m.V.rows(), L, {it});
+  const auto r = tape.measure(m.V);
+  EXPECT_EQ(r.results[0].status, ItemStatus::LoopOutsideRegion) << r.results[0].message;
+  EXPECT_NE(r.results[0].message.find("merged"), std::string::npos);
+}
+
 TEST(Robustness, LandmarkOnADegenerateFace) {
   const auto m = mnk::test::elliptic_cylinder(100, 100, 64, 10, 200, true);
   const Tape tape(m.F, m.V.rows(), LandmarkSet({landmark_near(m, "a", {100, 100, 0})}), {girth_item("g", "a")});

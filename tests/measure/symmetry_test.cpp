@@ -39,8 +39,16 @@ bool mirrored(ItemDef& item) {
   for (int a = 0; a < 3; ++a) changed |= mirror(d.region.lo[a].point) | mirror(d.region.hi[a].point);
   changed |= mirror(d.range_lo.point) | mirror(d.range_hi.point);
   // A region bounded in x by the left side becomes bounded by the right side: swap lo and hi.
-  if (!d.region.lo[0].point.landmarks.empty() || !d.region.hi[0].point.landmarks.empty())
+  if (!d.region.lo[0].point.landmarks.empty() || !d.region.hi[0].point.landmarks.empty()) {
     std::swap(d.region.lo[0], d.region.hi[0]);
+    std::swap(d.region.lo[0].offset, d.region.hi[0].offset);  // margins keep their sign
+  }
+  for (int a = 0; a < 3; ++a) changed |= mirror(d.loop_region.lo[a].point) | mirror(d.loop_region.hi[a].point);
+  if (!d.loop_region.lo[0].point.landmarks.empty() || !d.loop_region.hi[0].point.landmarks.empty()) {
+    std::swap(d.loop_region.lo[0], d.loop_region.hi[0]);
+    std::swap(d.loop_region.lo[0].offset, d.loop_region.hi[0].offset);  // margins keep their sign
+  }
+  d.clip_side = -d.clip_side;
   return changed;
 }
 
