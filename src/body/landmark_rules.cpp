@@ -193,8 +193,16 @@ measure::LandmarkSet place_landmarks(const Template& g) {
 
   // Arm and hand.
   auto within = [](const Vec& c, double r) { return [c, r](const Vec& p) { return (p - c).norm() < r; }; };
-  P.put_pair("radiale", P.extreme("radiale", left(within(el, 45)), [](const Vec& p) { return p.x(); }),
-             "most lateral vertex within 45 mm of the elbow joint centre");
+  auto forearm_side = [&](const Vec& p) { return (p - el).dot(wr - el) > 0; };
+  auto upperarm_side = [&](const Vec& p) { return (p - el).dot(sh - el) > 0; };
+  P.put_pair("radiale", P.extreme("radiale", left([&](const Vec& p) { return within(el, 45)(p) && forearm_side(p); }),
+                                  [](const Vec& p) { return p.x(); }),
+             "most lateral vertex within 45 mm of the elbow joint centre, on the forearm side of it");
+  P.put_pair("humeral_epicondyle_lat", P.extreme("humeral_epicondyle_lat", left([&](const Vec& p) { return within(el, 45)(p) && upperarm_side(p); }),
+                                                 [](const Vec& p) { return p.x(); }),
+             "most lateral vertex within 45 mm of the elbow joint centre, on the upper-arm side of it");
+  P.put_pair("humeral_epicondyle_med", P.extreme("humeral_epicondyle_med", left(within(el, 45)), [](const Vec& p) { return -p.x(); }),
+             "most medial vertex within 45 mm of the elbow joint centre");
   P.put_pair("olecranon", P.extreme("olecranon", left(within(el, 45)), [](const Vec& p) { return -p.z(); }),
              "most posterior vertex within 45 mm of the elbow joint centre");
   P.put_pair("wrist_ulnar", P.extreme("wrist_ulnar", left(within(wr, 35)), [](const Vec& p) { return p.x(); }),
@@ -208,6 +216,10 @@ measure::LandmarkSet place_landmarks(const Template& g) {
                "vertex within 25 mm of the middle finger's last joint, farthest along that phalanx");
     P.put_pair("thumb_tip", P.extreme("thumb_tip", left(within(f1, 25)), [&](const Vec& p) { return p.dot(d1); }),
                "vertex within 25 mm of the thumb's last joint, farthest along that phalanx");
+    P.put_pair("metacarpal_2", P.extreme("metacarpal_2", left(within(P.J("l-finger-2-1"), 15)), [](const Vec& p) { return -p.x(); }),
+               "most medial (thumb-side) vertex within 15 mm of the index finger's knuckle joint");
+    P.put_pair("metacarpal_5", P.extreme("metacarpal_5", left(within(P.J("l-finger-5-1"), 15)), [](const Vec& p) { return p.x(); }),
+               "most lateral vertex within 15 mm of the little finger's knuckle joint");
   }
 
   // Hip and leg.
@@ -221,6 +233,13 @@ measure::LandmarkSet place_landmarks(const Template& g) {
              "most posterior vertex with x > 30 mm between crotch and pelvis-joint heights");
   P.put_pair("knee", P.extreme("knee", left(within(knee, 70)), [](const Vec& p) { return p.z(); }),
              "most forward vertex within 70 mm of the knee joint centre (mid-patella)");
+  auto knee_band = [&](const Vec& p) { return within(knee, 70)(p) && std::abs(p.y() - knee.y()) < 20; };
+  P.put_pair("knee_crease", P.extreme("knee_crease", left(knee_band), [](const Vec& p) { return -p.z(); }),
+             "most posterior vertex within 70 mm of the knee joint centre and 20 mm of its height");
+  P.put_pair("femoral_epicondyle_lat", P.extreme("femoral_epicondyle_lat", left(knee_band), [](const Vec& p) { return p.x(); }),
+             "most lateral vertex within 70 mm of the knee joint centre and 20 mm of its height");
+  P.put_pair("femoral_epicondyle_med", P.extreme("femoral_epicondyle_med", left(knee_band), [](const Vec& p) { return -p.x(); }),
+             "most medial vertex within 70 mm of the knee joint centre and 20 mm of its height");
   P.put_pair("malleolus_lat", P.extreme("malleolus_lat", left([&](const Vec& p) { return std::abs(p.y() - ank.y()) < 30 && (p - ank).norm() < 50; }),
                                         [](const Vec& p) { return p.x(); }),
              "most lateral vertex within 50 mm of the ankle joint centre and 30 mm of its height");
@@ -233,6 +252,45 @@ measure::LandmarkSet place_landmarks(const Template& g) {
   P.put_pair("toe_tip", P.extreme("toe_tip", left([&](const Vec& p) { return std::abs(p.x() - ank.x()) < 80 && p.y() < ank.y(); }),
                                   [](const Vec& p) { return p.z(); }),
              "most forward vertex below the ankle joint, within 80 mm (x) of it (acropodion)");
+  {
+    const Vec t1 = P.J("l-toe-1-1"), t5 = P.J("l-toe-5-1"), t24 = P.J("l-toe-2-4"), t23 = P.J("l-toe-2-3");
+    P.put_pair("mtp_1", P.extreme("mtp_1", left([&](const Vec& p) { return p.y() < ank.y() - 20 && std::abs(p.z() - t1.z()) < 15 && std::abs(p.x() - ank.x()) < 80; }),
+                                  [](const Vec& p) { return -p.x(); }),
+               "most medial foot vertex within 15 mm (z) of the big toe's root joint (metatarsal-phalangeal I)");
+    P.put_pair("mtp_5", P.extreme("mtp_5", left([&](const Vec& p) { return p.y() < ank.y() - 20 && std::abs(p.z() - t5.z()) < 15 && std::abs(p.x() - ank.x()) < 80; }),
+                                  [](const Vec& p) { return p.x(); }),
+               "most lateral foot vertex within 15 mm (z) of the little toe's root joint (metatarsal-phalangeal V)");
+    const Vec d2 = (t24 - t23).normalized();
+    P.put_pair("digit_2", P.extreme("digit_2", left(within(t24, 20)), [&](const Vec& p) { return p.dot(d2); }),
+               "vertex within 20 mm of the second toe's last joint, farthest along that phalanx");
+  }
+  // Face and trunk extras.
+  const Vec men = P.at("menton"), trag = P.at("tragion_l"), cerv = P.at("cervicale"), opi = P.at("opisthocranion");
+  P.put("supramenton", P.extreme("supramenton", mid([&](const Vec& p) {
+                                   return p.y() > men.y() + 10 && p.y() < P.J("mouth").y() - 15 && p.z() > jaw.z() - 40;
+                                 }),
+                                 [](const Vec& p) { return -p.z(); }),
+        "deepest front midline vertex between menton + 10 mm and mouth-joint height - 15 mm");
+  P.put("nuchale", P.extreme("nuchale", mid([&](const Vec& p) { return p.z() < neck.z() && p.y() > cerv.y() + 20 && p.y() < opi.y(); }),
+                             [](const Vec& p) { return p.z(); }),
+        "most forward back-midline vertex between cervicale + 20 mm and opisthocranion heights (the nape)");
+  P.put_pair("gonion", P.extreme("gonion", left([&](const Vec& p) {
+                                   return p.y() > men.y() && p.y() < trag.y() - 50 && std::abs(p.z() - trag.z()) < 35;
+                                 }),
+                                 [](const Vec& p) { return p.x(); }),
+             "most lateral vertex below tragion - 50 mm (under the ear lobe) and above menton, within 35 mm (z) of tragion (the jaw angle)");
+  P.put_pair("infraorbitale", P.extreme("infraorbitale", left([&](const Vec& p) {
+                                          return std::abs(p.x() - eye.x()) < 3 && std::abs(p.y() - (eye.y() - 15)) < 4;
+                                        }),
+                                        [](const Vec& p) { return p.z(); }),
+             "most forward vertex within 3 mm (x) of the eye joint and 4 mm of 15 mm below it");
+  P.put_pair("clavicale", P.extreme("clavicale", left([&](const Vec& p) { return within(clav, 35)(p) && p.x() > 10; }),
+                                    [](const Vec& p) { return p.y() + p.z(); }),
+             "vertex within 35 mm of the clavicle joint (x > 10 mm) farthest up-and-forward, along (0, 1, 1)");
+  const Vec omph = P.at("omphalion"), acl = P.at("acromion_l");
+  P.put_pair("iliocristale", P.extreme("iliocristale", left([&](const Vec& p) { return std::abs(p.y() - omph.y()) < 10 && p.x() < acl.x(); }),
+                                       [](const Vec& p) { return p.x(); }),
+             "most lateral torso vertex within 10 mm of omphalion height (medial of the acromion: excludes the arm)");
   return std::move(P.out);
 }
 
