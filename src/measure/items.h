@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mnk::measure {
@@ -50,7 +51,13 @@ enum class PlaneKind {
   ThroughTwoContainingAxis,  // through points[0], points[1] and containing direction `axis`
 };
 
-enum class Search { None, Max, Min };
+enum class Search {
+  None,
+  Max,              // the largest girth over horizontal planes in the range
+  Min,              // the smallest
+  HighestSeparate,  // the girth plane_offset below the highest plane in the range whose loop is
+                    // Ok (inside its region): e.g. the armpit level, where the arm separates
+};
 
 struct Definition {
   Kind kind = Kind::Conditioning;
@@ -61,12 +68,15 @@ struct Definition {
   Region region;                 // Breadth: the region; Reach: the back-wall region
   PlaneKind plane = PlaneKind::Horizontal;
   double plane_offset = 0;       // Girth: shift of the plane along its normal (mm)
-  Search search = Search::None;  // Girth: max or min over the range below (horizontal planes)
+  Search search = Search::None;  // Girth: search over the range below (horizontal planes)
   Bound range_lo, range_hi;      // Girth search range in y
   bool closed = false;           // SurfacePath: return to the first waypoint
   // Girth: the chosen loop must lie inside this region, else LoopOutsideRegion (an arm or a
   // hand merged with the torso makes one loop that reaches beyond, e.g., the acromions).
   Region loop_region;
+  // Girth: segments between two points (e.g. the arm's joint centres) that must not pass
+  // through the chosen loop, else LoopOutsideRegion: the loop has swallowed that limb.
+  std::vector<std::pair<PointRef, PointRef>> excluded_segments;
   // Girth: +1 keeps the part of the loop with x >= 0, -1 the part with x <= 0, closing it along
   // the mid-sagittal plane (two touching thighs slice as one loop; a tape goes between them).
   int clip_side = 0;

@@ -53,11 +53,15 @@ Definition searched_girth(std::string anchor, Search s, Bound lo, Bound hi) {
   return d;
 }
 
-// The girth's loop must stay between two landmarks' x (plus margins): a torso loop that reaches
-// past them has an arm or a hand merged into it.
-Definition within_x(Definition d, std::string right, std::string left, double margin = 0) {
-  d.loop_region.lo[0] = B(std::move(right), -margin);
-  d.loop_region.hi[0] = B(std::move(left), margin);
+// The girth's loop must not swallow an arm: neither arm's chain of joint centres (shoulder,
+// elbow, wrist) nor its hand (wrist to finger tip) may pass through it.
+Definition without_arms(Definition d) {
+  for (const char* s : {"l", "r"}) {
+    const std::string j = std::string("joint_") + s + "_";
+    d.excluded_segments.emplace_back(P(j + "shoulder"), P(j + "elbow"));
+    d.excluded_segments.emplace_back(P(j + "elbow"), P(j + "hand"));
+    d.excluded_segments.emplace_back(P(j + "hand"), P(std::string("dactylion_") + s));
+  }
   return d;
 }
 
@@ -142,10 +146,15 @@ const std::vector<ItemDef>& standard_items() {
           "maximum x extent of the face within 15 mm of tragion height, in front of the ears");
     }
     add("chest_circumference", "chest circumference", "mm", "chestcircumference", I::LargeGirth,
-        within_x(horizontal_girth("bust_point_l"), "acromion_r", "acromion_l"),
+        without_arms(horizontal_girth("bust_point_l")),
         "horizontal hull girth of the torso at bust point height");
-    add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, within_x(horizontal_girth("axilla_l", -10), "acromion_r", "acromion_l"),
-        "horizontal hull girth of the torso 10 mm below the armpit apex (axilla)");
+    {
+      Definition d = without_arms(searched_girth("bust_point_l", Search::HighestSeparate, B("bust_point_l"), B("acromion_l")));
+      d.plane_offset = -5;
+      add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, d,
+          "horizontal hull girth of the torso 5 mm below the highest plane (between bust point and acromion) "
+          "where the arms are separate loops: the armpit level of this body");
+    }
     add("crotch_height", "crotch height", "mm", "crotchheight", I::Height, height("crotch"), "floor to crotch");
     add("face_length", "face length", "mm", "mentonsellionlength", I::Head, distance("menton", "sellion"),
         "straight distance menton - sellion");
@@ -171,8 +180,7 @@ const std::vector<ItemDef>& standard_items() {
     add("head_length", "head length", "mm", "headlength", I::Head, distance("glabella", "opisthocranion"),
         "straight distance glabella - opisthocranion");
     add("hip_circumference", "hip circumference, maximum", "mm", "buttockcircumference", I::LargeGirth,
-        within_x(searched_girth("buttock_point", Search::Max, B("buttock_point", -40), B("buttock_point", 40)),
-                 "trochanterion_r", "trochanterion_l", 40),
+        without_arms(searched_girth("buttock_point", Search::Max, B("buttock_point", -40), B("buttock_point", 40))),
         "maximum horizontal hull girth within 40 mm of the buttocks' maximum protrusion");
     add("knee_height", "knee height", "mm", "kneeheightmidpatella", I::Height, height("knee_l"),
         "floor to mid-patella");
@@ -213,7 +221,7 @@ const std::vector<ItemDef>& standard_items() {
     add("weight", "weight", "kg", "weightkg / 10", I::None, kind_only(Kind::Weight),
         "enclosed volume x density model (density.h)");
     add("waist_circumference", "waist circumference", "mm", "waistcircumference", I::LargeGirth,
-        within_x(horizontal_girth("omphalion"), "acromion_r", "acromion_l"), "horizontal hull girth at omphalion height");
+        without_arms(horizontal_girth("omphalion")), "horizontal hull girth at omphalion height");
     return v;
   }();
   return items;

@@ -39,6 +39,7 @@ struct ResolvedItem {
   Ref lo[3], hi[3];  // region bounds (empty: unbounded)
   Ref range_lo, range_hi;
   Ref loop_lo[3], loop_hi[3];  // girth loop region bounds
+  std::vector<std::pair<Ref, Ref>> excluded;
   std::vector<int> surface_landmarks;  // every surface landmark the item depends on
 };
 
@@ -109,6 +110,7 @@ struct detail::TapeImpl {
       if (!d.loop_region.lo[a].point.landmarks.empty()) r.loop_lo[a] = ref(d.loop_region.lo[a].point, item.id, r);
       if (!d.loop_region.hi[a].point.landmarks.empty()) r.loop_hi[a] = ref(d.loop_region.hi[a].point, item.id, r);
     }
+    for (const auto& [s0, s1] : d.excluded_segments) r.excluded.emplace_back(ref(s0, item.id, r), ref(s1, item.id, r));
     if (!d.range_lo.point.landmarks.empty()) r.range_lo = ref(d.range_lo.point, item.id, r);
     if (!d.range_hi.point.landmarks.empty()) r.range_hi = ref(d.range_hi.point, item.id, r);
     auto need = [&](std::size_t n, const char* what) {
@@ -210,6 +212,8 @@ void region_bounds(const Body& b, const Region& reg, const Ref* lo_ref, const Re
 struct GirthSpec {
   double lo[3], hi[3];  // loop region
   int clip_side;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> excluded;  // on this body
+  std::vector<std::string> excluded_names;
 };
 
 ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal, const GirthSpec& g) {
@@ -238,6 +242,15 @@ ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, b
                                                        std::to_string(q[a]) + " mm, outside its region [" +
                                                        std::to_string(g.lo[a]) + ", " + std::to_string(g.hi[a]) +
                                                        "]: parts of the body merged");
+  for (std::size_t i = 0; i < g.excluded.size(); ++i) {
+    const auto& [s0, s1] = g.excluded[i];
+    const double d0 = p.distance(s0), d1 = p.distance(s1);
+    if ((d0 >= 0) == (d1 >= 0)) continue;
+    const Eigen::Vector3d x = s0 + (d0 / (d0 - d1)) * (s1 - s0);
+    if (planar_distance(loops[best], p, x) == 0.0)
+      return fail(ItemStatus::LoopOutsideRegion,
+                  "the segment " + g.excluded_names[i] + " passes through the slice loop: parts of the body merged");
+  }
   const double len = hull_perimeter(loops[best], p, g.clip_side);
   if (!(len > 0))
     return fail(ItemStatus::PlaneMisses, "the slice loop lies entirely on the other side of the mid-sagittal plane");
@@ -250,10 +263,14 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
   GirthSpec gs;
   region_bounds(b, d.loop_region, r.loop_lo, r.loop_hi, gs.lo, gs.hi);
   gs.clip_side = d.clip_side;
+  for (std::size_t i = 0; i < r.excluded.size(); ++i) {
+    gs.excluded.emplace_back(b.at(r.excluded[i].first), b.at(r.excluded[i].second));
+    gs.excluded_names.push_back(b.t.landmarks[r.excluded[i].first[0]].id + " - " + b.t.landmarks[r.excluded[i].second[0]].id);
+  }
   Plane p;
   if (d.plane == PlaneKind::Horizontal) {
     p.n = Eigen::Vector3d::UnitY();
-    p.c = anchor.y() + d.plane_offset;
+    p.c = anchor.y() + (d.search == Search::None ? d.plane_offset : 0.0);
   } else {
     std::vector<Eigen::Vector3d> pts;
     for (std::size_t i = 1; i < r.points.size(); ++i) pts.push_back(b.at(r.points[i]));
@@ -284,9 +301,30 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
   }
   if (d.search == Search::None) return slice_girth(b, p, anchor, d.plane == PlaneKind::Horizontal, gs);
 
-  // Max or min over horizontal planes in [lo, hi]: a scan, then golden-section refinement.
   const double lo = b.at(r.range_lo).y() + d.range_lo.offset, hi = b.at(r.range_hi).y() + d.range_hi.offset;
   if (!(hi > lo)) return fail(ItemStatus::DegenerateLandmark, "the search range of " + item.id + " is empty");
+  if (d.search == Search::HighestSeparate) {
+    // Bisection for the highest plane whose loop is Ok (assumed Ok below it, merged above it),
+    // then the girth plane_offset from there.
+    auto at_height = [&](double y) {
+      Plane q = p;
+      q.c = y;
+      return slice_girth(b, q, anchor, true, gs);
+    };
+    const ItemResult bottom = at_height(lo);
+    if (bottom.status != ItemStatus::Ok) return bottom;
+    double ok_y = lo, bad_y = hi;
+    if (at_height(hi).status == ItemStatus::Ok) {
+      ok_y = hi;
+    } else {
+      for (int it = 0; it < 24; ++it) {
+        const double m = 0.5 * (ok_y + bad_y);
+        (at_height(m).status == ItemStatus::Ok ? ok_y : bad_y) = m;
+      }
+    }
+    return at_height(ok_y + d.plane_offset);
+  }
+  // Max or min over horizontal planes in [lo, hi]: a scan, then golden-section refinement.
   const double sign = d.search == Search::Max ? 1.0 : -1.0;
   auto eval = [&](double y, ItemResult& out) {
     Plane q = p;
