@@ -99,9 +99,16 @@ std::vector<SliceLoop> slice_loops(const MatrixX3d& V, const Topology& topo, con
     }
     loops.push_back(std::move(loop));
   };
-  if (candidates.empty())
-    for (Eigen::Index f = 0; f < F.rows(); ++f) visit(static_cast<int32_t>(f));
-  else
+  if (candidates.empty()) {
+    // Whole mesh: one side test per vertex, then only faces with corners on both sides.
+    std::vector<char> side(static_cast<std::size_t>(V.rows()));
+    for (Eigen::Index v = 0; v < V.rows(); ++v) side[v] = positive_side(p, V.row(v).transpose());
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+      const char s0 = side[F(f, 0)];
+      if (s0 == side[F(f, 1)] && s0 == side[F(f, 2)]) continue;
+      visit(static_cast<int32_t>(f));
+    }
+  } else
     for (int32_t f : candidates) visit(f);
   return loops;
 }

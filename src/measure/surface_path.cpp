@@ -181,7 +181,7 @@ PathResult shortest_plane_path(const MatrixX3d& V, const Topology& topo, const S
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
   PathResult r1, r2;
   double f1 = eval(x1, r1), f2 = eval(x2, r2);
-  for (int it = 0; it < 16; ++it) {
+  for (int it = 0; it < 12; ++it) {  // bracket 24 deg -> 0.08 deg
     if (f1 < f2) {
       hi = x2, x2 = x1, f2 = f1, r2 = r1;
       x1 = hi - g * (hi - lo);
