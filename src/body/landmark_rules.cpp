@@ -88,60 +88,81 @@ measure::LandmarkSet place_landmarks(const Template& g) {
   const Vec sp2 = P.J("spine-2"), sp3 = P.J("spine-3");
 
   // Head and face (midline).
-  P.put("top_of_head", P.extreme("top_of_head", mid([](const Vec&) { return true; }), [](const Vec& p) { return p.y(); }),
+  P.put("top_of_head",
+        P.extreme("top_of_head", mid([](const Vec&) { return true; }), [](const Vec& p) { return p.y(); }),
         "highest midline vertex");
-  P.put("sellion", P.extreme("sellion", mid([&](const Vec& p) { return std::abs(p.y() - eye.y()) < 20 && p.z() > eye.z() - 20; }),
-                             [](const Vec& p) { return -p.z(); }),
+  P.put("sellion",
+        P.extreme("sellion", mid([&](const Vec& p) { return std::abs(p.y() - eye.y()) < 20 && p.z() > eye.z() - 20; }),
+                  [](const Vec& p) { return -p.z(); }),
         "deepest (least forward) front midline vertex within 20 mm of eye-joint height");
   const Vec sel = P.at("sellion");
-  P.put("glabella", P.extreme("glabella", mid([&](const Vec& p) { return p.y() > sel.y() && p.y() < sel.y() + 35 && p.z() > eye.z() - 20; }),
-                              [](const Vec& p) { return p.z(); }),
+  P.put("glabella",
+        P.extreme("glabella",
+                  mid([&](const Vec& p) { return p.y() > sel.y() && p.y() < sel.y() + 35 && p.z() > eye.z() - 20; }),
+                  [](const Vec& p) { return p.z(); }),
         "most forward midline vertex 0-35 mm above sellion");
   const Vec gla = P.at("glabella");
-  P.put("opisthocranion", P.extreme("opisthocranion", mid([&](const Vec& p) { return p.y() > sel.y() - 40; }),
-                                    [&](const Vec& p) { return (p - gla).norm(); }),
+  P.put("opisthocranion",
+        P.extreme("opisthocranion", mid([&](const Vec& p) { return p.y() > sel.y() - 40; }),
+                  [&](const Vec& p) { return (p - gla).norm(); }),
         "midline vertex farthest from glabella, above sellion height - 40 mm");
-  P.put("menton", P.extreme("menton", mid([&](const Vec& p) { return p.z() > jaw.z() - 40 && p.y() > neck.y(); }),
-                            [](const Vec& p) { return -p.y(); }),
+  P.put("menton",
+        P.extreme("menton", mid([&](const Vec& p) { return p.z() > jaw.z() - 40 && p.y() > neck.y(); }),
+                  [](const Vec& p) { return -p.y(); }),
         "lowest midline vertex of the chin: forward of jaw joint - 40 mm, above the neck joint");
 
   // Ears: tragion = most forward vertex of the ear's outer rim band.
   const int32_t ear = P.extreme("ear", left([&](const Vec& p) { return p.y() > eye.y() - 50 && p.y() < eye.y() + 10; }),
                                 [](const Vec& p) { return p.x(); });
   const Vec e = P.x(ear);
-  P.put_pair("tragion", P.extreme("tragion", left([&](const Vec& p) { return p.x() > e.x() - 15 && std::abs(p.y() - e.y()) < 15; }),
-                                  [](const Vec& p) { return p.z(); }),
-             "most forward vertex within 15 mm (x) of the ear's outermost point, within 15 mm of its height");
+  P.put_pair(
+      "tragion",
+      P.extreme("tragion", left([&](const Vec& p) { return p.x() > e.x() - 15 && std::abs(p.y() - e.y()) < 15; }),
+                [](const Vec& p) { return p.z(); }),
+      "most forward vertex within 15 mm (x) of the ear's outermost point, within 15 mm of its height");
 
   // Neck and trunk (midline).
-  P.put("suprasternale", P.extreme("suprasternale", mid([&](const Vec& p) { return p.z() > neck.z() && p.y() < neck.y(); }),
-                                   near_height(clav.y())),
+  P.put("suprasternale",
+        P.extreme("suprasternale", mid([&](const Vec& p) { return p.z() > neck.z() && p.y() < neck.y(); }),
+                  near_height(clav.y())),
         "front midline vertex nearest the clavicle joints' height");
-  P.put("cervicale", P.extreme("cervicale", mid([&](const Vec& p) { return p.z() < neck.z(); }), near_height(neck.y() + 10)),
+  P.put("cervicale",
+        P.extreme("cervicale", mid([&](const Vec& p) { return p.z() < neck.z(); }), near_height(neck.y() + 10)),
         "back midline vertex nearest neck-joint height + 10 mm");
-  P.put("omphalion", P.extreme("omphalion", mid([&](const Vec& p) { return p.z() > sp3.z() && p.y() > sp3.y() - 40 && p.y() < sp2.y(); }),
-                               [](const Vec& p) { return -p.z(); }),
+  P.put("omphalion",
+        P.extreme("omphalion",
+                  mid([&](const Vec& p) { return p.z() > sp3.z() && p.y() > sp3.y() - 40 && p.y() < sp2.y(); }),
+                  [](const Vec& p) { return -p.z(); }),
         "deepest front midline vertex between spine-3 joint height - 40 mm and spine-2 joint height (the navel)");
-  P.put("crotch", P.extreme("crotch", mid([&](const Vec& p) { return p.y() < pelvis.y(); }), [](const Vec& p) { return -p.y(); }),
+  P.put("crotch",
+        P.extreme("crotch", mid([&](const Vec& p) { return p.y() < pelvis.y(); }), [](const Vec& p) { return -p.y(); }),
         "lowest midline vertex below the pelvis joint");
   const Vec cr = P.at("crotch");
-  P.put("buttock_point", P.extreme("buttock_point", mid([&](const Vec& p) { return p.y() > cr.y() && p.y() < pelvis.y(); }),
-                                   [](const Vec& p) { return -p.z(); }),
+  P.put("buttock_point",
+        P.extreme("buttock_point", mid([&](const Vec& p) { return p.y() > cr.y() && p.y() < pelvis.y(); }),
+                  [](const Vec& p) { return -p.z(); }),
         "most posterior midline vertex between crotch and pelvis-joint heights");
 
   // Shoulder girdle.
-  P.put_pair("acromion", P.extreme("acromion", left([&](const Vec& p) { return p.x() > sh.x() + 5 && p.x() < sh.x() + 20 && std::abs(p.z() - sh.z()) < 60; }),
-                                   [](const Vec& p) { return p.y(); }),
+  P.put_pair("acromion",
+             P.extreme("acromion", left([&](const Vec& p) {
+                         return p.x() > sh.x() + 5 && p.x() < sh.x() + 20 && std::abs(p.z() - sh.z()) < 60;
+                       }),
+                       [](const Vec& p) { return p.y(); }),
              "highest vertex 5-20 mm lateral of the shoulder joint centre (and within 60 mm of it in z)");
-  P.put_pair("neck_lateral", P.extreme("neck_lateral", left([&](const Vec& p) {
-                                         return std::abs(p.y() - neck.y()) < 10 && std::abs(p.z() - neck.z()) < 40 && p.x() < clav.x() + 70;
-                                       }),
-                                       [](const Vec& p) { return p.x(); }),
-             "most lateral vertex within 10 mm of neck-joint height, 40 mm (z) of it, medial of clavicle joint + 70 mm");
+  P.put_pair(
+      "neck_lateral",
+      P.extreme("neck_lateral", left([&](const Vec& p) {
+                  return std::abs(p.y() - neck.y()) < 10 && std::abs(p.z() - neck.z()) < 40 && p.x() < clav.x() + 70;
+                }),
+                [](const Vec& p) { return p.x(); }),
+      "most lateral vertex within 10 mm of neck-joint height, 40 mm (z) of it, medial of clavicle joint + 70 mm");
   const Vec acr = P.at("acromion_l"), nl = P.at("neck_lateral_l");
   const double xm = 0.5 * (acr.x() + nl.x());
-  P.put_pair("shoulder_mid", P.extreme("shoulder_mid", left([&](const Vec& p) { return std::abs(p.x() - xm) < 8 && std::abs(p.z() - sh.z()) < 80; }),
-                                       [](const Vec& p) { return p.y(); }),
+  P.put_pair("shoulder_mid",
+             P.extreme("shoulder_mid",
+                       left([&](const Vec& p) { return std::abs(p.x() - xm) < 8 && std::abs(p.z() - sh.z()) < 80; }),
+                       [](const Vec& p) { return p.y(); }),
              "highest vertex within 8 mm (x) of halfway between lateral neck point and acromion");
   // Armpit apex: the highest horizontal slice in which the left arm is a loop of its own
   // (bisection between the elbow and shoulder joints), and the vertex nearest that loop's most
@@ -164,7 +185,8 @@ measure::LandmarkSet place_landmarks(const Template& g) {
     };
     double lo = el.y() + 60, hi = sh.y();
     measure::SliceLoop loop;
-    if (!arm_loop(lo, loop) || arm_loop(hi, loop)) throw MeshError("landmark rule for axilla: no arm/torso split between elbow and shoulder");
+    if (!arm_loop(lo, loop) || arm_loop(hi, loop))
+      throw MeshError("landmark rule for axilla: no arm/torso split between elbow and shoulder");
     for (int it = 0; it < 40; ++it) {
       const double m = 0.5 * (lo + hi);
       (arm_loop(m, loop) ? lo : hi) = m;
@@ -173,35 +195,49 @@ measure::LandmarkSet place_landmarks(const Template& g) {
     Vec medial = loop.points[0];
     for (const auto& q : loop.points)
       if (q.x() < medial.x()) medial = q;
-    const int32_t apex = P.extreme("axilla", [](const Vec&, int32_t) { return true; },
-                                   [&](const Vec& p) { return -(p - medial).norm(); });
+    const int32_t apex = P.extreme(
+        "axilla", [](const Vec&, int32_t) { return true; }, [&](const Vec& p) { return -(p - medial).norm(); });
     const Vec ax = P.x(apex);
-    P.put_pair("axilla", apex, "armpit apex: vertex nearest the most medial point of the highest horizontal slice in which the arm is its own loop");
-    P.put_pair("axilla_front", P.extreme("axilla_front", left([&](const Vec& p) { return std::abs(p.y() - ax.y()) < 10 && std::abs(p.x() - ax.x()) < 15; }),
-                                         [](const Vec& p) { return p.z(); }),
+    P.put_pair("axilla", apex,
+               "armpit apex: vertex nearest the most medial point of the highest horizontal slice in which the arm is "
+               "its own loop");
+    P.put_pair("axilla_front",
+               P.extreme("axilla_front", left([&](const Vec& p) {
+                           return std::abs(p.y() - ax.y()) < 10 && std::abs(p.x() - ax.x()) < 15;
+                         }),
+                         [](const Vec& p) { return p.z(); }),
                "most forward vertex within 10 mm of the armpit apex's height and 15 mm of its x");
-    P.put_pair("axilla_back", P.extreme("axilla_back", left([&](const Vec& p) { return std::abs(p.y() - ax.y()) < 10 && std::abs(p.x() - ax.x()) < 15; }),
-                                        [](const Vec& p) { return -p.z(); }),
+    P.put_pair("axilla_back",
+               P.extreme("axilla_back", left([&](const Vec& p) {
+                           return std::abs(p.y() - ax.y()) < 10 && std::abs(p.x() - ax.x()) < 15;
+                         }),
+                         [](const Vec& p) { return -p.z(); }),
                "most posterior vertex within 10 mm of the armpit apex's height and 15 mm of its x");
   }
   const Vec axf = P.at("axilla_front_l");
-  P.put_pair("bust_point", P.extreme("bust_point", left([&](const Vec& p) {
-                                       return p.x() > 0.4 * sh.x() && p.x() < sh.x() - 40 && p.y() > sp2.y() && p.y() < axf.y();
-                                     }),
-                                     [](const Vec& p) { return p.z(); }),
-             "most forward vertex of the chest: x in [0.4 x shoulder joint x, shoulder joint x - 40 mm], between spine-2 and axilla heights");
+  P.put_pair("bust_point",
+             P.extreme("bust_point", left([&](const Vec& p) {
+                         return p.x() > 0.4 * sh.x() && p.x() < sh.x() - 40 && p.y() > sp2.y() && p.y() < axf.y();
+                       }),
+                       [](const Vec& p) { return p.z(); }),
+             "most forward vertex of the chest: x in [0.4 x shoulder joint x, shoulder joint x - 40 mm], between "
+             "spine-2 and axilla heights");
 
   // Arm and hand.
   auto within = [](const Vec& c, double r) { return [c, r](const Vec& p) { return (p - c).norm() < r; }; };
   auto forearm_side = [&](const Vec& p) { return (p - el).dot(wr - el) > 0; };
   auto upperarm_side = [&](const Vec& p) { return (p - el).dot(sh - el) > 0; };
-  P.put_pair("radiale", P.extreme("radiale", left([&](const Vec& p) { return within(el, 45)(p) && forearm_side(p); }),
-                                  [](const Vec& p) { return p.x(); }),
+  P.put_pair("radiale",
+             P.extreme("radiale", left([&](const Vec& p) { return within(el, 45)(p) && forearm_side(p); }),
+                       [](const Vec& p) { return p.x(); }),
              "most lateral vertex within 45 mm of the elbow joint centre, on the forearm side of it");
-  P.put_pair("humeral_epicondyle_lat", P.extreme("humeral_epicondyle_lat", left([&](const Vec& p) { return within(el, 45)(p) && upperarm_side(p); }),
-                                                 [](const Vec& p) { return p.x(); }),
-             "most lateral vertex within 45 mm of the elbow joint centre, on the upper-arm side of it");
-  P.put_pair("humeral_epicondyle_med", P.extreme("humeral_epicondyle_med", left(within(el, 45)), [](const Vec& p) { return -p.x(); }),
+  P.put_pair(
+      "humeral_epicondyle_lat",
+      P.extreme("humeral_epicondyle_lat", left([&](const Vec& p) { return within(el, 45)(p) && upperarm_side(p); }),
+                [](const Vec& p) { return p.x(); }),
+      "most lateral vertex within 45 mm of the elbow joint centre, on the upper-arm side of it");
+  P.put_pair("humeral_epicondyle_med",
+             P.extreme("humeral_epicondyle_med", left(within(el, 45)), [](const Vec& p) { return -p.x(); }),
              "most medial vertex within 45 mm of the elbow joint centre");
   P.put_pair("olecranon", P.extreme("olecranon", left(within(el, 45)), [](const Vec& p) { return -p.z(); }),
              "most posterior vertex within 45 mm of the elbow joint centre");
@@ -216,49 +252,71 @@ measure::LandmarkSet place_landmarks(const Template& g) {
                "vertex within 25 mm of the middle finger's last joint, farthest along that phalanx");
     P.put_pair("thumb_tip", P.extreme("thumb_tip", left(within(f1, 25)), [&](const Vec& p) { return p.dot(d1); }),
                "vertex within 25 mm of the thumb's last joint, farthest along that phalanx");
-    P.put_pair("metacarpal_2", P.extreme("metacarpal_2", left(within(P.J("l-finger-2-1"), 15)), [](const Vec& p) { return -p.x(); }),
+    P.put_pair("metacarpal_2",
+               P.extreme("metacarpal_2", left(within(P.J("l-finger-2-1"), 15)), [](const Vec& p) { return -p.x(); }),
                "most medial (thumb-side) vertex within 15 mm of the index finger's knuckle joint");
-    P.put_pair("metacarpal_5", P.extreme("metacarpal_5", left(within(P.J("l-finger-5-1"), 15)), [](const Vec& p) { return p.x(); }),
+    P.put_pair("metacarpal_5",
+               P.extreme("metacarpal_5", left(within(P.J("l-finger-5-1"), 15)), [](const Vec& p) { return p.x(); }),
                "most lateral vertex within 15 mm of the little finger's knuckle joint");
   }
 
   // Hip and leg.
-  P.put_pair("trochanterion", P.extreme("trochanterion", left([&](const Vec& p) {
-                                          return p.y() > hip.y() - 80 && p.y() < hip.y() && p.x() < hip.x() + 150 && p.z() < 150;
-                                        }),
-                                        [](const Vec& p) { return p.x(); }),
-             "most lateral vertex 0-80 mm below the hip joint centre, medial of hip joint x + 150 mm (excludes the hand)");
-  P.put_pair("buttock", P.extreme("buttock", left([&](const Vec& p) { return p.x() > 30 && p.y() > cr.y() && p.y() < pelvis.y(); }),
-                                  [](const Vec& p) { return -p.z(); }),
-             "most posterior vertex with x > 30 mm between crotch and pelvis-joint heights");
+  P.put_pair(
+      "trochanterion",
+      P.extreme("trochanterion", left([&](const Vec& p) {
+                  return p.y() > hip.y() - 80 && p.y() < hip.y() && p.x() < hip.x() + 150 && p.z() < 150;
+                }),
+                [](const Vec& p) { return p.x(); }),
+      "most lateral vertex 0-80 mm below the hip joint centre, medial of hip joint x + 150 mm (excludes the hand)");
+  P.put_pair(
+      "buttock",
+      P.extreme("buttock", left([&](const Vec& p) { return p.x() > 30 && p.y() > cr.y() && p.y() < pelvis.y(); }),
+                [](const Vec& p) { return -p.z(); }),
+      "most posterior vertex with x > 30 mm between crotch and pelvis-joint heights");
   P.put_pair("knee", P.extreme("knee", left(within(knee, 70)), [](const Vec& p) { return p.z(); }),
              "most forward vertex within 70 mm of the knee joint centre (mid-patella)");
   auto knee_band = [&](const Vec& p) { return within(knee, 70)(p) && std::abs(p.y() - knee.y()) < 20; };
   P.put_pair("knee_crease", P.extreme("knee_crease", left(knee_band), [](const Vec& p) { return -p.z(); }),
              "most posterior vertex within 70 mm of the knee joint centre and 20 mm of its height");
-  P.put_pair("femoral_epicondyle_lat", P.extreme("femoral_epicondyle_lat", left(knee_band), [](const Vec& p) { return p.x(); }),
+  P.put_pair("femoral_epicondyle_lat",
+             P.extreme("femoral_epicondyle_lat", left(knee_band), [](const Vec& p) { return p.x(); }),
              "most lateral vertex within 70 mm of the knee joint centre and 20 mm of its height");
-  P.put_pair("femoral_epicondyle_med", P.extreme("femoral_epicondyle_med", left(knee_band), [](const Vec& p) { return -p.x(); }),
+  P.put_pair("femoral_epicondyle_med",
+             P.extreme("femoral_epicondyle_med", left(knee_band), [](const Vec& p) { return -p.x(); }),
              "most medial vertex within 70 mm of the knee joint centre and 20 mm of its height");
-  P.put_pair("malleolus_lat", P.extreme("malleolus_lat", left([&](const Vec& p) { return std::abs(p.y() - ank.y()) < 30 && (p - ank).norm() < 50; }),
-                                        [](const Vec& p) { return p.x(); }),
+  P.put_pair("malleolus_lat",
+             P.extreme("malleolus_lat",
+                       left([&](const Vec& p) { return std::abs(p.y() - ank.y()) < 30 && (p - ank).norm() < 50; }),
+                       [](const Vec& p) { return p.x(); }),
              "most lateral vertex within 50 mm of the ankle joint centre and 30 mm of its height");
-  P.put_pair("malleolus_med", P.extreme("malleolus_med", left([&](const Vec& p) { return std::abs(p.y() - ank.y()) < 30 && (p - ank).norm() < 50; }),
-                                        [](const Vec& p) { return -p.x(); }),
+  P.put_pair("malleolus_med",
+             P.extreme("malleolus_med",
+                       left([&](const Vec& p) { return std::abs(p.y() - ank.y()) < 30 && (p - ank).norm() < 50; }),
+                       [](const Vec& p) { return -p.x(); }),
              "most medial vertex within 50 mm of the ankle joint centre and 30 mm of its height");
-  P.put_pair("heel", P.extreme("heel", left([&](const Vec& p) { return std::abs(p.x() - ank.x()) < 50 && p.y() < ank.y(); }),
-                               [](const Vec& p) { return -p.z(); }),
+  P.put_pair("heel",
+             P.extreme("heel", left([&](const Vec& p) { return std::abs(p.x() - ank.x()) < 50 && p.y() < ank.y(); }),
+                       [](const Vec& p) { return -p.z(); }),
              "most posterior vertex below the ankle joint, within 50 mm (x) of it (pternion)");
-  P.put_pair("toe_tip", P.extreme("toe_tip", left([&](const Vec& p) { return std::abs(p.x() - ank.x()) < 80 && p.y() < ank.y(); }),
-                                  [](const Vec& p) { return p.z(); }),
+  P.put_pair("toe_tip",
+             P.extreme("toe_tip", left([&](const Vec& p) { return std::abs(p.x() - ank.x()) < 80 && p.y() < ank.y(); }),
+                       [](const Vec& p) { return p.z(); }),
              "most forward vertex below the ankle joint, within 80 mm (x) of it (acropodion)");
   {
     const Vec t1 = P.J("l-toe-1-1"), t5 = P.J("l-toe-5-1"), t24 = P.J("l-toe-2-4"), t23 = P.J("l-toe-2-3");
-    P.put_pair("mtp_1", P.extreme("mtp_1", left([&](const Vec& p) { return p.y() < ank.y() - 20 && std::abs(p.z() - t1.z()) < 15 && std::abs(p.x() - ank.x()) < 80; }),
-                                  [](const Vec& p) { return -p.x(); }),
+    P.put_pair("mtp_1",
+               P.extreme("mtp_1", left([&](const Vec& p) {
+                           return p.y() < ank.y() - 20 && std::abs(p.z() - t1.z()) < 15 &&
+                                  std::abs(p.x() - ank.x()) < 80;
+                         }),
+                         [](const Vec& p) { return -p.x(); }),
                "most medial foot vertex within 15 mm (z) of the big toe's root joint (metatarsal-phalangeal I)");
-    P.put_pair("mtp_5", P.extreme("mtp_5", left([&](const Vec& p) { return p.y() < ank.y() - 20 && std::abs(p.z() - t5.z()) < 15 && std::abs(p.x() - ank.x()) < 80; }),
-                                  [](const Vec& p) { return p.x(); }),
+    P.put_pair("mtp_5",
+               P.extreme("mtp_5", left([&](const Vec& p) {
+                           return p.y() < ank.y() - 20 && std::abs(p.z() - t5.z()) < 15 &&
+                                  std::abs(p.x() - ank.x()) < 80;
+                         }),
+                         [](const Vec& p) { return p.x(); }),
                "most lateral foot vertex within 15 mm (z) of the little toe's root joint (metatarsal-phalangeal V)");
     const Vec d2 = (t24 - t23).normalized();
     P.put_pair("digit_2", P.extreme("digit_2", left(within(t24, 20)), [&](const Vec& p) { return p.dot(d2); }),
@@ -266,31 +324,40 @@ measure::LandmarkSet place_landmarks(const Template& g) {
   }
   // Face and trunk extras.
   const Vec men = P.at("menton"), trag = P.at("tragion_l"), cerv = P.at("cervicale"), opi = P.at("opisthocranion");
-  P.put("supramenton", P.extreme("supramenton", mid([&](const Vec& p) {
-                                   return p.y() > men.y() + 10 && p.y() < P.J("mouth").y() - 15 && p.z() > jaw.z() - 40;
-                                 }),
-                                 [](const Vec& p) { return -p.z(); }),
+  P.put("supramenton",
+        P.extreme("supramenton", mid([&](const Vec& p) {
+                    return p.y() > men.y() + 10 && p.y() < P.J("mouth").y() - 15 && p.z() > jaw.z() - 40;
+                  }),
+                  [](const Vec& p) { return -p.z(); }),
         "deepest front midline vertex between menton + 10 mm and mouth-joint height - 15 mm");
-  P.put("nuchale", P.extreme("nuchale", mid([&](const Vec& p) { return p.z() < neck.z() && p.y() > cerv.y() + 20 && p.y() < opi.y(); }),
-                             [](const Vec& p) { return p.z(); }),
+  P.put("nuchale",
+        P.extreme("nuchale",
+                  mid([&](const Vec& p) { return p.z() < neck.z() && p.y() > cerv.y() + 20 && p.y() < opi.y(); }),
+                  [](const Vec& p) { return p.z(); }),
         "most forward back-midline vertex between cervicale + 20 mm and opisthocranion heights (the nape)");
-  P.put_pair("gonion", P.extreme("gonion", left([&](const Vec& p) {
-                                   return p.y() > men.y() && p.y() < trag.y() - 50 && std::abs(p.z() - trag.z()) < 35;
-                                 }),
-                                 [](const Vec& p) { return p.x(); }),
-             "most lateral vertex below tragion - 50 mm (under the ear lobe) and above menton, within 35 mm (z) of tragion (the jaw angle)");
-  P.put_pair("infraorbitale", P.extreme("infraorbitale", left([&](const Vec& p) {
-                                          return std::abs(p.x() - eye.x()) < 3 && std::abs(p.y() - (eye.y() - 15)) < 4;
-                                        }),
-                                        [](const Vec& p) { return p.z(); }),
+  P.put_pair("gonion",
+             P.extreme("gonion", left([&](const Vec& p) {
+                         return p.y() > men.y() && p.y() < trag.y() - 50 && std::abs(p.z() - trag.z()) < 35;
+                       }),
+                       [](const Vec& p) { return p.x(); }),
+             "most lateral vertex below tragion - 50 mm (under the ear lobe) and above menton, within 35 mm (z) of "
+             "tragion (the jaw angle)");
+  P.put_pair("infraorbitale",
+             P.extreme("infraorbitale", left([&](const Vec& p) {
+                         return std::abs(p.x() - eye.x()) < 3 && std::abs(p.y() - (eye.y() - 15)) < 4;
+                       }),
+                       [](const Vec& p) { return p.z(); }),
              "most forward vertex within 3 mm (x) of the eye joint and 4 mm of 15 mm below it");
-  P.put_pair("clavicale", P.extreme("clavicale", left([&](const Vec& p) { return within(clav, 35)(p) && p.x() > 10; }),
-                                    [](const Vec& p) { return p.y() + p.z(); }),
+  P.put_pair("clavicale",
+             P.extreme("clavicale", left([&](const Vec& p) { return within(clav, 35)(p) && p.x() > 10; }),
+                       [](const Vec& p) { return p.y() + p.z(); }),
              "vertex within 35 mm of the clavicle joint (x > 10 mm) farthest up-and-forward, along (0, 1, 1)");
   const Vec omph = P.at("omphalion"), acl = P.at("acromion_l");
-  P.put_pair("iliocristale", P.extreme("iliocristale", left([&](const Vec& p) { return std::abs(p.y() - omph.y()) < 10 && p.x() < acl.x(); }),
-                                       [](const Vec& p) { return p.x(); }),
-             "most lateral torso vertex within 10 mm of omphalion height (medial of the acromion: excludes the arm)");
+  P.put_pair(
+      "iliocristale",
+      P.extreme("iliocristale", left([&](const Vec& p) { return std::abs(p.y() - omph.y()) < 10 && p.x() < acl.x(); }),
+                [](const Vec& p) { return p.x(); }),
+      "most lateral torso vertex within 10 mm of omphalion height (medial of the acromion: excludes the arm)");
   return std::move(P.out);
 }
 

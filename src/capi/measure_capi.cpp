@@ -28,7 +28,9 @@ int mnk_template_load(mnk_template** out, const char* shared_dir) {
   });
 }
 
-void mnk_template_free(mnk_template* tmpl) { delete tmpl; }
+void mnk_template_free(mnk_template* tmpl) {
+  delete tmpl;
+}
 
 int mnk_template_mesh(mnk_mesh** out, const mnk_template* tmpl, int up_axis) {
   return guard(__func__, [&] {
@@ -44,7 +46,9 @@ int mnk_template_mesh(mnk_mesh** out, const mnk_template* tmpl, int up_axis) {
   });
 }
 
-size_t mnk_template_landmark_count(const mnk_template* tmpl) { return tmpl ? tmpl->t.landmarks.size() : 0; }
+size_t mnk_template_landmark_count(const mnk_template* tmpl) {
+  return tmpl ? tmpl->t.landmarks.size() : 0;
+}
 
 int mnk_template_landmark(const mnk_template* tmpl, size_t index, mnk_landmark_info* out) {
   return guard(__func__, [&] {
@@ -52,7 +56,8 @@ int mnk_template_landmark(const mnk_template* tmpl, size_t index, mnk_landmark_i
     require(out, "out");
     const auto& L = tmpl->t.landmarks;
     if (index >= L.size())
-      throw mnk::RangeError("landmark index " + std::to_string(index) + " is outside [0, " + std::to_string(L.size()) + ")");
+      throw mnk::RangeError("landmark index " + std::to_string(index) + " is outside [0, " + std::to_string(L.size()) +
+                            ")");
     const auto& l = L[index];
     out->id = l.id.c_str();
     out->rule = l.rule.c_str();
@@ -89,9 +94,13 @@ int mnk_tape_new(mnk_tape** out, const mnk_template* tmpl, const mnk_tape_option
   });
 }
 
-void mnk_tape_free(mnk_tape* tape) { delete tape; }
+void mnk_tape_free(mnk_tape* tape) {
+  delete tape;
+}
 
-size_t mnk_tape_item_count(const mnk_tape* tape) { return tape ? tape->tape->items().size() : 0; }
+size_t mnk_tape_item_count(const mnk_tape* tape) {
+  return tape ? tape->tape->items().size() : 0;
+}
 
 int mnk_tape_item_info(const mnk_tape* tape, size_t index, mnk_item_info* out) {
   return guard(__func__, [&] {
@@ -99,7 +108,8 @@ int mnk_tape_item_info(const mnk_tape* tape, size_t index, mnk_item_info* out) {
     require(out, "out");
     const auto& items = tape->tape->items();
     if (index >= items.size())
-      throw mnk::RangeError("item index " + std::to_string(index) + " is outside [0, " + std::to_string(items.size()) + ")");
+      throw mnk::RangeError("item index " + std::to_string(index) + " is outside [0, " + std::to_string(items.size()) +
+                            ")");
     const auto& it = items[index];
     out->id = it.id.c_str();
     out->name = it.name.c_str();
@@ -137,8 +147,8 @@ int mnk_tape_measure(const mnk_tape* tape, const mnk_mesh* body, const size_t* i
     if (items) {
       for (size_t k = 0; k < n_items; ++k) {
         if (items[k] >= count)
-          throw mnk::RangeError("items[" + std::to_string(k) + "] = " + std::to_string(items[k]) +
-                                " is outside [0, " + std::to_string(count) + ")");
+          throw mnk::RangeError("items[" + std::to_string(k) + "] = " + std::to_string(items[k]) + " is outside [0, " +
+                                std::to_string(count) + ")");
         which.push_back(static_cast<int>(items[k]));
       }
     } else {

@@ -17,12 +17,14 @@ std::string json_string(const char* s) {
   std::string out = "\"";
   for (; *s; ++s) {
     const unsigned char c = static_cast<unsigned char>(*s);
-    if (c == '"' || c == '\\') out += '\\', out += static_cast<char>(c);
+    if (c == '"' || c == '\\')
+      out += '\\', out += static_cast<char>(c);
     else if (c < 0x20) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       out += buf;
-    } else out += static_cast<char>(c);
+    } else
+      out += static_cast<char>(c);
   }
   return out + "\"";
 }
@@ -37,8 +39,10 @@ int measure_command(const Args& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help") {
-      std::printf("usage: %s\nMeasures the 29 body-size items on a body with the template's topology (mm, Y up,\n"
-                  "e.g. written by 'manikin template'). Each item has a status; failed items have no value.\n", usage.c_str());
+      std::printf(
+          "usage: %s\nMeasures the 29 body-size items on a body with the template's topology (mm, Y up,\n"
+          "e.g. written by 'manikin template'). Each item has a status; failed items have no value.\n",
+          usage.c_str());
       return kOk;
     } else if (a == "--json") {
       json = true;
@@ -84,8 +88,10 @@ int measure_command(const Args& args) {
     if (result == kOk && mnk_tape_measure(tape, mesh, items.data(), items.size(), values.data()) != MNK_OK)
       result = report_failure("cannot measure " + in);
     if (result == kOk) {
-      if (json) std::printf("{\n  \"file\": %s,\n  \"items\": [\n", json_string(in.c_str()).c_str());
-      else std::printf("%-30s %10s %-5s  %-32s %-15s %s\n", "item", "value", "unit", "ANSUR II", "ISO class", "status");
+      if (json)
+        std::printf("{\n  \"file\": %s,\n  \"items\": [\n", json_string(in.c_str()).c_str());
+      else
+        std::printf("%-30s %10s %-5s  %-32s %-15s %s\n", "item", "value", "unit", "ANSUR II", "ISO class", "status");
       for (size_t k = 0; k < items.size(); ++k) {
         mnk_item_info info;
         mnk_tape_item_info(tape, items[k], &info);
@@ -94,7 +100,10 @@ int measure_command(const Args& args) {
           std::printf("    {\"id\": %s, \"name\": %s, \"unit\": %s, \"ansur\": %s, \"iso_class\": %s, \"value\": ",
                       json_string(info.id).c_str(), json_string(info.name).c_str(), json_string(info.unit).c_str(),
                       json_string(info.ansur_column).c_str(), json_string(info.iso_class).c_str());
-          if (v.status == MNK_ITEM_OK) std::printf("%.3f", v.value); else std::printf("null");
+          if (v.status == MNK_ITEM_OK)
+            std::printf("%.3f", v.value);
+          else
+            std::printf("null");
           std::printf(", \"status\": %s, \"message\": %s}%s\n", json_string(mnk_item_status_string(v.status)).c_str(),
                       json_string(v.message).c_str(), k + 1 < items.size() ? "," : "");
         } else {

@@ -11,15 +11,18 @@
 namespace cli {
 
 int render_command(const Args& args) {
-  const std::string usage = "manikin render BODY -o OUT.png [--landmarks] [--view front|side] [--height PX] [--shared DIR]";
+  const std::string usage =
+      "manikin render BODY -o OUT.png [--landmarks] [--view front|side] [--height PX] [--shared DIR]";
   std::string in, out, shared;
   bool landmarks = false;
   mnk_render_options ro = MNK_RENDER_OPTIONS_INIT;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help") {
-      std::printf("usage: %s\nRenders a Y-up mesh to PNG. --landmarks draws the template's landmarks (the body must\n"
-                  "have the template's topology); hidden ones are drawn smaller and darker.\n", usage.c_str());
+      std::printf(
+          "usage: %s\nRenders a Y-up mesh to PNG. --landmarks draws the template's landmarks (the body must\n"
+          "have the template's topology); hidden ones are drawn smaller and darker.\n",
+          usage.c_str());
       return kOk;
     } else if (a == "--landmarks") {
       landmarks = true;

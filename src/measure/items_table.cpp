@@ -10,8 +10,12 @@ namespace mnk::measure {
 
 namespace {
 
-PointRef P(std::string a) { return PointRef{{std::move(a)}}; }
-Bound B(std::string a, double offset = 0) { return Bound{P(std::move(a)), offset}; }
+PointRef P(std::string a) {
+  return PointRef{{std::move(a)}};
+}
+Bound B(std::string a, double offset = 0) {
+  return Bound{P(std::move(a)), offset};
+}
 
 Definition height(std::string p) {
   Definition d;
@@ -80,28 +84,48 @@ Definition kind_only(Kind k) {
 
 double iso_limit_mm(IsoClass c) {
   switch (c) {
-    case IsoClass::Height: case IsoClass::SmallGirth: case IsoClass::Breadth: return 4;
-    case IsoClass::SegmentLength: case IsoClass::Depth: return 5;
-    case IsoClass::LargeGirth: return 9;
-    case IsoClass::Foot: case IsoClass::Head: return 2;
-    case IsoClass::Hand: return 1;
-    case IsoClass::None: return 0;
+    case IsoClass::Height:
+    case IsoClass::SmallGirth:
+    case IsoClass::Breadth:
+      return 4;
+    case IsoClass::SegmentLength:
+    case IsoClass::Depth:
+      return 5;
+    case IsoClass::LargeGirth:
+      return 9;
+    case IsoClass::Foot:
+    case IsoClass::Head:
+      return 2;
+    case IsoClass::Hand:
+      return 1;
+    case IsoClass::None:
+      return 0;
   }
   return 0;
 }
 
 const char* iso_class_name(IsoClass c) {
   switch (c) {
-    case IsoClass::Height: return "height";
-    case IsoClass::SmallGirth: return "small girth";
-    case IsoClass::Breadth: return "breadth";
-    case IsoClass::SegmentLength: return "segment length";
-    case IsoClass::Depth: return "body depth";
-    case IsoClass::LargeGirth: return "large girth";
-    case IsoClass::Foot: return "foot";
-    case IsoClass::Head: return "head";
-    case IsoClass::Hand: return "hand";
-    case IsoClass::None: return "-";
+    case IsoClass::Height:
+      return "height";
+    case IsoClass::SmallGirth:
+      return "small girth";
+    case IsoClass::Breadth:
+      return "breadth";
+    case IsoClass::SegmentLength:
+      return "segment length";
+    case IsoClass::Depth:
+      return "body depth";
+    case IsoClass::LargeGirth:
+      return "large girth";
+    case IsoClass::Foot:
+      return "foot";
+    case IsoClass::Head:
+      return "head";
+    case IsoClass::Hand:
+      return "hand";
+    case IsoClass::None:
+      return "-";
   }
   return "-";
 }
@@ -109,10 +133,10 @@ const char* iso_class_name(IsoClass c) {
 const std::vector<ItemDef>& standard_items() {
   static const std::vector<ItemDef> items = [] {
     std::vector<ItemDef> v;
-    auto add = [&](std::string id, std::string name, std::string unit, std::string ansur, IsoClass c,
-                   Definition d, std::string how) {
-      v.push_back(ItemDef{std::move(id), std::move(name), std::move(unit), std::move(ansur), c, std::move(d),
-                          std::move(how)});
+    auto add = [&](std::string id, std::string name, std::string unit, std::string ansur, IsoClass c, Definition d,
+                   std::string how) {
+      v.push_back(
+          ItemDef{std::move(id), std::move(name), std::move(unit), std::move(ansur), c, std::move(d), std::move(how)});
     };
     using I = IsoClass;
     add("gender", "gender", "-", "Gender", I::None, kind_only(Kind::Conditioning), "model input, not measured");
@@ -122,9 +146,8 @@ const std::vector<ItemDef>& standard_items() {
         "minimum horizontal hull girth of the left leg from 15 to 150 mm above the lateral malleolus");
     add("spine_to_shoulder", "spine-to-shoulder", "mm", "derived: sleevelengthspinewrist - sleeveoutseam",
         I::SegmentLength, path({"cervicale", "acromion_l"}), "surface path cervicale -> acromion");
-    add("spine_to_elbow", "spine-to-elbow", "mm", "derived: spine_to_shoulder + shoulderelbowlength",
-        I::SegmentLength, path({"cervicale", "acromion_l", "olecranon_l"}),
-        "surface path cervicale -> acromion -> olecranon");
+    add("spine_to_elbow", "spine-to-elbow", "mm", "derived: spine_to_shoulder + shoulderelbowlength", I::SegmentLength,
+        path({"cervicale", "acromion_l", "olecranon_l"}), "surface path cervicale -> acromion -> olecranon");
     add("arm_length_spine_wrist", "arm length, spine to wrist", "mm", "sleevelengthspinewrist", I::SegmentLength,
         path({"cervicale", "acromion_l", "olecranon_l", "wrist_ulnar_l"}),
         "surface path cervicale -> acromion -> olecranon -> ulnar styloid");
@@ -146,10 +169,10 @@ const std::vector<ItemDef>& standard_items() {
           "maximum x extent of the face within 15 mm of tragion height, in front of the ears");
     }
     add("chest_circumference", "chest circumference", "mm", "chestcircumference", I::LargeGirth,
-        without_arms(horizontal_girth("bust_point_l")),
-        "horizontal hull girth of the torso at bust point height");
+        without_arms(horizontal_girth("bust_point_l")), "horizontal hull girth of the torso at bust point height");
     {
-      Definition d = without_arms(searched_girth("bust_point_l", Search::HighestSeparate, B("bust_point_l"), B("acromion_l")));
+      Definition d =
+          without_arms(searched_girth("bust_point_l", Search::HighestSeparate, B("bust_point_l"), B("acromion_l")));
       d.plane_offset = -5;
       add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, d,
           "horizontal hull girth of the torso 5 mm below the highest plane (between bust point and acromion) "
@@ -158,8 +181,8 @@ const std::vector<ItemDef>& standard_items() {
     add("crotch_height", "crotch height", "mm", "crotchheight", I::Height, height("crotch"), "floor to crotch");
     add("face_length", "face length", "mm", "mentonsellionlength", I::Head, distance("menton", "sellion"),
         "straight distance menton - sellion");
-    add("foot_length", "foot length", "mm", "footlength", I::Foot, distance("heel_l", "toe_tip_l", Projection::Horizontal),
-        "heel to toe tip, projected on the floor");
+    add("foot_length", "foot length", "mm", "footlength", I::Foot,
+        distance("heel_l", "toe_tip_l", Projection::Horizontal), "heel to toe tip, projected on the floor");
     {
       Definition d;
       d.kind = Kind::Breadth;

@@ -14,17 +14,28 @@ namespace mnk::measure {
 
 const char* item_status_name(ItemStatus s) {
   switch (s) {
-    case ItemStatus::Ok: return "ok";
-    case ItemStatus::NotMeasured: return "not measured";
-    case ItemStatus::OpenMesh: return "open mesh";
-    case ItemStatus::PlaneMisses: return "plane misses the body";
-    case ItemStatus::SeveralLoops: return "several loops";
-    case ItemStatus::LoopOpen: return "loop not closed";
-    case ItemStatus::DegenerateLandmark: return "degenerate landmark";
-    case ItemStatus::PathNotFound: return "no surface path";
-    case ItemStatus::EmptyRegion: return "empty region";
-    case ItemStatus::InvalidBody: return "invalid body";
-    case ItemStatus::LoopOutsideRegion: return "loop outside its region";
+    case ItemStatus::Ok:
+      return "ok";
+    case ItemStatus::NotMeasured:
+      return "not measured";
+    case ItemStatus::OpenMesh:
+      return "open mesh";
+    case ItemStatus::PlaneMisses:
+      return "plane misses the body";
+    case ItemStatus::SeveralLoops:
+      return "several loops";
+    case ItemStatus::LoopOpen:
+      return "loop not closed";
+    case ItemStatus::DegenerateLandmark:
+      return "degenerate landmark";
+    case ItemStatus::PathNotFound:
+      return "no surface path";
+    case ItemStatus::EmptyRegion:
+      return "empty region";
+    case ItemStatus::InvalidBody:
+      return "invalid body";
+    case ItemStatus::LoopOutsideRegion:
+      return "loop outside its region";
   }
   return "unknown";
 }
@@ -81,8 +92,11 @@ struct detail::TapeImpl {
     closed = topo.boundary_edge_count() == 0;
     for (const auto& l : landmarks.all()) {
       for (const auto& [v, w] : l.weights)
-        if (v >= nv) throw TopologyError("landmark " + l.id + " uses vertex " + std::to_string(v) + " of " + std::to_string(nv));
-      if (l.face >= F.rows()) throw TopologyError("landmark " + l.id + " lies on face " + std::to_string(l.face) + " of " + std::to_string(F.rows()));
+        if (v >= nv)
+          throw TopologyError("landmark " + l.id + " uses vertex " + std::to_string(v) + " of " + std::to_string(nv));
+      if (l.face >= F.rows())
+        throw TopologyError("landmark " + l.id + " lies on face " + std::to_string(l.face) + " of " +
+                            std::to_string(F.rows()));
       landmark_faces.push_back(l.face >= 0 ? face_neighbourhood(topo, l.face) : std::vector<int32_t>{});
     }
     for (const auto& item : items) resolved.push_back(resolve(item));
@@ -118,8 +132,12 @@ struct detail::TapeImpl {
         throw InvalidInputError("item " + item.id + ": " + what + " needs " + std::to_string(n) + " points");
     };
     switch (d.kind) {
-      case Kind::Height: need(1, "a height"); break;
-      case Kind::Distance: need(2, "a distance"); break;
+      case Kind::Height:
+        need(1, "a height");
+        break;
+      case Kind::Distance:
+        need(2, "a distance");
+        break;
       case Kind::Girth:
         need(d.plane == PlaneKind::Horizontal ? 1 : d.plane == PlaneKind::ThroughPoints ? 4 : 3, "a girth");
         if (d.search != Search::None && (d.plane != PlaneKind::Horizontal || r.range_lo.empty() || r.range_hi.empty()))
@@ -131,8 +149,11 @@ struct detail::TapeImpl {
           if (p.size() != 1 || landmarks[p[0]].face < 0)
             throw InvalidInputError("item " + item.id + ": surface path waypoints must be single surface landmarks");
         break;
-      case Kind::Reach: need(4, "a reach"); break;
-      default: break;
+      case Kind::Reach:
+        need(4, "a reach");
+        break;
+      default:
+        break;
     }
     std::sort(r.surface_landmarks.begin(), r.surface_landmarks.end());
     r.surface_landmarks.erase(std::unique(r.surface_landmarks.begin(), r.surface_landmarks.end()),
@@ -219,7 +240,8 @@ struct GirthSpec {
 ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal, const GirthSpec& g) {
   static const std::vector<int32_t> all;
   const std::vector<int32_t>& cand = horizontal ? b.faces_at_height(p.c) : all;
-  if (!cand.empty() && cand[0] < 0) return fail(ItemStatus::PlaneMisses, "no face of the body crosses the plane's height");
+  if (!cand.empty() && cand[0] < 0)
+    return fail(ItemStatus::PlaneMisses, "no face of the body crosses the plane's height");
   const auto loops = slice_loops(b.V, b.t.topo, p, cand, b.scratch);
   if (loops.empty()) return fail(ItemStatus::PlaneMisses, "the plane does not cut the body");
   std::size_t best = 0;
@@ -229,7 +251,8 @@ ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, b
     if (d[i] < d[best]) best = i;
   }
   if (d[best] > kMaxAnchorDistance)
-    return fail(ItemStatus::PlaneMisses, "the nearest slice loop is " + std::to_string(d[best]) + " mm from the anchor");
+    return fail(ItemStatus::PlaneMisses,
+                "the nearest slice loop is " + std::to_string(d[best]) + " mm from the anchor");
   for (std::size_t i = 0; i < loops.size(); ++i)
     if (i != best && d[i] <= d[best] + kLoopSeparation)
       return fail(ItemStatus::SeveralLoops, std::to_string(loops.size()) + " slice loops, two of them within " +
@@ -265,7 +288,8 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
   gs.clip_side = d.clip_side;
   for (std::size_t i = 0; i < r.excluded.size(); ++i) {
     gs.excluded.emplace_back(b.at(r.excluded[i].first), b.at(r.excluded[i].second));
-    gs.excluded_names.push_back(b.t.landmarks[r.excluded[i].first[0]].id + " - " + b.t.landmarks[r.excluded[i].second[0]].id);
+    gs.excluded_names.push_back(b.t.landmarks[r.excluded[i].first[0]].id + " - " +
+                                b.t.landmarks[r.excluded[i].second[0]].id);
   }
   Plane p;
   if (d.plane == PlaneKind::Horizontal) {
@@ -388,7 +412,8 @@ ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r) {
     const int ia = r.points[s][0], ib = r.points[(s + 1) % n][0];
     const SurfaceAnchor a{b.L.row(ia).transpose(), b.t.landmark_faces[ia]};
     const SurfaceAnchor c{b.L.row(ib).transpose(), b.t.landmark_faces[ib]};
-    const PathResult pr = shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized());
+    const PathResult pr =
+        shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized());
     if (!pr.ok) {
       const bool boundary = pr.why.find("boundary") != std::string::npos;
       return fail(boundary ? ItemStatus::LoopOpen : ItemStatus::PathNotFound,
@@ -443,7 +468,8 @@ ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r) {
       double lo, hi;
       ItemResult wall = breadth_like(b, item, r, 2, lo, hi);
       if (wall.status != ItemStatus::Ok) return wall;
-      const Eigen::Vector3d s = b.at(r.points[0]), e = b.at(r.points[1]), w = b.at(r.points[2]), tip = b.at(r.points[3]);
+      const Eigen::Vector3d s = b.at(r.points[0]), e = b.at(r.points[1]), w = b.at(r.points[2]),
+                            tip = b.at(r.points[3]);
       return ok((s.z() - lo) + (e - s).norm() + (w - e).norm() + (tip - w).norm());
     }
   }
@@ -463,8 +489,12 @@ Tape::~Tape() = default;
 Tape::Tape(Tape&&) noexcept = default;
 Tape& Tape::operator=(Tape&&) noexcept = default;
 
-const std::vector<ItemDef>& Tape::items() const { return impl_->items; }
-const LandmarkSet& Tape::landmarks() const { return impl_->landmarks; }
+const std::vector<ItemDef>& Tape::items() const {
+  return impl_->items;
+}
+const LandmarkSet& Tape::landmarks() const {
+  return impl_->landmarks;
+}
 
 int Tape::find_item(std::string_view id) const {
   for (std::size_t i = 0; i < impl_->items.size(); ++i)
