@@ -1,4 +1,5 @@
 // manikin measure BODY [--json] [--items a,b,...] [--density KG_PER_L] [--shared DIR]
+// manikin measure --list [--shared DIR]: the items (id, unit, ANSUR II column, ISO class, how)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -29,12 +30,32 @@ std::string json_string(const char* s) {
   return out + "\"";
 }
 
+int list_items(const std::string& shared) {
+  mnk_template* t = nullptr;
+  mnk_tape* tape = nullptr;
+  if (mnk_template_load(&t, shared_dir(shared).c_str()) != MNK_OK || mnk_tape_new(&tape, t, nullptr) != MNK_OK) {
+    mnk_template_free(t);
+    return report_failure("cannot make the tape");
+  }
+  std::printf("%-30s %-5s %-48s %-15s %5s  %s\n", "id", "unit", "ANSUR II", "ISO class", "limit", "how");
+  for (size_t k = 0; k < mnk_tape_item_count(tape); ++k) {
+    mnk_item_info info;
+    mnk_tape_item_info(tape, k, &info);
+    std::printf("%-30s %-5s %-48s %-15s %5.0f  %s\n", info.id, info.unit, info.ansur_column, info.iso_class,
+                info.iso_limit_mm, info.how);
+  }
+  mnk_tape_free(tape);
+  mnk_template_free(t);
+  return kOk;
+}
+
 }  // namespace
 
 int measure_command(const Args& args) {
-  const std::string usage = "manikin measure BODY [--json] [--items ID,ID,...] [--density KG_PER_L] [--shared DIR]";
+  const std::string usage =
+      "manikin measure BODY [--json] [--items ID,ID,...] [--density KG_PER_L] [--shared DIR] | manikin measure --list";
   std::string in, shared, item_list;
-  bool json = false;
+  bool json = false, list = false;
   mnk_tape_options to = MNK_TAPE_OPTIONS_INIT;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -44,6 +65,8 @@ int measure_command(const Args& args) {
           "e.g. written by 'manikin template'). Each item has a status; failed items have no value.\n",
           usage.c_str());
       return kOk;
+    } else if (a == "--list") {
+      list = true;
     } else if (a == "--json") {
       json = true;
     } else if ((a == "--items" || a == "--density" || a == "--shared") && i + 1 == args.size()) {
@@ -60,6 +83,7 @@ int measure_command(const Args& args) {
       return usage_error("measure", "unexpected argument '" + a + "'", usage);
     }
   }
+  if (list) return list_items(shared);
   if (in.empty()) return usage_error("measure", "no mesh file given", usage);
 
   mnk_mesh* mesh = nullptr;
@@ -91,7 +115,7 @@ int measure_command(const Args& args) {
       if (json)
         std::printf("{\n  \"file\": %s,\n  \"items\": [\n", json_string(in.c_str()).c_str());
       else
-        std::printf("%-30s %10s %-5s  %-32s %-15s %s\n", "item", "value", "unit", "ANSUR II", "ISO class", "status");
+        std::printf("%-30s %10s %-5s  %-48s %-15s %s\n", "item", "value", "unit", "ANSUR II", "ISO class", "status");
       for (size_t k = 0; k < items.size(); ++k) {
         mnk_item_info info;
         mnk_tape_item_info(tape, items[k], &info);
@@ -109,7 +133,7 @@ int measure_command(const Args& args) {
         } else {
           char value[32] = "-";
           if (v.status == MNK_ITEM_OK) std::snprintf(value, sizeof value, "%.1f", v.value);
-          std::printf("%-30s %10s %-5s  %-32s %-15s %s%s%s\n", info.id, value, info.unit, info.ansur_column,
+          std::printf("%-30s %10s %-5s  %-48s %-15s %s%s%s\n", info.id, value, info.unit, info.ansur_column,
                       info.iso_class, mnk_item_status_string(v.status), v.message[0] ? ": " : "", v.message);
         }
       }

@@ -16,3 +16,6 @@ set_tests_properties(cli_template cli_measure cli_measure_items cli_measure_unkn
 set_tests_properties(cli_measure PROPERTIES PASS_REGULAR_EXPRESSION "\"id\": \"stature\", \"name\": \"stature\", \"unit\": \"mm\", \"ansur\": \"stature\", \"iso_class\": \"height\", \"value\": 1665\\.89")
 set_tests_properties(cli_measure_items PROPERTIES PASS_REGULAR_EXPRESSION "weight +54\\.9 kg")
 set_tests_properties(cli_measure_unknown_item PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_measure_list COMMAND manikin_cli measure --list)
+set_tests_properties(cli_measure_list PROPERTIES ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}"
+                     PASS_REGULAR_EXPRESSION "hip_circumference +mm +buttockcircumference +large girth +9")
