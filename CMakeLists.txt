@@ -17,6 +17,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(GNUInstallDirs)
+# Installed programs find the installed library next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(MANIKIN_BUILD_TESTS "Build the test suite" ON)
@@ -42,7 +44,7 @@ add_subdirectory(src)
 if(MANIKIN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-  #add_subdirectory(sdk-examples/c)
+  add_subdirectory(sdk-examples/c)
 endif()
 if(MANIKIN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

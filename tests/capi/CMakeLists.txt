@@ -1,0 +1,15 @@
+# C API tests written in C with cmocka, against the shared library as a host would use it.
+function(manikin_add_cmocka name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_link_libraries(${name} PRIVATE manikin ${CMOCKA_LIBRARIES} Threads::Threads manikin_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${CMOCKA_INCLUDE_DIR})
+  target_compile_definitions(${name} PRIVATE MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}"
+                             _DEFAULT_SOURCE)
+  add_test(NAME capi.${name} COMMAND ${name})
+  set_tests_properties(capi.${name} PROPERTIES ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
+endfunction()
+find_package(Threads REQUIRED)
+
+manikin_add_cmocka(capi_conventions_test conventions_test.c)
+manikin_add_cmocka(capi_mesh_test mesh_test.c)
