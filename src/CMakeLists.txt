@@ -5,6 +5,8 @@ target_include_directories(manikin_obj
   PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(manikin_obj PRIVATE MANIKIN_BUILDING_LIBRARY)
+# Debug info lets the ABI guard (abidw/abidiff) see the public types; it costs no run time.
+target_compile_options(manikin_obj PRIVATE -g)
 target_link_libraries(manikin_obj
   PUBLIC  Eigen3::Eigen
   PRIVATE manikin_warnings PkgConfig::ARPACK nanoflann::nanoflann PNG::PNG)

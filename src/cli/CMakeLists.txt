@@ -4,3 +4,4 @@ add_executable(manikin_cli main.cpp cli_common.cpp info_command.cpp convert_comm
 set_target_properties(manikin_cli PROPERTIES OUTPUT_NAME manikin)
 target_link_libraries(manikin_cli PRIVATE manikin manikin_warnings)
 target_include_directories(manikin_cli PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
+set_target_properties(manikin_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

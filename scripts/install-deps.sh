@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages manikin builds and tests with (run as root).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git ca-certificates
+  libeigen3-dev libsuitesparse-dev libarpack2-dev libnanoflann-dev libpng-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcmocka-dev abigail-tools
+  clang
+)
+export DEBIAN_FRONTEND=noninteractive
+missing=()
+for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+echo "dependencies present"

@@ -1,0 +1,7 @@
+find_program(ABIDIFF abidiff)
+find_program(ABIDW abidw)
+if(NOT ABIDIFF OR NOT ABIDW)
+  message(FATAL_ERROR "manikin: abidiff/abidw not found. On Debian 12: apt-get install abigail-tools")
+endif()
+add_test(NAME abi.guard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_abi.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(abi.guard PROPERTIES PASS_REGULAR_EXPRESSION "ABI guard passed")
