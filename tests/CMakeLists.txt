@@ -21,5 +21,7 @@ add_subdirectory(linalg)
 add_subdirectory(capi)
 add_subdirectory(header)
 #add_subdirectory(cli)
-add_subdirectory(install)
+if(NOT MANIKIN_SANITIZE)  # the consumer would need the sanitizer runtime too
+  add_subdirectory(install)
+endif()
 add_subdirectory(abi)
