@@ -9,6 +9,9 @@
 
 #include "core/error.h"
 #include "io/obj_format.h"
+#include "io/off_format.h"
+#include "io/ply_format.h"
+#include "io/stl_format.h"
 
 namespace mnk::io {
 
@@ -58,21 +61,39 @@ void write_file_bytes(const std::string& path, std::string_view bytes) {
 TriMesh parse_mesh(std::string_view bytes, Format format, std::string_view name) {
   switch (format) {
     case Format::Obj: return parse_obj(bytes, name);
-    default: break;
+    case Format::Ply: return parse_ply(bytes, name);
+    case Format::Stl: return parse_stl(bytes, name);
+    case Format::Off: return parse_off(bytes, name);
+    case Format::Auto: break;
   }
-  throw FormatError("reading this mesh format is not supported: " + std::string(name));
+  throw InvalidInputError("parse_mesh needs a concrete format for " + std::string(name) +
+                          " (Auto is resolved from a file name by read_mesh)");
 }
+
+namespace {
+
+// Text formats have only the ASCII encoding; a binary request for them is a caller error.
+void require_text(Encoding encoding, const char* format) {
+  if (encoding != Encoding::Default && encoding != Encoding::Ascii)
+    throw InvalidInputError(std::string(format) + " is a text format: only the ASCII encoding exists");
+}
+
+}  // namespace
 
 std::string format_mesh(const TriMesh& mesh, Format format, Encoding encoding) {
   check_indices_and_finite(mesh);
   switch (format) {
     case Format::Obj:
-      if (encoding != Encoding::Default && encoding != Encoding::Ascii)
-        throw InvalidInputError("OBJ is a text format: only the ASCII encoding exists");
+      require_text(encoding, "OBJ");
       return format_obj(mesh);
-    default: break;
+    case Format::Off:
+      require_text(encoding, "OFF");
+      return format_off(mesh);
+    case Format::Ply: return format_ply(mesh, encoding == Encoding::Default ? Encoding::BinaryLE : encoding);
+    case Format::Stl: return format_stl(mesh, encoding == Encoding::Default ? Encoding::BinaryLE : encoding);
+    case Format::Auto: break;
   }
-  throw FormatError("writing this mesh format is not supported");
+  throw InvalidInputError("format_mesh needs a concrete format (Auto is resolved from a file name by write_mesh)");
 }
 
 TriMesh read_mesh(const std::string& path, const ReadOptions& options) {

@@ -1,5 +1,9 @@
-// Reading and writing mesh files. Every reader validates counts against the bytes the file
-// holds before allocating, and reports malformed input as ParseError with a line or byte offset.
+// Reading and writing mesh files (OBJ, PLY, STL, OFF). Every reader checks the counts a file
+// announces against the bytes it holds before allocating, refuses meshes beyond the int32 index
+// range, and reports malformed input as ParseError with a line ("name:LINE: ...") or a byte
+// offset ("name: byte N: ..."). Reading the format back gives exactly the mesh written, except
+// that only OBJ keeps face labels, STL welds equal positions and drops unused vertices, and
+// binary STL stores float32 (see stl_format.h).
 #pragma once
 
 #include <string>
@@ -10,6 +14,8 @@
 namespace mnk::io {
 
 enum class Format { Auto = 0, Obj = 1, Ply = 2, Stl = 3, Off = 4 };
+// Default: ASCII for OBJ and OFF, binary little endian for PLY and STL. OBJ and OFF exist only
+// as text, STL only as ASCII or little endian: other combinations are InvalidInputError.
 enum class Encoding { Default = 0, Ascii = 1, BinaryLE = 2, BinaryBE = 3 };
 
 struct ReadOptions {

@@ -6,15 +6,13 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/mesh_builder.h"
+#include "io/read_errors.h"
 #include "io/text_scan.h"
 
 namespace mnk::io {
 
 namespace {
-
-[[noreturn]] void fail(std::string_view name, std::size_t line, const std::string& what) {
-  throw ParseError(std::string(name) + ":" + std::to_string(line) + ": " + what);
-}
 
 // Resolves a 1-based or negative (relative) OBJ index against `count` elements so far.
 int64_t resolve_index(int64_t raw, std::size_t count, std::string_view name, std::size_t line,
@@ -22,7 +20,7 @@ int64_t resolve_index(int64_t raw, std::size_t count, std::string_view name, std
   const auto n = static_cast<int64_t>(count);
   int64_t idx = raw > 0 ? raw - 1 : n + raw;
   if (raw == 0 || idx < 0 || idx >= n)
-    fail(name, line, std::string(kind) + " index " + std::to_string(raw) + " is out of range (" +
+    fail_at_line(name, line, std::string(kind) + " index " + std::to_string(raw) + " is out of range (" +
                          std::to_string(n) + " defined so far)");
   return idx;
 }
@@ -30,8 +28,7 @@ int64_t resolve_index(int64_t raw, std::size_t count, std::string_view name, std
 }  // namespace
 
 TriMesh parse_obj(std::string_view bytes, std::string_view name) {
-  std::vector<double> coords;
-  std::vector<int32_t> corners;
+  MeshBuilder builder;
   std::vector<int32_t> labels;
   std::vector<std::string> label_names;
   std::unordered_map<std::string, int32_t> label_index;
@@ -41,7 +38,7 @@ TriMesh parse_obj(std::string_view bytes, std::string_view name) {
 
   LineReader lines(bytes);
   std::string_view line;
-  std::vector<int64_t> polygon;
+  std::vector<int32_t> polygon;
   while (lines.next(line)) {
     const std::size_t ln = lines.line_number();
     std::string_view rest = line;
@@ -51,11 +48,12 @@ TriMesh parse_obj(std::string_view bytes, std::string_view name) {
       double xyz[3];
       for (double& c : xyz) {
         const std::string_view t = next_token(rest);
-        if (t.empty()) fail(name, ln, "vertex has fewer than 3 coordinates");
-        if (!parse_double(t, c)) fail(name, ln, "'" + std::string(t) + "' is not a number");
-        if (!std::isfinite(c)) fail(name, ln, "vertex coordinate is not finite");
+        if (t.empty()) fail_at_line(name, ln, "vertex has fewer than 3 coordinates");
+        if (!parse_double(t, c)) fail_at_line(name, ln, "'" + std::string(t) + "' is not a number");
+        if (!std::isfinite(c)) fail_at_line(name, ln, "vertex coordinate is not finite");
       }
-      coords.insert(coords.end(), xyz, xyz + 3);  // optional w or colours are ignored
+      if (!builder.vertices_fit()) fail_at_line(name, ln, "more than 2147483647 vertices (the int32 index limit)");
+      builder.add_vertex(xyz[0], xyz[1], xyz[2]);  // optional w or colours are ignored
     } else if (key == "vt") {
       ++n_texcoords;
     } else if (key == "vn") {
@@ -69,32 +67,30 @@ TriMesh parse_obj(std::string_view bytes, std::string_view name) {
         std::size_t start = 0;
         for (std::size_t i = 0; i <= t.size(); ++i)
           if (i == t.size() || t[i] == '/') {
-            if (np == 3) fail(name, ln, "face corner '" + std::string(t) + "' has too many '/'");
+            if (np == 3) fail_at_line(name, ln, "face corner '" + std::string(t) + "' has too many '/'");
             parts[np++] = t.substr(start, i - start);
             start = i + 1;
           }
         int64_t raw = 0;
         if (!parse_int64(parts[0], raw))
-          fail(name, ln, "face corner '" + std::string(t) + "' has no valid vertex index");
-        polygon.push_back(resolve_index(raw, coords.size() / 3, name, ln, "vertex"));
+          fail_at_line(name, ln, "face corner '" + std::string(t) + "' has no valid vertex index");
+        // In range of the vertex count, which vertices_fit keeps within int32.
+        polygon.push_back(static_cast<int32_t>(resolve_index(raw, builder.vertex_count(), name, ln, "vertex")));
         if (np >= 2 && !parts[1].empty()) {
-          if (!parse_int64(parts[1], raw)) fail(name, ln, "bad texture index in '" + std::string(t) + "'");
+          if (!parse_int64(parts[1], raw)) fail_at_line(name, ln, "bad texture index in '" + std::string(t) + "'");
           resolve_index(raw, n_texcoords, name, ln, "texture coordinate");
         }
         if (np == 3 && !parts[2].empty()) {
-          if (!parse_int64(parts[2], raw)) fail(name, ln, "bad normal index in '" + std::string(t) + "'");
+          if (!parse_int64(parts[2], raw)) fail_at_line(name, ln, "bad normal index in '" + std::string(t) + "'");
           resolve_index(raw, n_normals, name, ln, "normal");
         }
       }
       if (polygon.size() < 3)
-        fail(name, ln, "face has " + std::to_string(polygon.size()) + " corners, needs at least 3");
-      // Fan from the first corner: (0,1,2), (0,2,3), ...
-      for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
-        corners.push_back(static_cast<int32_t>(polygon[0]));
-        corners.push_back(static_cast<int32_t>(polygon[k]));
-        corners.push_back(static_cast<int32_t>(polygon[k + 1]));
-        labels.push_back(current_label);
-      }
+        fail_at_line(name, ln, "face has " + std::to_string(polygon.size()) + " corners, needs at least 3");
+      if (!builder.triangles_fit(polygon.size() - 2))
+        fail_at_line(name, ln, "more than 2147483647 triangles (the int32 index limit)");
+      const std::size_t added = builder.add_polygon(polygon.data(), polygon.size());
+      labels.insert(labels.end(), added, current_label);
     } else if (key == "g" || key == "o") {
       any_group = true;
       const std::string_view group = next_token(rest);  // first name of a multi-name group
@@ -112,12 +108,7 @@ TriMesh parse_obj(std::string_view bytes, std::string_view name) {
     }
     // Other statements (usemtl, mtllib, s, l, p, vp, ...) do not affect the triangle mesh.
   }
-  if (coords.size() / 3 > static_cast<std::size_t>(INT32_MAX))
-    throw ParseError(std::string(name) + ": more than 2^31 vertices");
-
-  TriMesh mesh;
-  mesh.V = Eigen::Map<const MatrixX3d>(coords.data(), static_cast<Eigen::Index>(coords.size() / 3), 3);
-  mesh.F = Eigen::Map<const MatrixX3i>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
+  TriMesh mesh = builder.build();
   if (any_group) {
     mesh.face_labels = std::move(labels);
     mesh.label_names = std::move(label_names);

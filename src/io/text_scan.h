@@ -13,7 +13,7 @@ inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c ==
 // Splits a buffer into lines (\n, \r\n or a lone \r) and tracks the 1-based line number.
 class LineReader {
  public:
-  explicit LineReader(std::string_view bytes) : rest_(bytes) {}
+  explicit LineReader(std::string_view bytes) : rest_(bytes), size_(bytes.size()) {}
   bool next(std::string_view& line) {
     if (rest_.empty()) return false;
     std::size_t end = 0;
@@ -29,10 +29,51 @@ class LineReader {
     return true;
   }
   std::size_t line_number() const { return line_number_; }
+  // Bytes consumed so far: where the next line starts.
+  std::size_t offset() const { return size_ - rest_.size(); }
 
  private:
   std::string_view rest_;
+  std::size_t size_;
   std::size_t line_number_ = 0;
+};
+
+// Whitespace-separated tokens of a buffer regardless of line breaks, for formats whose values may
+// wrap lines (PLY ASCII bodies, ASCII STL). line() is the 1-based line of the last token.
+class TokenReader {
+ public:
+  explicit TokenReader(std::string_view bytes, std::size_t first_line = 1) : rest_(bytes), line_(first_line) {}
+  // The next token, or an empty view at the end of the buffer.
+  std::string_view next() {
+    skip_blank();
+    std::size_t e = 0;
+    while (e < rest_.size() && !is_space(rest_[e]) && rest_[e] != '\n') ++e;
+    const std::string_view token = rest_.substr(0, e);
+    rest_.remove_prefix(e);
+    return token;
+  }
+  // Drops what is left of the current line (e.g. a name after "solid").
+  void skip_line() {
+    while (!rest_.empty() && rest_.front() != '\n' && rest_.front() != '\r') rest_.remove_prefix(1);
+  }
+  // True when only whitespace is left.
+  bool at_end() {
+    skip_blank();
+    return rest_.empty();
+  }
+  std::size_t line() const { return line_; }
+
+ private:
+  void skip_blank() {
+    while (!rest_.empty()) {
+      const char c = rest_.front();
+      if (c == '\n' || (c == '\r' && (rest_.size() == 1 || rest_[1] != '\n'))) ++line_;
+      else if (!is_space(c)) break;
+      rest_.remove_prefix(1);
+    }
+  }
+  std::string_view rest_;
+  std::size_t line_;
 };
 
 // Takes the next whitespace-separated token from `s` (empty when none is left).
@@ -61,7 +102,7 @@ inline bool parse_int64(std::string_view t, int64_t& out) {
   return ec == std::errc() && p == t.data() + t.size();
 }
 
-// "%.17g": enough digits that reading the text back gives the same double.
+// The shortest text that reads back to the same double (exact round trip).
 std::string format_double(double v);
 
 }  // namespace mnk::io
