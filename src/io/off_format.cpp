@@ -47,7 +47,8 @@ bool is_off_keyword(std::string_view t, bool& unsupported) {
 TriMesh parse_off(std::string_view bytes, std::string_view name) {
   LineReader lines(bytes);
   std::string_view line;
-  if (!next_content_line(lines, line)) fail_at_line(name, lines.line_number(), "the file is empty");
+  if (!next_content_line(lines, line))
+    fail_at_line(name, std::max<std::size_t>(1, lines.line_number()), "the file has no OFF header");
   const auto fail = [&](const std::string& what) { fail_at_line(name, lines.line_number(), what); };
 
   std::string_view rest = line;

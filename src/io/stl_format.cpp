@@ -60,11 +60,6 @@ bool has_binary_size(std::string_view bytes) {
   return bytes.size() == kPreambleBytes + n * kTriangleBytes;
 }
 
-bool starts_with_solid(std::string_view bytes) {
-  std::size_t i = 0;
-  while (i < bytes.size() && (is_space(bytes[i]) || bytes[i] == '\n')) ++i;
-  return bytes.substr(i, 5) == "solid";
-}
 
 TriMesh parse_binary(std::string_view bytes, std::string_view name) {
   if (bytes.size() < kPreambleBytes)
@@ -107,6 +102,12 @@ bool keyword_is(std::string_view token, std::string_view keyword) {
   for (std::size_t i = 0; i < token.size(); ++i)
     if (std::tolower(static_cast<unsigned char>(token[i])) != keyword[i]) return false;
   return true;
+}
+
+bool starts_with_solid(std::string_view bytes) {
+  std::size_t i = 0;
+  while (i < bytes.size() && (is_space(bytes[i]) || bytes[i] == '\n')) ++i;
+  return keyword_is(bytes.substr(i, 5), "solid");
 }
 
 TriMesh parse_ascii(std::string_view bytes, std::string_view name) {

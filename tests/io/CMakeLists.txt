@@ -1,1 +1,2 @@
-manikin_add_gtest(io_tests obj_format_test.cpp target_format_test.cpp)
+manikin_add_gtest(io_tests obj_format_test.cpp ply_format_test.cpp stl_format_test.cpp off_format_test.cpp
+                  mesh_io_test.cpp target_format_test.cpp)

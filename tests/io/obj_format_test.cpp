@@ -68,6 +68,14 @@ TEST(Obj, MalformedInputNamesTheLine) {
   EXPECT_NE(message("v 0 0 0\nv 1 0 0\nf 1 2\n").find("needs at least 3"), std::string::npos);
   EXPECT_NE(message("v 0 0 0\nf 1 0 1\n").find("out of range"), std::string::npos);
   EXPECT_NE(message("v 0 0 x\n").find("'x' is not a number"), std::string::npos);
+  EXPECT_EQ(message("v 0 inf 0\n"), "bad.obj:1: vertex coordinate is not finite");
+  EXPECT_EQ(message("v 0 1e400 0\n"), "bad.obj:1: '1e400' is not a number");
+  EXPECT_EQ(message("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n"),
+            "bad.obj:4: face corner '99999999999999999999' has no valid vertex index");
+  EXPECT_EQ(message("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -9223372036854775808\n"),
+            "bad.obj:4: vertex index -9223372036854775808 is out of range (3 defined so far)");
+  EXPECT_EQ(message("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/2 2/1 3/1\n"),
+            "bad.obj:5: texture coordinate index 2 is out of range (1 defined so far)");
 }
 
 TEST(Obj, MakeHumanBodyGroupIsClosedGenusZero) {
