@@ -32,7 +32,6 @@ TriMesh parse_obj(std::string_view bytes, std::string_view name) {
   std::vector<int32_t> labels;
   std::vector<std::string> label_names;
   std::unordered_map<std::string, int32_t> label_index;
-  bool any_group = false;
   int32_t current_label = -1;
   std::size_t n_texcoords = 0, n_normals = 0;
 
@@ -92,7 +91,6 @@ TriMesh parse_obj(std::string_view bytes, std::string_view name) {
       const std::size_t added = builder.add_polygon(polygon.data(), polygon.size());
       labels.insert(labels.end(), added, current_label);
     } else if (key == "g" || key == "o") {
-      any_group = true;
       const std::string_view group = next_token(rest);  // first name of a multi-name group
       if (group.empty()) {
         current_label = -1;
@@ -109,7 +107,8 @@ TriMesh parse_obj(std::string_view bytes, std::string_view name) {
     // Other statements (usemtl, mtllib, s, l, p, vp, ...) do not affect the triangle mesh.
   }
   TriMesh mesh = builder.build();
-  if (any_group) {
+  // Faces outside every group are unlabelled (-1); a file whose groups are all unnamed has no labels.
+  if (!label_names.empty()) {
     mesh.face_labels = std::move(labels);
     mesh.label_names = std::move(label_names);
   }
@@ -129,14 +128,14 @@ std::string format_obj(const TriMesh& mesh) {
     out += format_double(mesh.V(v, 2));
     out += '\n';
   }
-  const bool labelled = !mesh.face_labels.empty();
-  // Declare every group once, in label order, so that label indices survive a round trip.
-  if (labelled)
-    for (const auto& name : mesh.label_names) out += "g " + name + "\n";
-  int32_t current = -1;
+  // Declare every group once, in label order, so that label indices survive a round trip (also
+  // of groups without faces). A reader is then in the last declared group, or in none.
+  for (const auto& name : mesh.label_names) out += "g " + name + "\n";
+  int32_t current = static_cast<int32_t>(mesh.label_names.size()) - 1;
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    if (labelled && (f == 0 || mesh.face_labels[f] != current)) {
-      current = mesh.face_labels[f];
+    const int32_t label = mesh.face_labels.empty() ? -1 : mesh.face_labels[f];
+    if (label != current) {
+      current = label;
       out += current >= 0 ? "g " + mesh.label_names[current] + "\n" : std::string("g\n");
     }
     out += "f " + std::to_string(mesh.F(f, 0) + 1) + ' ' + std::to_string(mesh.F(f, 1) + 1) + ' ' +

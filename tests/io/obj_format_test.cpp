@@ -52,6 +52,23 @@ TEST(Obj, RoundTripIsExact) {
   EXPECT_EQ(back.label_names, m.label_names);
 }
 
+TEST(Obj, GroupsWithoutFacesAndUnnamedGroupsRoundTrip) {
+  // Found by the fuzzer: a group with no faces was lost on writing.
+  const TriMesh empty_group = parse_obj("v 0 0 0\ng lonely\n", "g");
+  EXPECT_EQ(empty_group.label_names, std::vector<std::string>{"lonely"});
+  EXPECT_EQ(parse_obj(format_obj(empty_group), "again").label_names, empty_group.label_names);
+  // Only unnamed groups: no labels at all, as without any group.
+  const TriMesh unnamed = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\ng\nf 1 2 3\n", "g");
+  EXPECT_TRUE(unnamed.face_labels.empty());
+  EXPECT_TRUE(unnamed.label_names.empty());
+  // Faces before the first group and after an empty "g" stay unlabelled through a round trip.
+  const TriMesh mixed = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\ng a\nf 1 2 3\ng\nf 1 2 3\ng b\n", "g");
+  EXPECT_EQ(mixed.face_labels, (std::vector<int32_t>{-1, 0, -1}));
+  const TriMesh back = parse_obj(format_obj(mixed), "again");
+  EXPECT_EQ(back.face_labels, mixed.face_labels);
+  EXPECT_EQ(back.label_names, mixed.label_names);
+}
+
 TEST(Obj, MalformedInputNamesTheLine) {
   auto message = [](const std::string& text) {
     try {

@@ -1,0 +1,32 @@
+# libFuzzer targets, one per reader: obj_fuzzer, ply_fuzzer, stl_fuzzer, off_fuzzer, target_fuzzer.
+# Needs clang; fuzz/run-fuzzers.sh configures, builds and runs them.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "MANIKIN_BUILD_FUZZERS needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+endif()
+
+# The readers and the mesh core, compiled again with coverage instrumentation and sanitizers.
+# Assertions stay on (-UNDEBUG) so that Eigen's and libstdc++'s bounds checks count as findings.
+get_target_property(manikin_sources manikin_obj SOURCES)
+list(FILTER manikin_sources INCLUDE REGEX "/src/(io|mesh)/[^/]*\\.cpp$")
+set(fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+               -UNDEBUG -D_GLIBCXX_ASSERTIONS)
+add_library(manikin_fuzz_core STATIC ${manikin_sources})
+target_include_directories(manikin_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include
+                                                    ${PROJECT_BINARY_DIR}/include)
+target_link_libraries(manikin_fuzz_core PUBLIC Eigen3::Eigen)
+target_compile_options(manikin_fuzz_core PUBLIC ${fuzz_flags} PRIVATE -fsanitize=fuzzer-no-link)
+target_link_options(manikin_fuzz_core PUBLIC -fsanitize=address,undefined)
+
+function(manikin_add_fuzzer name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE manikin_fuzz_core)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+endfunction()
+
+manikin_add_fuzzer(obj_fuzzer mesh_fuzzer.cpp MANIKIN_FUZZ_FORMAT=Obj)
+manikin_add_fuzzer(ply_fuzzer mesh_fuzzer.cpp MANIKIN_FUZZ_FORMAT=Ply)
+manikin_add_fuzzer(stl_fuzzer mesh_fuzzer.cpp MANIKIN_FUZZ_FORMAT=Stl)
+manikin_add_fuzzer(off_fuzzer mesh_fuzzer.cpp MANIKIN_FUZZ_FORMAT=Off)
+manikin_add_fuzzer(target_fuzzer target_fuzzer.cpp)
