@@ -1,0 +1,9 @@
+# The `manikin` tool end to end (tests/cli/cli_test.cmake): one CTest per case.
+foreach(case info_body convert_chain exit_codes)
+  add_test(NAME cli_${case}
+    COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli>
+            -DSHARED_DIR=${MANIKIN_SHARED_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+  set_tests_properties(cli_${case} PROPERTIES
+    ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}" SKIP_REGULAR_EXPRESSION "manikin-cli-test-skipped")
+endforeach()
