@@ -22,7 +22,7 @@ add_subdirectory(body)
 add_subdirectory(measure)
 add_subdirectory(capi)
 add_subdirectory(header)
-#add_subdirectory(cli)
+add_subdirectory(cli)
 if(NOT MANIKIN_SANITIZE)  # the consumer would need the sanitizer runtime too
   add_subdirectory(install)
 endif()
