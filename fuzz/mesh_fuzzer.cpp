@@ -4,16 +4,23 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
+#include <vector>
 
 #include "core/error.h"
 #include "io/mesh_io.h"
 
 namespace {
 
-constexpr mnk::io::Format kFormat = mnk::io::Format::MANIKIN_FUZZ_FORMAT;
+using mnk::io::Encoding;
+using mnk::io::Format;
 
-// STL's default binary form rounds to float32; ASCII is exact for every format that has it.
-constexpr mnk::io::Encoding kEncoding = mnk::io::Encoding::Ascii;
+constexpr Format kFormat = Format::MANIKIN_FUZZ_FORMAT;
+
+// The encodings whose round trip is exact for any mesh (binary STL rounds to float32).
+std::vector<Encoding> exact_encodings() {
+  if (kFormat == Format::Ply) return {Encoding::Ascii, Encoding::BinaryLE, Encoding::BinaryBE};
+  return {Encoding::Ascii};
+}
 
 }  // namespace
 
@@ -25,11 +32,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const mnk::Error&) {
     return 0;
   }
-  // No exception may escape from here on: an accepted mesh is valid and round-trips.
+  // No exception may escape from here on: an accepted mesh is valid and round-trips exactly.
   mnk::check_indices_and_finite(mesh);
-  const mnk::TriMesh again = mnk::io::parse_mesh(mnk::io::format_mesh(mesh, kFormat, kEncoding), kFormat, "again");
-  if (again.V != mesh.V || again.F != mesh.F || again.face_labels != mesh.face_labels ||
-      again.label_names != mesh.label_names)
-    std::abort();
+  for (Encoding e : exact_encodings()) {
+    const mnk::TriMesh again = mnk::io::parse_mesh(mnk::io::format_mesh(mesh, kFormat, e), kFormat, "again");
+    if (again.V != mesh.V || again.F != mesh.F || again.face_labels != mesh.face_labels ||
+        again.label_names != mesh.label_names)
+      std::abort();
+  }
   return 0;
 }
