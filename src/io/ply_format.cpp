@@ -84,7 +84,7 @@ uint64_t min_item_bytes(const Element& e, Layout layout) {
 }
 
 void assign_roles(Header& h, std::string_view name) {
-  Element* vertex = nullptr;
+  const Element *vertex = nullptr, *face = nullptr;
   for (Element& e : h.elements) {
     const auto at = [&](const std::string& what) { fail_at_line(name, e.line, what); };
     if (e.name == "vertex") {
@@ -106,8 +106,8 @@ void assign_roles(Header& h, std::string_view name) {
            " vertices; manikin addresses vertices with int32 indices (at most 2147483647)");
       h.vertex_count = e.count;
     } else if (e.name == "face") {
-      for (const Element& other : h.elements)
-        if (&other != &e && other.role == Role::Face) at("a second 'face' element");
+      if (face) at("a second 'face' element");
+      face = &e;
       e.role = Role::Face;
       for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
         const Property& p = e.properties[i];

@@ -23,13 +23,18 @@ using Position = std::array<double, 3>;
 
 struct PositionHash {
   std::size_t operator()(const Position& p) const noexcept {
-    std::size_t h = 0;
+    // splitmix64's finalizer over the three bit patterns: std::hash of an integer is the
+    // identity, which lets regular coordinates pile up in few buckets.
+    uint64_t h = 0;
     for (double c : p) {
-      uint64_t bits;
-      std::memcpy(&bits, &c, sizeof bits);
-      h ^= std::hash<uint64_t>()(bits) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+      uint64_t z;
+      std::memcpy(&z, &c, sizeof z);
+      z += h + 0x9e3779b97f4a7c15ull;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      h = z ^ (z >> 31);
     }
-    return h;
+    return static_cast<std::size_t>(h);
   }
 };
 

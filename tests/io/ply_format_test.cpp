@@ -149,6 +149,24 @@ TEST(Ply, HeaderErrors) {
   EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
                       "property float z\nelement face 0\nproperty list uchar float vertex_indices\nend_header\n"),
             "bad.ply:7: face property 'vertex_indices' has non-integer indices");
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nformat ascii 1.0\nend_header\n"), "bad.ply:3: a second 'format' line");
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\n" + xyz + "element vertex 0\n" + xyz + "end_header\n"),
+            "bad.ply:7: a second 'vertex' element");
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\n" + xyz + "property double x\nend_header\n"),
+            "bad.ply:3: vertex property 'x' is declared twice");
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\nproperty list uchar float x\nend_header\n"),
+            "bad.ply:3: vertex property 'x' is a list, not a number");
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\n" + xyz +
+                      "element face 0\nproperty int vertex_indices\nend_header\n"),
+            "bad.ply:7: face property 'vertex_indices' is not a list");
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\n" + xyz + "element face 0\nelement face 0\nend_header\n"),
+            "bad.ply:8: a second 'face' element");
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex 0\n" + xyz + "element face 1\nproperty int flags\nend_header\n7\n"),
+            "bad.ply:7: the face element has no 'vertex_indices' list");
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0 extra\nend_header\n"), "bad.ply:2: unexpected text at the end of the line");
+  EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelephant vertex 0\nend_header\n"),
+            "bad.ply:3: unexpected header line starting with 'elephant'");
   EXPECT_EQ(ply_error("ply\nformat ascii 1.0\nelement vertex -1\nend_header\n"),
             "bad.ply:3: expected 'element NAME COUNT' with a count >= 0");
 }
