@@ -1,5 +1,6 @@
 #include "io/obj_format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -128,6 +129,9 @@ std::string format_obj(const TriMesh& mesh) {
     out += format_double(mesh.V(v, 2));
     out += '\n';
   }
+  for (const auto& name : mesh.label_names)
+    if (name.empty() || std::any_of(name.begin(), name.end(), [](char c) { return is_space(c) || c == '\n'; }))
+      throw InvalidInputError("face label '" + name + "' cannot be an OBJ group name: it is empty or has whitespace");
   // Declare every group once, in label order, so that label indices survive a round trip (also
   // of groups without faces). A reader is then in the last declared group, or in none.
   for (const auto& name : mesh.label_names) out += "g " + name + "\n";

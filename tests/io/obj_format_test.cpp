@@ -69,6 +69,15 @@ TEST(Obj, GroupsWithoutFacesAndUnnamedGroupsRoundTrip) {
   EXPECT_EQ(back.label_names, mixed.label_names);
 }
 
+TEST(Obj, LabelsThatAreNoGroupNamesAreRefused) {
+  TriMesh m = test::grid(1);
+  m.label_names = {"left arm"};
+  m.face_labels.assign(m.face_count(), 0);
+  EXPECT_THROW(format_obj(m), InvalidInputError);
+  m.label_names = {""};
+  EXPECT_THROW(format_obj(m), InvalidInputError);
+}
+
 TEST(Obj, MalformedInputNamesTheLine) {
   auto message = [](const std::string& text) {
     try {
