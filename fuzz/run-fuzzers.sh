@@ -29,7 +29,7 @@ for f in $fuzzers; do
   if "$build/fuzz/${f}_fuzzer" -max_total_time="$seconds" -timeout=10 -malloc_limit_mb=64 -rss_limit_mb=2048 \
        -print_final_stats=1 -artifact_prefix="$work/$f-out/" "$work/$f" >"$log" 2>&1; then
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-    echo "${f}_fuzzer: ok, $runs executions in ${seconds} s, corpus $(ls "$work/$f" | wc -l) inputs"
+    echo "${f}_fuzzer: ok, $runs executions in ${seconds} s, corpus $(find "$work/$f" -type f | wc -l) inputs"
   else
     echo "${f}_fuzzer: FINDING"
     tail -n 40 "$log"
