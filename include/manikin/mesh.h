@@ -32,6 +32,8 @@ typedef enum mnk_encoding {
   MNK_ENCODING_BINARY_LE = 2,     /* PLY binary_little_endian, binary STL */
   MNK_ENCODING_BINARY_BE = 3      /* PLY binary_big_endian */
 } mnk_encoding;
+/* OBJ and OFF are text only and STL has no big-endian form: asking for those is MNK_EINVAL.
+ * Binary STL stores float32 coordinates; every other format and encoding round-trips exactly. */
 
 #define MNK_READ_OPTIONS_VERSION 1
 typedef struct mnk_read_options {

@@ -4,5 +4,5 @@ set_target_properties(mesh_report_example PROPERTIES C_STANDARD 99 C_STANDARD_RE
 target_link_libraries(mesh_report_example PRIVATE manikin manikin_warnings)
 add_test(NAME sdk_example.c_mesh_report
   COMMAND mesh_report_example ${MANIKIN_SHARED_DIR}/data/makehuman-hm08/base.obj body
-          ${CMAKE_CURRENT_BINARY_DIR}/body.obj)
+          ${CMAKE_CURRENT_BINARY_DIR}/body.ply)
 set_tests_properties(sdk_example.c_mesh_report PROPERTIES PASS_REGULAR_EXPRESSION "watertight: yes")
