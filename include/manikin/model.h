@@ -1,0 +1,108 @@
+/*
+ * manikin: learned shape models, stored in model files (docs/model-format.md).
+ *
+ * A model file is a versioned, checksummed container of named sections (the template mesh, its
+ * landmarks and measurement definitions, and per gender the sample data and maps the synthesis
+ * needs). Opening one validates its structure and, by default, every section checksum; damaged
+ * files are refused with MNK_ECORRUPT, files that are no model at all with MNK_EFORMAT, files
+ * of a newer major format version with MNK_EVERSION. Every message says what and where.
+ *
+ * Thread-safety: an mnk_model is immutable once opened. Any number of threads may use one
+ * model at once, including with MNK_MODEL_VERIFY_ON_ACCESS (the first-access checks are
+ * synchronized). mnk_model_free needs the model to be unused by every thread.
+ */
+#ifndef MANIKIN_MODEL_H
+#define MANIKIN_MODEL_H
+
+#include "manikin/common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct mnk_model mnk_model;
+
+typedef enum mnk_model_verify_mode {
+  MNK_MODEL_VERIFY_ON_OPEN = 0,   /* hash every section before mnk_model_open returns (default) */
+  MNK_MODEL_VERIFY_ON_ACCESS = 1  /* hash each section when it is first used; damage in a section
+                                     shows as MNK_ECORRUPT from the call that first needs it */
+} mnk_model_verify_mode;
+
+typedef enum mnk_model_load_mode {
+  MNK_MODEL_LOAD_AUTO = 0,  /* memory-map the file, read it into memory if mapping fails (default) */
+  MNK_MODEL_LOAD_MMAP = 1,  /* memory-map only; MNK_EIO when the platform or file does not allow it.
+                               Do not truncate or rewrite a mapped file in place while it is open */
+  MNK_MODEL_LOAD_READ = 2   /* read the whole file into memory */
+} mnk_model_load_mode;
+
+#define MNK_MODEL_OPTIONS_VERSION 1
+typedef struct mnk_model_options {
+  uint32_t version; /* MNK_MODEL_OPTIONS_VERSION */
+  int verify;       /* mnk_model_verify_mode; default MNK_MODEL_VERIFY_ON_OPEN */
+  int load;         /* mnk_model_load_mode; default MNK_MODEL_LOAD_AUTO */
+} mnk_model_options;
+#define MNK_MODEL_OPTIONS_INIT { MNK_MODEL_OPTIONS_VERSION, MNK_MODEL_VERIFY_ON_OPEN, MNK_MODEL_LOAD_AUTO }
+MNK_API int mnk_model_options_init(mnk_model_options *opts, uint32_t version);
+
+/* Open a model file (UTF-8 path). opts may be NULL. Errors: MNK_EIO (cannot read), MNK_EFORMAT
+ * (not a model file), MNK_EVERSION (newer major format version or an unknown required feature;
+ * the message names both versions), MNK_ECORRUPT (truncated, inconsistent or a checksum
+ * mismatch; the message names the section and the expected and found values), MNK_EPARSE
+ * (the provenance section is malformed). */
+MNK_API int mnk_model_open(mnk_model **out, const char *path, const mnk_model_options *opts);
+
+MNK_API void mnk_model_free(mnk_model *model);
+
+/* The file's format version. major or minor may be NULL. A reader accepts every minor version
+ * of its major version: minor versions only add what older readers may skip. */
+MNK_API int mnk_model_format_version(const mnk_model *model, uint32_t *major, uint32_t *minor);
+
+/* This library's format version, which mnk_model_open accepts up to any minor version. */
+MNK_API void mnk_model_format_supported(uint32_t *major, uint32_t *minor);
+
+/* Verify every section not verified yet (useful with MNK_MODEL_VERIFY_ON_ACCESS);
+ * MNK_ECORRUPT names the first damaged section. */
+MNK_API int mnk_model_verify(const mnk_model *model);
+
+/* Sections, in file order; 0 for a NULL model. */
+MNK_API size_t mnk_model_section_count(const mnk_model *model);
+
+/* The name of section `index` as a NUL-terminated string; capacity and *needed count bytes
+ * including the NUL. MNK_EINVAL when index is not below the count. */
+MNK_API int mnk_model_section_name(const mnk_model *model, size_t index, char *buffer, size_t capacity,
+                                   size_t *needed);
+
+#define MNK_MODEL_SECTION_INFO_VERSION 1
+typedef struct mnk_model_section_info {
+  uint32_t version;   /* set by the caller: MNK_MODEL_SECTION_INFO_VERSION */
+  uint32_t type;      /* element type code of docs/model-format.md (10 = float32, 11 = float64,
+                         6 = int32, 9 = float16, 14 = row-quantized int16, 12 = text, ...) */
+  uint32_t rank;      /* 0..4 */
+  uint32_t flags;
+  uint64_t dims[4];   /* shape; entries past rank are 0 */
+  uint64_t offset;    /* byte offset in the file, a multiple of 64 */
+  uint64_t size;      /* payload bytes */
+} mnk_model_section_info;
+#define MNK_MODEL_SECTION_INFO_INIT { MNK_MODEL_SECTION_INFO_VERSION, 0, 0, 0, { 0, 0, 0, 0 }, 0, 0 }
+MNK_API int mnk_model_section_info_init(mnk_model_section_info *info, uint32_t version);
+
+/* Describe section `index` (info->version must be set). */
+MNK_API int mnk_model_section_describe(const mnk_model *model, size_t index, mnk_model_section_info *info);
+
+/* Provenance: the key-value pairs of the model's "provenance" section (input hashes, build
+ * options, versions), keys in ascending byte order; count 0 when the model has none. */
+MNK_API size_t mnk_model_provenance_count(const mnk_model *model);
+
+/* Key number `index` (NUL-terminated, capacity and *needed in bytes including the NUL). */
+MNK_API int mnk_model_provenance_key(const mnk_model *model, size_t index, char *buffer, size_t capacity,
+                                     size_t *needed);
+
+/* The value of `key`; MNK_ENOTFOUND when the model's provenance has no such key. */
+MNK_API int mnk_model_provenance_value(const mnk_model *model, const char *key, char *buffer, size_t capacity,
+                                       size_t *needed);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,60 @@
+#include "model/model_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <vector>
+
+#include <unistd.h>
+
+#include "model/model_format.h"
+#include "model/model_sections.h"
+#include "model/xxhash64.h"
+#include "support/test_data.h"
+
+namespace mnk::test {
+
+model::ModelWriter small_model_writer() {
+  using namespace mnk::model;
+  ModelWriter w;
+  const TriMesh sphere = icosphere(1);
+  add_matrix(w, "template.vertices", sphere.V);
+  add_matrix(w, "template.faces", sphere.F);
+  const std::int32_t landmarks[5] = {0, 3, 7, 11, 41};
+  add_array(w, "landmarks", landmarks, {5});
+  std::vector<float> samples(7 * 30);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = 0.01f * static_cast<float>(i % 17) - 0.05f * static_cast<float>(i / 30);
+  add_array(w, "gender.female.samples.mean", samples.data(), {30});
+  add_float16(w, "gender.female.samples.f16", samples.data(), {7, 30});
+  add_quant16(w, "gender.female.samples.iic", samples.data(), 7, 30);
+  add_text(w, "measure.items", "stature\nchest circumference\nwaist circumference\n");
+  add_key_values(w, kProvenanceSection,
+                 {{"build.k", "500"}, {"format.version", "1.0"}, {"input.population.xxh64", "0x0123456789abcdef"}});
+  w.add("empty", DType::Bytes, {}, "");
+  return w;
+}
+
+void reseal(std::string& b) {
+  using namespace mnk::model;
+  if (b.size() < kHeaderSize) return;
+  const std::uint64_t header_size = peek<std::uint32_t>(b, header_at::kHeaderSize);
+  const std::uint64_t count = peek<std::uint32_t>(b, header_at::kSectionCount);
+  const std::uint64_t entry_size = peek<std::uint32_t>(b, header_at::kEntrySize);
+  const std::uint64_t table = peek<std::uint64_t>(b, header_at::kTableOffset);
+  // Only what lies inside the buffer can be resealed; the rest is left for the reader to refuse.
+  if (table <= b.size() && count * entry_size <= b.size() - table)
+    poke<std::uint64_t>(b, header_at::kTableHash, xxh64(b.data() + table, count * entry_size));
+  if (header_size >= kHeaderSize && header_size <= b.size())
+    poke<std::uint64_t>(b, header_size - 8, xxh64(b.data(), header_size - 8));
+}
+
+std::string temp_path(const std::string& leaf) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("manikin-model-tests-" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  return dir + "/" + info->test_suite_name() + "." + info->name() + "." + leaf;
+}
+
+}  // namespace mnk::test
