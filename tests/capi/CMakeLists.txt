@@ -13,3 +13,5 @@ find_package(Threads REQUIRED)
 
 manikin_add_cmocka(capi_conventions_test conventions_test.c)
 manikin_add_cmocka(capi_mesh_test mesh_test.c)
+manikin_add_cmocka(capi_model_test model_test.c)
+set_tests_properties(capi.capi_model_test PROPERTIES FIXTURES_REQUIRED model_file ENVIRONMENT "MANIKIN_TEST_MODEL=${MANIKIN_TEST_MODEL}")
