@@ -67,9 +67,11 @@ const std::string& model_path() {
     }
     add_key_values(w, kProvenanceSection, {{"format.version", "1.0"}, {"input.population.xxh64", hex64(1234)}});
     w.write(p);
-    std::atexit([] { std::remove(model_path().c_str()); });
     return p;
   }();
+  // Registered after `path` is constructed, so it runs before `path` is destroyed.
+  static const bool cleanup_registered = std::atexit([] { std::remove(model_path().c_str()); }) == 0;
+  (void)cleanup_registered;
   return path;
 }
 

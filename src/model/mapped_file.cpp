@@ -49,64 +49,76 @@ FileBytes FileBytes::copy_of(const void* bytes, std::size_t size) {
   return f;
 }
 
-FileBytes FileBytes::open(const std::string& path, Backing backing, bool prefault) {
 #if MNK_HAVE_MMAP
+namespace {
+
+// Closes the descriptor on every path out of FileBytes::open.
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+FileBytes FileBytes::open(const std::string& path, Backing backing, bool prefault) {
+  Fd file;
+  file.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (file.fd < 0) throw IoError("cannot open '" + path + "' for reading: " + sys_error());
+  struct stat st;
+  if (::fstat(file.fd, &st) != 0) throw IoError("cannot stat '" + path + "': " + sys_error());
+  if (!S_ISREG(st.st_mode)) throw IoError("'" + path + "' is not a regular file");
+  const auto size = static_cast<std::size_t>(st.st_size);
+  if (size == 0) return copy_of(nullptr, 0);  // nothing to map; the parser reports the truncation
+
   if (backing != Backing::Read) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw IoError("cannot open '" + path + "' for reading: " + sys_error());
-    struct stat st;
-    if (::fstat(fd, &st) != 0) {
-      const std::string why = sys_error();
-      ::close(fd);
-      throw IoError("cannot stat '" + path + "': " + why);
-    }
-    if (!S_ISREG(st.st_mode)) {
-      ::close(fd);
-      throw IoError("'" + path + "' is not a regular file");
-    }
-    const auto size = static_cast<std::size_t>(st.st_size);
-    if (size == 0) {  // nothing to map; an empty buffer lets the parser report the truncation
-      ::close(fd);
-      return copy_of(nullptr, 0);
-    }
     int flags = MAP_PRIVATE;
 #ifdef MAP_POPULATE
     // Eager verification touches every page anyway; populating in one call is cheaper than
     // taking a fault per page.
     if (prefault) flags |= MAP_POPULATE;
 #endif
-    void* p = ::mmap(nullptr, size, PROT_READ, flags, fd, 0);
-    const std::string why = p == MAP_FAILED ? sys_error() : std::string();
-    ::close(fd);  // the mapping keeps the file alive
-    if (p != MAP_FAILED) {
+    void* p = ::mmap(nullptr, size, PROT_READ, flags, file.fd, 0);
+    if (p != MAP_FAILED) {  // the mapping stays valid after the descriptor is closed
       FileBytes f;
       f.data_ = static_cast<const unsigned char*>(p);
       f.size_ = size;
       f.mapped_ = true;
       return f;
     }
-    if (backing == Backing::Map) throw IoError("cannot memory-map '" + path + "': " + why);
-    // Auto: fall through to reading.
+    if (backing == Backing::Map) throw IoError("cannot memory-map '" + path + "': " + sys_error());
+    // Auto: read it instead.
   }
-#else
-  if (backing == Backing::Map) throw IoError("memory mapping is not supported on this platform");
-#endif
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw IoError("cannot open '" + path + "' for reading: " + sys_error());
-  if (std::fseek(file.get(), 0, SEEK_END) != 0) throw IoError("cannot seek in '" + path + "': " + sys_error());
-  const long end = std::ftell(file.get());
-  if (end < 0) throw IoError("cannot tell the size of '" + path + "': " + sys_error());
-  std::rewind(file.get());
+
   FileBytes f;
-  unsigned char* p = alloc_aligned(static_cast<std::size_t>(end));
+  unsigned char* p = alloc_aligned(size);
   f.data_ = p;  // owned by f from here on, freed on any throw below
-  const std::size_t got = std::fread(p, 1, static_cast<std::size_t>(end), file.get());
-  if (got != static_cast<std::size_t>(end))
-    throw IoError("error while reading '" + path + "': read " + std::to_string(got) + " of " +
-                  std::to_string(end) + " bytes" + (std::ferror(file.get()) ? ": " + sys_error() : std::string()));
+  std::size_t got = 0;
+  while (got < size) {
+    const ssize_t n = ::read(file.fd, p + got, size - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw IoError("error while reading '" + path + "': " + sys_error());
+    if (n == 0) break;  // the file shrank while being read: the parser reports the truncation
+    got += static_cast<std::size_t>(n);
+  }
   f.size_ = got;
   return f;
 }
+#else
+FileBytes FileBytes::open(const std::string& path, Backing backing, bool /*prefault*/) {
+  if (backing == Backing::Map) throw IoError("memory mapping is not supported on this platform");
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw IoError("cannot open '" + path + "' for reading: " + sys_error());
+  FileBytes f;
+  std::string bytes;
+  char buf[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, file.get())) > 0) bytes.append(buf, n);
+  if (std::ferror(file.get())) throw IoError("error while reading '" + path + "': " + sys_error());
+  return copy_of(bytes.data(), bytes.size());
+}
+#endif
 
 FileBytes::FileBytes(FileBytes&& other) noexcept
     : data_(std::exchange(other.data_, nullptr)),

@@ -183,7 +183,8 @@ TEST(ModelFile, MappedAndReadBackingsAgree) {
 TEST(ModelFile, MissingFilesAreIoErrors) {
   EXPECT_THROW(ModelFile::open("/nonexistent/dir/x.mnk"), mnk::IoError);
   EXPECT_THROW(ModelFile::open("/nonexistent/dir/x.mnk", {Verify::OnOpen, Backing::Read}), mnk::IoError);
-  EXPECT_THROW(ModelFile::open("/tmp", {Verify::OnOpen, Backing::Map}), mnk::IoError);
+  for (Backing b : {Backing::Auto, Backing::Map, Backing::Read})
+    EXPECT_THROW(ModelFile::open("/tmp", {Verify::OnOpen, b}), mnk::IoError);
 }
 
 TEST(ModelFile, LazyVerificationIsThreadSafe) {

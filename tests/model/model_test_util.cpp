@@ -52,9 +52,9 @@ void reseal(std::string& b) {
 
 std::string temp_path(const std::string& leaf) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = (std::filesystem::temp_directory_path() / ("manikin-model-tests-" + std::to_string(::getpid()))).string();
-  std::filesystem::create_directories(dir);
-  return dir + "/" + info->test_suite_name() + "." + info->name() + "." + leaf;
+  const std::string file = "manikin-model-test-" + std::to_string(::getpid()) + "-" + info->test_suite_name() +
+                           "." + info->name() + "." + leaf;
+  return (std::filesystem::temp_directory_path() / file).string();
 }
 
 }  // namespace mnk::test
