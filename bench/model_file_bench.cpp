@@ -84,9 +84,9 @@ double vm_rss_mb() {
 }
 
 void report(benchmark::State& state, double rss_before, double rss_open) {
-  state.counters["file_MB"] = static_cast<double>(std::filesystem::file_size(model_path())) / (1024.0 * 1024.0);
-  state.counters["rss_before_MB"] = rss_before;
-  state.counters["rss_open_MB"] = rss_open;
+  state.counters["file_MiB"] = static_cast<double>(std::filesystem::file_size(model_path())) / (1024.0 * 1024.0);
+  state.counters["rss_before_MiB"] = rss_before;
+  state.counters["rss_open_MiB"] = rss_open;
 }
 
 void open_bench(benchmark::State& state, Verify verify, Backing backing) {

@@ -86,6 +86,10 @@ typedef struct mnk_model_section_info {
 #define MNK_MODEL_SECTION_INFO_INIT { MNK_MODEL_SECTION_INFO_VERSION, 0, 0, 0, { 0, 0, 0, 0 }, 0, 0 }
 MNK_API int mnk_model_section_info_init(mnk_model_section_info *info, uint32_t version);
 
+/* A short static name of a section type code ("f32", "i32", "q16", "text", ...; "unknown" for a
+ * code this library does not know); never NULL. */
+MNK_API const char *mnk_model_type_name(uint32_t type);
+
 /* Describe section `index` (info->version must be set). */
 MNK_API int mnk_model_section_describe(const mnk_model *model, size_t index, mnk_model_section_info *info);
 

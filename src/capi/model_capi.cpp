@@ -114,6 +114,11 @@ int mnk_model_section_describe(const mnk_model* model, size_t index, mnk_model_s
   });
 }
 
+const char* mnk_model_type_name(uint32_t type) {
+  const char* name = type <= UINT16_MAX ? mnk::model::dtype_static_name(static_cast<std::uint16_t>(type)) : nullptr;
+  return name ? name : "unknown";
+}
+
 size_t mnk_model_provenance_count(const mnk_model* model) { return model ? model->provenance.size() : 0; }
 
 int mnk_model_provenance_key(const mnk_model* model, size_t index, char* buffer, size_t capacity, size_t* needed) {

@@ -19,11 +19,15 @@ std::size_t dtype_element_size(DType t) noexcept {
   }
 }
 
-std::string dtype_name(std::uint16_t t) {
+const char* dtype_static_name(std::uint16_t t) noexcept {
   static const char* const kNames[kDTypeCount] = {"bytes", "u8",  "i8",  "u16",  "i16",
                                                   "u32",   "i32", "u64", "i64",  "f16",
                                                   "f32",   "f64", "text", "key-value", "q16"};
-  if (dtype_known(t)) return kNames[t];
+  return dtype_known(t) ? kNames[t] : nullptr;
+}
+
+std::string dtype_name(std::uint16_t t) {
+  if (const char* name = dtype_static_name(t)) return name;
   return "type " + std::to_string(t);
 }
 

@@ -80,6 +80,8 @@ std::size_t dtype_element_size(DType t) noexcept;
 
 // "f32", "i32", ..., or "type 23" for an unknown value.
 std::string dtype_name(std::uint16_t t);
+// The same as a static string; NULL for an unknown value.
+const char* dtype_static_name(std::uint16_t t) noexcept;
 
 // Payload size implied by type and shape, for types whose size follows from the shape; false
 // for the variable-size types or when the product overflows 64 bits.

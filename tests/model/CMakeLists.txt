@@ -7,3 +7,8 @@ target_link_libraries(model_fixture PRIVATE manikin_test_support GTest::gtest ma
 set(MANIKIN_TEST_MODEL ${PROJECT_BINARY_DIR}/tests/small-test-model.mnk CACHE INTERNAL "")
 add_test(NAME model.fixture COMMAND model_fixture ${MANIKIN_TEST_MODEL})
 set_tests_properties(model.fixture PROPERTIES FIXTURES_SETUP model_file)
+
+# The CLI's model-info on the same file.
+add_test(NAME cli.model_info COMMAND manikin_cli model-info ${MANIKIN_TEST_MODEL})
+set_tests_properties(cli.model_info PROPERTIES FIXTURES_REQUIRED model_file
+  PASS_REGULAR_EXPRESSION "format +1\\.0.*checksums +ok.*template\\.vertices +f64 +\\[42, 3\\] +1008 bytes.*build\\.k = 500")

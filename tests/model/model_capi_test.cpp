@@ -120,6 +120,10 @@ TEST_F(ModelCapi, ErrorsCarryTheirCodes) {
   EXPECT_EQ(mnk_model_section_count(nullptr), 0u);
   EXPECT_EQ(mnk_model_provenance_count(nullptr), 0u);
   EXPECT_EQ(mnk_model_verify(nullptr), MNK_EINVAL);
+  EXPECT_STREQ(mnk_model_type_name(10), "f32");
+  EXPECT_STREQ(mnk_model_type_name(14), "q16");
+  EXPECT_STREQ(mnk_model_type_name(15), "unknown");
+  EXPECT_STREQ(mnk_model_type_name(0x10000u + 10u), "unknown");
   uint32_t major = 0, minor = 0;
   mnk_model_format_supported(&major, &minor);
   EXPECT_EQ(major, mnk::model::kFormatMajor);
