@@ -22,6 +22,8 @@ add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)
+add_subdirectory(body)
+add_subdirectory(measure)
 add_subdirectory(model)
 add_subdirectory(capi)
 
