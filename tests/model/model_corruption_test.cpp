@@ -259,7 +259,7 @@ TEST_F(Corruption, MalformedKeyValuesAreParseErrors) {
   }
 }
 
-// Random damage, resealed half of the time so it reaches the structural checks and the typed
+// Random damage, resealed two times in three so it reaches the structural checks and the typed
 // readers. Any outcome but a crash, a non-typed exception or a sanitizer report is fine.
 TEST_F(Corruption, RandomMutationsNeverCrash) {
   std::mt19937_64 rng(20261215);
@@ -276,7 +276,11 @@ TEST_F(Corruption, RandomMutationsNeverCrash) {
       }
       if (b.size() < 16) break;
     }
-    if (rng() % 2) reseal(b);
+    switch (rng() % 3) {
+      case 0: break;
+      case 1: reseal(b); break;
+      default: mnk::test::reseal_all(b); break;  // damaged payloads reach the typed readers
+    }
     for (Verify v : {Verify::OnOpen, Verify::OnAccess}) {
       try {
         const ModelFile f = ModelFile::parse(FileBytes::copy_of(b.data(), b.size()), "fuzz", v);

@@ -11,7 +11,6 @@
 
 #include "model/model_format.h"
 #include "model/model_sections.h"
-#include "model/xxhash64.h"
 #include "support/test_data.h"
 
 namespace mnk::test {
@@ -34,20 +33,6 @@ model::ModelWriter small_model_writer() {
                  {{"build.k", "500"}, {"format.version", "1.0"}, {"input.population.xxh64", "0x0123456789abcdef"}});
   w.add("empty", DType::Bytes, {}, "");
   return w;
-}
-
-void reseal(std::string& b) {
-  using namespace mnk::model;
-  if (b.size() < kHeaderSize) return;
-  const std::uint64_t header_size = peek<std::uint32_t>(b, header_at::kHeaderSize);
-  const std::uint64_t count = peek<std::uint32_t>(b, header_at::kSectionCount);
-  const std::uint64_t entry_size = peek<std::uint32_t>(b, header_at::kEntrySize);
-  const std::uint64_t table = peek<std::uint64_t>(b, header_at::kTableOffset);
-  // Only what lies inside the buffer can be resealed; the rest is left for the reader to refuse.
-  if (table <= b.size() && count * entry_size <= b.size() - table)
-    poke<std::uint64_t>(b, header_at::kTableHash, xxh64(b.data() + table, count * entry_size));
-  if (header_size >= kHeaderSize && header_size <= b.size())
-    poke<std::uint64_t>(b, header_size - 8, xxh64(b.data(), header_size - 8));
 }
 
 std::string temp_path(const std::string& leaf) {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "model/model_reseal.h"
 #include "model/model_writer.h"
 
 namespace mnk::test {
@@ -12,11 +13,6 @@ namespace mnk::test {
 // Template-like arrays (f64 vertices, i32 faces), f32/f16/q16 sample data, text and key-value
 // metadata; a few KB, so tests can afford to corrupt every byte.
 model::ModelWriter small_model_writer();
-
-// Recomputes the table and header checksums after a test edited the table or header, so the
-// structural check rather than the checksum has to catch the edit. Fields that point outside the
-// buffer are left alone.
-void reseal(std::string& file_bytes);
 
 template <class T>
 void poke(std::string& bytes, std::size_t at, T v) {
