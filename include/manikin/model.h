@@ -48,7 +48,8 @@ MNK_API int mnk_model_options_init(mnk_model_options *opts, uint32_t version);
  * (not a model file), MNK_EVERSION (newer major format version or an unknown required feature;
  * the message names both versions), MNK_ECORRUPT (truncated, inconsistent or a checksum
  * mismatch; the message names the section and the expected and found values), MNK_EPARSE
- * (the provenance section is malformed). */
+ * (the provenance section is malformed). The small provenance section is verified and parsed
+ * at open in either verification mode. */
 MNK_API int mnk_model_open(mnk_model **out, const char *path, const mnk_model_options *opts);
 
 MNK_API void mnk_model_free(mnk_model *model);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <utility>
 
@@ -85,6 +86,7 @@ ModelWriter ModelWriter::copy_of(const ModelFile& file) {
 }
 
 std::string ModelWriter::serialize() const {
+  if (sections_.size() > UINT32_MAX) throw InvalidInputError("a model file holds at most 2^32 - 1 sections");
   const std::uint64_t table_offset = kHeaderSize;
   const std::uint64_t table_bytes = static_cast<std::uint64_t>(sections_.size()) * kEntrySize;
   std::vector<std::uint64_t> offsets(sections_.size());
