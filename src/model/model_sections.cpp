@@ -1,5 +1,6 @@
 #include "model/model_sections.h"
 
+#include <cstdint>
 #include <cstring>
 
 #include "core/error.h"
@@ -26,14 +27,16 @@ void check_string(const std::string& what, std::string_view s) {
     throw InvalidInputError(what + ": byte " + std::to_string(bad) + " is a NUL or not valid UTF-8");
 }
 
-std::uint64_t checked_count(const std::vector<std::uint64_t>& dims) {
-  std::uint64_t n = 1;
+}  // namespace
+
+std::size_t element_count(const std::vector<std::uint64_t>& dims, std::size_t element_size) {
+  std::uint64_t n = 1, bytes = 0;
   for (auto d : dims)
     if (__builtin_mul_overflow(n, d, &n)) throw InvalidInputError("array shape overflows 64 bits");
-  return n;
+  if (__builtin_mul_overflow(n, static_cast<std::uint64_t>(element_size), &bytes) || bytes > SIZE_MAX)
+    throw InvalidInputError("array of " + std::to_string(n) + " elements does not fit in memory");
+  return static_cast<std::size_t>(n);
 }
-
-}  // namespace
 
 std::size_t find_bad_utf8(std::string_view s) noexcept {
   const auto* p = reinterpret_cast<const unsigned char*>(s.data());
@@ -167,14 +170,14 @@ std::vector<std::pair<std::string, std::string>> read_key_values(const ModelFile
 }
 
 void add_float16(ModelWriter& w, std::string name, const float* data, std::vector<std::uint64_t> dims) {
-  const auto n = static_cast<std::size_t>(checked_count(dims));
+  const std::size_t n = element_count(dims, 2);
   std::string bytes(n * 2, '\0');
   encode_float16_array(data, n, reinterpret_cast<std::uint16_t*>(bytes.data()));
   w.add(std::move(name), DType::F16, std::move(dims), std::move(bytes));
 }
 
 void add_quant16(ModelWriter& w, std::string name, const float* data, std::uint64_t rows, std::uint64_t cols) {
-  const auto n = static_cast<std::size_t>(checked_count({rows, cols}));
+  const std::size_t n = element_count({rows, cols}, 2);
   const auto r = static_cast<std::size_t>(rows);
   std::vector<Quant16Row> params(r);
   std::vector<std::int16_t> codes(n);

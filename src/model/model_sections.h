@@ -88,10 +88,12 @@ std::vector<std::pair<std::string, std::string>> parse_key_values(std::string_vi
 
 // --- writing ---------------------------------------------------------------------------------
 
+// The number of elements of a shape; InvalidInputError when it overflows.
+std::size_t element_count(const std::vector<std::uint64_t>& dims, std::size_t element_size = 1);
+
 template <class T>
 void add_array(ModelWriter& w, std::string name, const T* data, std::vector<std::uint64_t> dims) {
-  std::size_t n = 1;
-  for (auto d : dims) n *= static_cast<std::size_t>(d);
+  const std::size_t n = element_count(dims, sizeof(T));
   std::string bytes(reinterpret_cast<const char*>(data), n * sizeof(T));
   w.add(std::move(name), dtype_of<T>::value, std::move(dims), std::move(bytes));
 }

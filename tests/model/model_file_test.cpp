@@ -121,6 +121,20 @@ TEST(ModelFile, WriterRefusesBadSections) {
   EXPECT_THROW(add_key_values(w, "kv", {{"", "x"}}), mnk::InvalidInputError);
   const float big = 1e6f;
   EXPECT_THROW(add_float16(w, "big", &big, {1}), mnk::RangeError);
+  // A shape whose element count overflows is refused before anything is read or allocated.
+  EXPECT_THROW(add_array(w, "huge", &big, {1ull << 40, 1ull << 40}), mnk::InvalidInputError);
+  EXPECT_THROW(add_array(w, "huge", &big, {1ull << 62}), mnk::InvalidInputError);
+}
+
+TEST(ModelFile, Utf8Validation) {
+  EXPECT_EQ(find_bad_utf8("plain ascii"), std::string_view::npos);
+  EXPECT_EQ(find_bad_utf8("Gr\xC3\xB6\xC3\x9F" "e \xE2\x82\xAC \xF0\x9F\x98\x80"), std::string_view::npos);
+  EXPECT_EQ(find_bad_utf8("ab\xC0\xAF"), 2u);          // overlong '/'
+  EXPECT_EQ(find_bad_utf8("\xED\xA0\x80"), 0u);        // a UTF-16 surrogate
+  EXPECT_EQ(find_bad_utf8("x\xF4\x90\x80\x80"), 1u);  // beyond U+10FFFF
+  EXPECT_EQ(find_bad_utf8("abc\xE2\x82"), 3u);          // cut short
+  EXPECT_EQ(find_bad_utf8("a\x80"), 1u);                 // a lone continuation byte
+  EXPECT_EQ(find_bad_utf8(std::string_view("a\0b", 3)), 1u);
 }
 
 TEST(ModelFile, SaveOpenSaveIsByteIdentical) {
