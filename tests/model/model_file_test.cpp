@@ -226,4 +226,14 @@ TEST(ModelFile, LazyVerificationIsThreadSafe) {
   EXPECT_THROW(f.verify_all(), mnk::CorruptError);
 }
 
+// The fuzzer's seeds (fuzz/corpus/model/) stay valid files of the current format: small.mnk is
+// what the test model serializes to today (regenerate it with build/tests/model/model_fixture).
+TEST(ModelFile, FuzzSeedsAreCurrent) {
+  const std::string dir = std::string(MANIKIN_SOURCE_DIR) + "/fuzz/corpus/model/";
+  EXPECT_EQ(mnk::io::read_file_bytes(dir + "small.mnk"), small_model_writer().serialize());
+  EXPECT_EQ(mnk::io::read_file_bytes(dir + "empty.mnk"), ModelWriter().serialize());
+  EXPECT_NO_THROW(ModelFile::open(dir + "small.mnk"));
+  EXPECT_TRUE(ModelFile::open(dir + "empty.mnk").sections().empty());
+}
+
 }  // namespace
