@@ -12,6 +12,7 @@
 #include "manikin/mesh.h"
 #include "manikin/measure.h"
 #include "manikin/render.h"
+#include "manikin/model.h"
 
 #ifdef __cplusplus
 extern "C" {

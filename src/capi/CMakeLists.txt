@@ -1,1 +1,8 @@
-target_sources(manikin_obj PRIVATE error_capi.cpp mesh_capi.cpp measure_capi.cpp render_capi.cpp)
+# One C API file per capability.
+target_sources(manikin_obj PRIVATE
+  error_capi.cpp
+  measure_capi.cpp
+  mesh_capi.cpp
+  model_capi.cpp
+  render_capi.cpp
+)

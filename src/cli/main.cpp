@@ -12,6 +12,7 @@ int convert_command(const Args& args);
 int template_command(const Args& args);
 int measure_command(const Args& args);
 int render_command(const Args& args);
+int model_info_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -28,6 +29,7 @@ const Command kCommands[] = {
     {"template", cli::template_command, "write the template body (mm, floor at 0, Y or Z up)"},
     {"measure", cli::measure_command, "measure the 29 body-size items of a body (table or --json)"},
     {"render", cli::render_command, "render a body to PNG, front or side, optionally with landmarks"},
+    {"model-info", cli::model_info_command, "verify a model file; list its format version, sections and provenance"},
 };
 
 void print_help(std::FILE* to) {
