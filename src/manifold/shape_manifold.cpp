@@ -1,0 +1,200 @@
+#include "manifold/shape_manifold.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "core/error.h"
+#include "manifold/alignment.h"
+#include "manifold/knn.h"
+
+namespace mnk::manifold {
+
+namespace {
+
+void check_options(Eigen::Index N, Eigen::Index n, const ManifoldOptions& o) {
+  if (N < 4 || n < 1)
+    throw InvalidInputError("a manifold needs at least 4 samples of dimension >= 1, got " + std::to_string(N) +
+                            " by " + std::to_string(n));
+  if (o.k < 3 || o.k >= N)
+    throw InvalidInputError("k = " + std::to_string(o.k) + " neighbours (the sample included) must lie in [3, N - 1 = " +
+                            std::to_string(N - 1) + "]");
+  if (o.m < 0 || (o.m > 0 && o.m > o.k - 2))
+    throw InvalidInputError("m = " + std::to_string(o.m) + " must lie in [1, k - 2 = " + std::to_string(o.k - 2) +
+                            "] (0 = estimate): a local space of k samples has k - 1 directions and needs one spare");
+  if (o.centering != Centering::Sample && o.centering != Centering::Mean)
+    throw InvalidInputError("unknown centering " + std::to_string(static_cast<int>(o.centering)));
+}
+
+// Block i (columns i*c .. i*c + c - 1) of a matrix of per-sample blocks.
+template <class M>
+auto block(M& A, int i, Eigen::Index c) {
+  return A.middleCols(static_cast<Eigen::Index>(i) * c, c);
+}
+
+RowMatrix gather_rows(const RowMatrix& A, const IndexMatrix& neighbors, int i) {
+  const Eigen::Index k = neighbors.cols();
+  RowMatrix out(k, A.cols());
+  for (Eigen::Index j = 0; j < k; ++j) out.row(j) = A.row(neighbors(i, j));
+  return out;
+}
+
+}  // namespace
+
+int neighbor_graph_components(const IndexMatrix& neighbors) {
+  const int N = static_cast<int>(neighbors.rows());
+  std::vector<int> parent(static_cast<std::size_t>(N));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int a) {
+    while (parent[static_cast<std::size_t>(a)] != a) a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
+    return a;
+  };
+  int components = N;
+  for (int i = 0; i < N; ++i)
+    for (Eigen::Index j = 1; j < neighbors.cols(); ++j) {
+      const int a = find(i), b = find(neighbors(i, j));
+      if (a != b) {
+        parent[static_cast<std::size_t>(a)] = b;
+        --components;
+      }
+    }
+  return components;
+}
+
+ShapeManifold ShapeManifold::learn(const Eigen::Ref<const RowMatrix>& X, const ManifoldOptions& o) {
+  const Eigen::Index N = X.rows(), n = X.cols();
+  check_options(N, n, o);
+  require_finite(X, "sample");
+  ShapeManifold sm;
+  sm.X_ = X;
+  sm.centering_ = o.centering;
+  sm.neighbors_ = knn_exact(sm.X_, o.k);
+  const int components = neighbor_graph_components(sm.neighbors_);
+  if (components > 1)
+    throw SolverError("the " + std::to_string(o.k) + "-nearest-neighbour graph falls apart into " +
+                      std::to_string(components) + " components, so their parameters cannot be aligned; raise k");
+  const int k = o.k;
+  sm.r_ = reference_weights(o.centering, k);
+
+  std::vector<LocalEigen> eigs(static_cast<std::size_t>(N));
+  for (int i = 0; i < N; ++i)
+    eigs[static_cast<std::size_t>(i)] = local_gram_eigen(gather_rows(sm.X_, sm.neighbors_, i), sm.r_, i);
+  sm.estimate_ = estimate_dimension(eigs, o.explained_variance);
+  const int m = o.m > 0 ? o.m : sm.estimate_.estimate;
+  if (m > k - 2)
+    throw InvalidInputError("the estimated dimension " + std::to_string(m) + " needs k >= " + std::to_string(m + 2) +
+                            " neighbours (k = " + std::to_string(k) + "); raise k or set m");
+
+  std::vector<LocalSpace> spaces(static_cast<std::size_t>(N));
+  for (int i = 0; i < N; ++i) spaces[static_cast<std::size_t>(i)] = local_space(eigs[static_cast<std::size_t>(i)], m, i);
+  eigs.clear();
+
+  // Algorithm 6.1: A = L M, parameters from the eigenvectors 2..m+1 of A A^T.
+  const linalg::SparseMatrix A = alignment_L(sm.neighbors_, sm.r_) * alignment_M(spaces);
+  const linalg::SparseMatrix K = (A * linalg::SparseMatrix(A.transpose())).pruned();
+  const AlignmentSpectrum spec = alignment_spectrum(K, m);
+  sm.eigenvalues_ = spec.values;
+  sm.S_ = spec.vectors * std::sqrt(static_cast<double>(N));
+  for (int c = 0; c < m; ++c) {
+    Eigen::Index at = 0;
+    sm.S_.col(c).cwiseAbs().maxCoeff(&at);
+    if (sm.S_(at, c) < 0) sm.S_.col(c) *= -1.0;
+  }
+
+  // Per local space: P_i = S_i T_i^+, G_i = T_i^+ P_i^{-1}, F_i = X_i G_i.
+  sm.T_pinv_.resize(k, m * N);
+  sm.P_.resize(m, m * N);
+  sm.G_.setZero(k, m * N);
+  if (o.precompute_F) sm.F_.resize(n, m * N);
+  sm.P_condition_.assign(static_cast<std::size_t>(N), 0.0);
+  const Eigen::RowVectorXd ones = Eigen::RowVectorXd::Ones(k);
+  for (int i = 0; i < N; ++i) {
+    const LocalSpace& ls = spaces[static_cast<std::size_t>(i)];
+    const Eigen::MatrixXd SN = gather_rows(sm.S_, sm.neighbors_, i).transpose();  // m by k
+    const Eigen::MatrixXd Si = SN - (SN * sm.r_) * ones;
+    const Eigen::MatrixXd Pi = Si * ls.T_pinv;
+    block(sm.T_pinv_, i, m) = ls.T_pinv;
+    block(sm.P_, i, m) = Pi;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Pi);
+    const double smin = svd.singularValues()[m - 1];
+    const double cond = smin > 0 ? svd.singularValues()[0] / smin : INFINITY;
+    sm.P_condition_[static_cast<std::size_t>(i)] = cond;
+    if (!(cond <= kMaxLocalCondition)) continue;
+    const Eigen::MatrixXd Gi = ls.T_pinv * Pi.inverse();
+    block(sm.G_, i, m) = Gi;
+    if (o.precompute_F) {
+      const Eigen::MatrixXd XN = gather_rows(sm.X_, sm.neighbors_, i).transpose();  // n by k
+      block(sm.F_, i, m) = XN * Gi - (XN * sm.r_) * (ones * Gi);
+    }
+  }
+  sm.parameter_index_ = PointIndex(sm.S_);
+  return sm;
+}
+
+void ShapeManifold::check_parameter(const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  if (s.size() != S_.cols())
+    throw InvalidInputError("parameter has " + std::to_string(s.size()) + " components, the manifold has m = " +
+                            std::to_string(S_.cols()));
+  for (Eigen::Index j = 0; j < s.size(); ++j)
+    if (!std::isfinite(s[j])) throw InvalidInputError("parameter component " + std::to_string(j) + " is not finite");
+}
+
+void ShapeManifold::check_invertible(int i) const {
+  const double c = P_condition_[static_cast<std::size_t>(i)];
+  if (!(c <= kMaxLocalCondition))
+    throw SolverError("local space " + std::to_string(i) + " maps its local coordinates to parameters by a singular P_i (condition " +
+                      std::to_string(c) + " > " + std::to_string(kMaxLocalCondition) + "), so no shape can be reconstructed there");
+}
+
+Eigen::VectorXd ShapeManifold::reference_parameter(int i) const {
+  return gather_rows(S_, neighbors_, i).transpose() * r_;
+}
+
+Eigen::VectorXd ShapeManifold::reference_sample(int i) const {
+  return gather_rows(X_, neighbors_, i).transpose() * r_;
+}
+
+int ShapeManifold::local_space_of(const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  check_parameter(s);
+  return parameter_index_.nearest(s.data());
+}
+
+LocalWeights ShapeManifold::weights(const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  const int i = local_space_of(s);
+  check_invertible(i);
+  const Eigen::Index m = S_.cols(), k = neighbors_.cols();
+  const Eigen::VectorXd g = block(G_, i, m) * (s - reference_parameter(i));
+  LocalWeights w;
+  w.local_space = i;
+  w.indices.assign(neighbors_.row(i).data(), neighbors_.row(i).data() + k);
+  // x = x_ref + X_i g with X_i = X_N (I - r e^T): weights r + g - r (e^T g).
+  w.weights = r_ + g - r_ * g.sum();
+  return w;
+}
+
+Eigen::VectorXd ShapeManifold::reconstruct(const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  if (F_.size() == 0) {
+    const LocalWeights w = weights(s);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(X_.cols());
+    for (std::size_t j = 0; j < w.indices.size(); ++j) x += w.weights[static_cast<Eigen::Index>(j)] * X_.row(w.indices[j]).transpose();
+    return x;
+  }
+  const int i = local_space_of(s);
+  check_invertible(i);
+  return reference_sample(i) + block(F_, i, S_.cols()) * (s - reference_parameter(i));
+}
+
+Eigen::VectorXd ShapeManifold::project(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  require_finite(RowMatrix(x.transpose()), "descriptor");
+  const int i = nearest_sample(X_, x);
+  const Eigen::Index m = S_.cols();
+  const RowMatrix XN = gather_rows(X_, neighbors_, i);
+  const Eigen::RowVectorXd ref = r_.transpose() * XN;
+  const Eigen::VectorXd d = x - ref.transpose();
+  const Eigen::VectorXd tau = block(T_pinv_, i, m).transpose() * ((XN.rowwise() - ref) * d);
+  return reference_parameter(i) + block(P_, i, m) * tau;
+}
+
+}  // namespace mnk::manifold

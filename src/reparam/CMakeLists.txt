@@ -1,0 +1,1 @@
+target_sources(manikin_obj PRIVATE rbf_kernel.cpp)

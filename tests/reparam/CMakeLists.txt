@@ -1,0 +1,1 @@
+manikin_add_gtest(reparam_tests rbf_kernel_test.cpp)
