@@ -10,6 +10,8 @@
 #include "manikin/version.h"
 #include "manikin/common.h"
 #include "manikin/mesh.h"
+#include "manikin/manifold.h"
+#include "manikin/reparam.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,1 +1,1 @@
-manikin_add_gtest(reparam_tests rbf_kernel_test.cpp local_rbf_test.cpp piecewise_rbf_test.cpp kernel_sweep_test.cpp)
+manikin_add_gtest(reparam_tests rbf_kernel_test.cpp local_rbf_test.cpp piecewise_rbf_test.cpp kernel_sweep_test.cpp reparam_capi_test.cpp)
