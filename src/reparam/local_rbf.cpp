@@ -7,9 +7,14 @@
 namespace mnk::reparam {
 
 Eigen::MatrixXd rbf_matrix(const Eigen::MatrixXd& R, RbfKernel kernel, double sigma) {
-  Eigen::MatrixXd Phi(R.rows(), R.cols());
-  for (Eigen::Index b = 0; b < R.cols(); ++b)
-    for (Eigen::Index a = 0; a < R.rows(); ++a) Phi(a, b) = rbf_value(kernel, R(a, b), sigma);
+  // R is symmetric with a zero diagonal: evaluate the kernel once per pair.
+  const Eigen::Index k = R.rows();
+  Eigen::MatrixXd Phi(k, k);
+  const double diag = rbf_value(kernel, 0.0, sigma);
+  for (Eigen::Index b = 0; b < k; ++b) {
+    Phi(b, b) = diag;
+    for (Eigen::Index a = b + 1; a < k; ++a) Phi(a, b) = Phi(b, a) = rbf_value(kernel, R(a, b), sigma);
+  }
   return Phi;
 }
 

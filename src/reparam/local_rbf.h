@@ -8,7 +8,7 @@
 
 namespace mnk::reparam {
 
-// R  k by k pairwise distances of the centres -> Phi_ab = Phi(R_ab).
+// R  k by k pairwise distances of the centres (symmetric, zero diagonal) -> Phi_ab = Phi(R_ab).
 Eigen::MatrixXd rbf_matrix(const Eigen::MatrixXd& R, RbfKernel kernel, double sigma);
 
 // k by k Euclidean distances between the rows of C.
