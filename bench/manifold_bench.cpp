@@ -88,7 +88,7 @@ void BM_ModelBuildSize(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ShapeManifold::learn(X, o));
   state.SetLabel(o.precompute_F ? "F_i precomputed" : "weights only");
 }
-BENCHMARK(BM_ModelBuildSize)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ModelBuildSize)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 
 void BM_RbfSweepOneSpace_k20(benchmark::State& state) {
   const mnk::reparam::testdata::Data d = mnk::reparam::testdata::make(2000, 20, 3);
@@ -106,7 +106,7 @@ void BM_RbfSweepAllSpaces_N5000_k20(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(rp::sweep_kernels(problem, so));
   state.SetLabel("5000 spaces x 6 kernels x 71 sigmas");
 }
-BENCHMARK(BM_RbfSweepAllSpaces_N5000_k20)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_RbfSweepAllSpaces_N5000_k20)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 
 // ---- accuracy report ----
 

@@ -37,22 +37,29 @@ IndexMatrix knn_exact(const Eigen::Ref<const RowMatrix>& X, int k) {
   IndexMatrix result(N, k);
   const Eigen::Index B = block_rows(N);
   Eigen::MatrixXd D;
-  std::vector<int> order(static_cast<std::size_t>(N));
+  Eigen::RowVectorXd dist(N);
+  std::vector<double> heap;  // max-heap of the k smallest screened distances
   std::vector<std::pair<double, int>> cand;
   for (Eigen::Index b0 = 0; b0 < N; b0 += B) {
     const Eigen::Index nb = std::min(B, N - b0);
     D.noalias() = Y.middleRows(b0, nb) * Y.transpose();  // nb by N Gram block
     for (Eigen::Index r = 0; r < nb; ++r) {
       const Eigen::Index i = b0 + r;
-      auto dist = [&](int j) { return sq[i] + sq[j] - 2.0 * D(r, j); };
-      for (int j = 0; j < N; ++j) order[static_cast<std::size_t>(j)] = j;
-      std::nth_element(order.begin(), order.begin() + (k - 1), order.end(),
-                       [&](int a, int c) { return dist(a) < dist(c); });
-      const double kth = dist(order[static_cast<std::size_t>(k - 1)]);
-      const double slack = 2.0 * eps_n * (sq[i] + max_sq);
+      dist = (sq.transpose().array() + sq[i]) - 2.0 * D.row(r).array();
+      heap.assign(dist.data(), dist.data() + k);
+      std::make_heap(heap.begin(), heap.end());
+      for (Eigen::Index j = k; j < N; ++j)
+        if (dist[j] < heap.front()) {
+          std::pop_heap(heap.begin(), heap.end());
+          heap.back() = dist[j];
+          std::push_heap(heap.begin(), heap.end());
+        }
+      // Every sample whose screened distance may, within rounding, undercut the k-th is ranked
+      // by its exact distance.
+      const double limit = heap.front() + 4.0 * eps_n * (sq[i] + max_sq);
       cand.clear();
-      for (int j = 0; j < N; ++j)
-        if (dist(j) <= kth + 2.0 * slack) cand.emplace_back((X.row(i) - X.row(j)).squaredNorm(), j);
+      for (Eigen::Index j = 0; j < N; ++j)
+        if (dist[j] <= limit) cand.emplace_back((X.row(i) - X.row(j)).squaredNorm(), static_cast<int>(j));
       std::sort(cand.begin(), cand.end());
       // Sample i itself has distance exactly 0; any other zero is a duplicate.
       for (const auto& c : cand) {

@@ -107,7 +107,7 @@ ShapeManifold ShapeManifold::learn(const Eigen::Ref<const RowMatrix>& X, const M
   sm.T_pinv_.resize(k, m * N);
   sm.P_.resize(m, m * N);
   sm.G_.setZero(k, m * N);
-  if (o.precompute_F) sm.F_.resize(n, m * N);
+  if (o.precompute_F) sm.F_.setZero(n, m * N);
   sm.P_condition_.assign(static_cast<std::size_t>(N), 0.0);
   const Eigen::RowVectorXd ones = Eigen::RowVectorXd::Ones(k);
   for (int i = 0; i < N; ++i) {
