@@ -93,7 +93,7 @@ ShapeManifold ShapeManifold::learn(const Eigen::Ref<const RowMatrix>& X, const M
 
   // Algorithm 6.1: A = L M, parameters from the eigenvectors 2..m+1 of A A^T.
   const linalg::SparseMatrix A = alignment_L(sm.neighbors_, sm.r_) * alignment_M(spaces);
-  const linalg::SparseMatrix K = (A * linalg::SparseMatrix(A.transpose())).pruned();
+  const linalg::SparseMatrix K = A * linalg::SparseMatrix(A.transpose());
   const AlignmentSpectrum spec = alignment_spectrum(K, m);
   sm.eigenvalues_ = spec.values;
   sm.S_ = spec.vectors * std::sqrt(static_cast<double>(N));
