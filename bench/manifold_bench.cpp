@@ -1,6 +1,6 @@
 // Shape-manifold learning (thesis ch. 6) and the RBF body-size reparameterization (ch. 7).
 // Run (one core):
-//   OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 build/bench/manifold_bench --benchmark_repetitions=5 \
+//   OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 build/bench/manifold_bench --benchmark_repetitions=5
 //     --benchmark_report_aggregates_only=true [--report | --report_only] [--sweep_csv=PATH]
 // --report prints, before the timings, the Swiss-roll accuracy tables, the kernel/sigma chosen
 // by LOOCV with its held-out error, and the time and memory at the model-build size;

@@ -21,6 +21,12 @@ extern "C" {
 
 typedef struct mnk_manifold mnk_manifold;
 
+typedef enum mnk_eigensolver {
+  MNK_EIGENSOLVER_AUTO = 0,         /* shift-invert unless its sparse factor fills in, then Lanczos */
+  MNK_EIGENSOLVER_SHIFT_INVERT = 1, /* ARPACK on (A A^T + delta I)^{-1}: one sparse Cholesky */
+  MNK_EIGENSOLVER_LANCZOS = 2       /* ARPACK on A A^T: no factorization, more iterations */
+} mnk_eigensolver;
+
 typedef enum mnk_manifold_centering {
   MNK_CENTERING_SAMPLE = 0, /* local spaces offset by their own sample (the thesis; exact at samples) */
   MNK_CENTERING_MEAN = 1    /* offset by the neighbourhood mean (LTSA); for comparison */
@@ -34,9 +40,11 @@ typedef struct mnk_manifold_options {
   double explained_variance; /* local variance the estimate must explain, (0, 1); default 0.95 */
   int32_t centering;         /* mnk_manifold_centering; default MNK_CENTERING_SAMPLE */
   int32_t precompute;        /* non-zero (default): keep F_i for reconstruction, N n m doubles;
-                                0: reconstruct through the weights, N n doubles less */
+                                0: reconstruct through the weights (same result, N n m doubles less) */
+  int32_t eigensolver;       /* mnk_eigensolver; default MNK_EIGENSOLVER_AUTO */
 } mnk_manifold_options;
-#define MNK_MANIFOLD_OPTIONS_INIT { MNK_MANIFOLD_OPTIONS_VERSION, 8, 0, 0.95, MNK_CENTERING_SAMPLE, 1 }
+#define MNK_MANIFOLD_OPTIONS_INIT { MNK_MANIFOLD_OPTIONS_VERSION, 8, 0, 0.95, MNK_CENTERING_SAMPLE, 1, \
+                                    MNK_EIGENSOLVER_AUTO }
 MNK_API int mnk_manifold_options_init(mnk_manifold_options *opts, uint32_t version);
 
 /* Learn the manifold of n_samples descriptors of `dimension` doubles each.
@@ -62,8 +70,9 @@ typedef struct mnk_manifold_info {
   double explained_at_dimension;  /* mean local variance fraction explained by m axes */
   double smallest_eigenvalue;     /* lambda_2 of A A^T */
   double largest_eigenvalue;      /* lambda_{m+1} of A A^T */
+  int32_t eigensolver;            /* the mnk_eigensolver that produced them (never AUTO) */
 } mnk_manifold_info;
-#define MNK_MANIFOLD_INFO_INIT { MNK_MANIFOLD_INFO_VERSION, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0 }
+#define MNK_MANIFOLD_INFO_INIT { MNK_MANIFOLD_INFO_VERSION, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0 }
 MNK_API int mnk_manifold_info_init(mnk_manifold_info *info, uint32_t version);
 MNK_API int mnk_manifold_get_info(const mnk_manifold *manifold, mnk_manifold_info *info);
 

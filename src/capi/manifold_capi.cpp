@@ -32,12 +32,15 @@ mnk::manifold::ManifoldOptions to_options(const mnk_manifold_options* opts) {
   }
   if (o.centering != MNK_CENTERING_SAMPLE && o.centering != MNK_CENTERING_MEAN)
     throw mnk::InvalidInputError("centering " + std::to_string(o.centering) + " is not an mnk_manifold_centering");
+  if (o.eigensolver < MNK_EIGENSOLVER_AUTO || o.eigensolver > MNK_EIGENSOLVER_LANCZOS)
+    throw mnk::InvalidInputError("eigensolver " + std::to_string(o.eigensolver) + " is not an mnk_eigensolver");
   mnk::manifold::ManifoldOptions out;
   out.k = o.neighbors;
   out.m = o.dimension;
   out.explained_variance = o.explained_variance;
   out.centering = static_cast<mnk::manifold::Centering>(o.centering);
   out.precompute_F = o.precompute != 0;
+  out.eigensolver = static_cast<mnk::manifold::Eigensolver>(o.eigensolver);
   return out;
 }
 
@@ -101,6 +104,7 @@ int mnk_manifold_get_info(const mnk_manifold* manifold, mnk_manifold_info* info)
     info->explained_at_dimension = m.dimension_estimate().mean_explained[m.dimension() - 1];
     info->smallest_eigenvalue = m.eigenvalues()[0];
     info->largest_eigenvalue = m.eigenvalues()[m.dimension() - 1];
+    info->eigensolver = static_cast<int32_t>(m.eigensolver_used());
   });
 }
 

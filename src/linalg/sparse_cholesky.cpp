@@ -99,6 +99,7 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }
 bool SparseCholesky::factorized() const { return impl_->numeric; }
 const char* SparseCholesky::backend_name() { return "CHOLMOD"; }
+double SparseCholesky::analyzed_factor_nonzeros() const { return impl_->factor ? impl_->common.lnz : -1.0; }
 
 #else  // Eigen backend
 
@@ -137,6 +138,7 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }
 bool SparseCholesky::factorized() const { return impl_->numeric; }
 const char* SparseCholesky::backend_name() { return "EIGEN"; }
+double SparseCholesky::analyzed_factor_nonzeros() const { return -1.0; }
 
 #endif
 

@@ -34,6 +34,8 @@ class SparseCholesky {
 
   Eigen::Index rows() const;
   bool factorized() const;
+  // Nonzeros of the Cholesky factor predicted by analyze(); -1 if the backend does not say.
+  double analyzed_factor_nonzeros() const;
   static const char* backend_name();
 
  private:

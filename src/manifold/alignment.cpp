@@ -44,20 +44,57 @@ SparseMatrix alignment_M(const std::vector<LocalSpace>& spaces) {
   return M;
 }
 
-AlignmentSpectrum alignment_spectrum(const SparseMatrix& K, int m) {
-  const int N = static_cast<int>(K.rows());
-  if (m < 1 || m + 1 >= N)
-    throw InvalidInputError("m = " + std::to_string(m) + " parameters need N > m + 1 samples (N = " + std::to_string(N) + ")");
-  const double mean_diag = K.diagonal().sum() / N;
-  if (!(mean_diag > 0.0)) throw SolverError("the alignment matrix A A^T is zero: every neighbourhood is flat in m dimensions");
-  const double delta = 1e-10 * mean_diag;
-  SparseMatrix shifted = K;
-  for (int i = 0; i < N; ++i) shifted.coeffRef(i, i) += delta;
-  linalg::SparseCholesky chol;
-  chol.compute(shifted);
+namespace {
 
-  // y = P (K + delta I)^{-1} P x with P the projector off the constant vector: the trivial
-  // eigenpair becomes eigenvalue 0 of the operator and never competes with the wanted ones.
+// A start vector off the constants (ARPACK's random start would include them).
+Eigen::VectorXd start_vector(int N) {
+  Eigen::VectorXd start(N);
+  for (int i = 0; i < N; ++i) start[i] = std::sin(1.0 + 9.7236 * i);
+  start.array() -= start.mean();
+  return start;
+}
+
+AlignmentSpectrum to_spectrum(const linalg::EigsResult& res, Eigensolver used) {
+  AlignmentSpectrum out;
+  out.values = res.values;
+  out.vectors = res.vectors;
+  out.op_applications = res.op_applications;
+  out.used = used;
+  return out;
+}
+
+// Lanczos, smallest algebraic eigenvalues, of P K P + c (I - P) (P: projector off the
+// constants): c = max row sum of |K| >= lambda_max moves the trivial eigenpair to the top of
+// the spectrum, where rounding cannot bring it back among the wanted ones.
+AlignmentSpectrum solve_lanczos(const SparseMatrix& K, int m, int max_restarts) {
+  const int N = static_cast<int>(K.rows());
+  const double c = (K.cwiseAbs() * Eigen::VectorXd::Ones(N)).maxCoeff();  // > 0: K is not zero
+  Eigen::VectorXd tmp(N);
+  auto op = [&](const double* x, double* y) {
+    Eigen::Map<const Eigen::VectorXd> xv(x, N);
+    const double mean = xv.mean();
+    tmp = xv.array() - mean;
+    Eigen::Map<Eigen::VectorXd> yv(y, N);
+    yv.noalias() = K * tmp;
+    yv.array() += c * mean - yv.mean();
+  };
+  linalg::EigsOptions o;
+  o.nev = m;
+  o.ncv = std::min(N, std::max(2 * m + 1, 4 * m + 40));  // a wide basis: the wanted end is clustered
+  o.tol = 1e-10;
+  o.max_restarts = max_restarts;
+  o.want_vectors = true;
+  const Eigen::VectorXd start = start_vector(N);
+  o.start = &start;
+  return to_spectrum(linalg::eigs_regular(N, op, "SA", o), Eigensolver::Lanczos);
+}
+
+// `chol` holds the analysis of `shifted` = K + delta I.
+AlignmentSpectrum solve_shift_invert(const SparseMatrix& shifted, int m, linalg::SparseCholesky& chol, double delta) {
+  const int N = static_cast<int>(shifted.rows());
+  chol.factorize(shifted);
+  // y = P (K + delta I)^{-1} P x: the trivial eigenpair becomes eigenvalue 0 of the operator
+  // and never competes with the wanted ones.
   Eigen::VectorXd tmp(N);
   auto op = [&](const double* x, double* y) {
     Eigen::Map<const Eigen::VectorXd> xv(x, N);
@@ -68,18 +105,34 @@ AlignmentSpectrum alignment_spectrum(const SparseMatrix& K, int m) {
   linalg::EigsOptions o;
   o.nev = m;
   o.want_vectors = true;
-  // A start vector off the constants (ARPACK's random start would include them).
-  Eigen::VectorXd start(N);
-  for (int i = 0; i < N; ++i) start[i] = std::sin(1.0 + 0.7548776662466927 * i * 12.9898);
-  start.array() -= start.mean();
+  const Eigen::VectorXd start = start_vector(N);
   o.start = &start;
-  const linalg::EigsResult res = linalg::eigs_shift_invert(N, -delta, op, linalg::LinearOp(), o);
+  return to_spectrum(linalg::eigs_shift_invert(N, -delta, op, linalg::LinearOp(), o), Eigensolver::ShiftInvert);
+}
 
-  AlignmentSpectrum out;
-  out.values = res.values;
-  out.vectors = res.vectors;
-  out.op_applications = res.op_applications;
-  return out;
+}  // namespace
+
+AlignmentSpectrum alignment_spectrum(const SparseMatrix& K, int m, Eigensolver solver) {
+  const int N = static_cast<int>(K.rows());
+  if (m < 1 || m + 1 >= N)
+    throw InvalidInputError("m = " + std::to_string(m) + " parameters need N > m + 1 samples (N = " + std::to_string(N) + ")");
+  const double mean_diag = K.diagonal().sum() / N;
+  if (!(mean_diag > 0.0)) throw SolverError("the alignment matrix A A^T is zero: every neighbourhood is flat in m dimensions");
+  if (solver == Eigensolver::Lanczos) return solve_lanczos(K, m, 3000);
+  const double delta = 1e-10 * mean_diag;
+  SparseMatrix shifted = K;
+  for (int i = 0; i < N; ++i) shifted.coeffRef(i, i) += delta;
+  linalg::SparseCholesky chol;
+  chol.analyze(shifted);
+  const double lnz = chol.analyzed_factor_nonzeros();
+  if (solver == Eigensolver::Auto && lnz > kDenseFactorFraction * 0.5 * N * (N + 1.0)) {
+    try {
+      return solve_lanczos(K, m, 300);
+    } catch (const ConvergenceError&) {
+      // fall through to the factorization
+    }
+  }
+  return solve_shift_invert(shifted, m, chol, delta);
 }
 
 }  // namespace mnk::manifold

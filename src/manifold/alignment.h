@@ -17,15 +17,27 @@ linalg::SparseMatrix alignment_L(const IndexMatrix& neighbors, const Eigen::Vect
 // M  kN by kN block diagonal, block i = I_k - T_i^+ T_i.
 linalg::SparseMatrix alignment_M(const std::vector<LocalSpace>& spaces);
 
+// How the m smallest nontrivial eigenpairs of A A^T are found.
+//  ShiftInvert: Lanczos on (K + delta I)^{-1}, few iterations, one sparse Cholesky factorization;
+//    best when the factor stays sparse (low intrinsic dimension, the Swiss roll).
+//  Lanczos: Lanczos on K itself, many cheap iterations, no factorization; best when the factor
+//    fills in (high-dimensional shape spaces: k = 30, m = 10 fills it almost completely).
+//  Auto: ShiftInvert unless the analysed factor is more than kDenseFactorFraction dense, then
+//    Lanczos, falling back to ShiftInvert if Lanczos does not converge within its budget.
+enum class Eigensolver { Auto = 0, ShiftInvert = 1, Lanczos = 2 };
+constexpr double kDenseFactorFraction = 0.2;
+
 struct AlignmentSpectrum {
   Eigen::VectorXd values;  // the m eigenvalues lambda_2 .. lambda_{m+1} of A A^T, ascending
   Eigen::MatrixXd vectors; // N by m unit eigenvectors, each orthogonal to the constant vector
   int op_applications = 0;
+  Eigensolver used = Eigensolver::ShiftInvert;
 };
 
 // The m smallest eigenpairs of K = A A^T after the trivial one (the constant vector, eigenvalue
-// 0). Shift-invert Lanczos (ARPACK) with (K + delta I)^{-1}, delta a tiny multiple of K's mean
-// diagonal, restricted to the complement of the constants (the "1/lambda" form of section 6.3).
-AlignmentSpectrum alignment_spectrum(const linalg::SparseMatrix& K, int m);
+// 0), by ARPACK restricted to the complement of the constants. Shift-invert uses
+// (K + delta I)^{-1}, delta a tiny multiple of K's mean diagonal (the "1/lambda" form of
+// section 6.3).
+AlignmentSpectrum alignment_spectrum(const linalg::SparseMatrix& K, int m, Eigensolver solver = Eigensolver::Auto);
 
 }  // namespace mnk::manifold

@@ -24,6 +24,8 @@ void check_options(Eigen::Index N, Eigen::Index n, const ManifoldOptions& o) {
   if (o.m < 0 || (o.m > 0 && o.m > o.k - 2))
     throw InvalidInputError("m = " + std::to_string(o.m) + " must lie in [1, k - 2 = " + std::to_string(o.k - 2) +
                             "] (0 = estimate): a local space of k samples has k - 1 directions and needs one spare");
+  if (o.eigensolver != Eigensolver::Auto && o.eigensolver != Eigensolver::ShiftInvert && o.eigensolver != Eigensolver::Lanczos)
+    throw InvalidInputError("unknown eigensolver " + std::to_string(static_cast<int>(o.eigensolver)));
   if (o.centering != Centering::Sample && o.centering != Centering::Mean)
     throw InvalidInputError("unknown centering " + std::to_string(static_cast<int>(o.centering)));
 }
@@ -94,8 +96,9 @@ ShapeManifold ShapeManifold::learn(const Eigen::Ref<const RowMatrix>& X, const M
   // Algorithm 6.1: A = L M, parameters from the eigenvectors 2..m+1 of A A^T.
   const linalg::SparseMatrix A = alignment_L(sm.neighbors_, sm.r_) * alignment_M(spaces);
   const linalg::SparseMatrix K = A * linalg::SparseMatrix(A.transpose());
-  const AlignmentSpectrum spec = alignment_spectrum(K, m);
+  const AlignmentSpectrum spec = alignment_spectrum(K, m, o.eigensolver);
   sm.eigenvalues_ = spec.values;
+  sm.eigensolver_used_ = spec.used;
   sm.S_ = spec.vectors * std::sqrt(static_cast<double>(N));
   for (int c = 0; c < m; ++c) {
     Eigen::Index at = 0;

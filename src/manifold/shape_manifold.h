@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "manifold/alignment.h"
 #include "manifold/intrinsic_dimension.h"
 #include "manifold/local_space.h"
 #include "manifold/point_index.h"
@@ -21,6 +22,7 @@ struct ManifoldOptions {
   double explained_variance = 0.95;   // threshold of the dimension estimate, (0, 1)
   Centering centering = Centering::Sample;
   bool precompute_F = true;           // keep F_i (n by m each: N n m doubles) for reconstruct()
+  Eigensolver eigensolver = Eigensolver::Auto;
 };
 
 // An affine combination x = sum_j w_j x_{indices[j]}, sum_j w_j = 1.
@@ -48,6 +50,7 @@ class ShapeManifold {
   const IndexMatrix& neighbors() const { return neighbors_; }  // N by k, row i starts with i
   const DimensionEstimate& dimension_estimate() const { return estimate_; }
   const Eigen::VectorXd& eigenvalues() const { return eigenvalues_; }  // lambda_2..lambda_{m+1}
+  Eigensolver eigensolver_used() const { return eigensolver_used_; }
 
   // The local space Algorithm 6.2 uses for s: the sample with the nearest parameter.
   int local_space_of(const Eigen::Ref<const Eigen::VectorXd>& s) const;
@@ -82,6 +85,7 @@ class ShapeManifold {
   std::vector<double> P_condition_;
   DimensionEstimate estimate_;
   Eigen::VectorXd eigenvalues_;
+  Eigensolver eigensolver_used_ = Eigensolver::ShiftInvert;
   PointIndex parameter_index_;
 };
 

@@ -99,11 +99,11 @@ TEST(ManifoldCapi, ReportsErrors) {
   Learned l;
   mnk_manifold_options o2 = MNK_MANIFOLD_OPTIONS_INIT;
   o2.dimension = 2;
-  learn(l, 200, &o2);
+  learn(l, 400, &o2);
   double s[3] = {0, 0, 0}, x[3];
   size_t needed = 0;
   EXPECT_EQ(mnk_manifold_reconstruct(l.m, s, 3, x, 3, &needed), MNK_EINVAL);
-  EXPECT_EQ(mnk_manifold_reconstruct(l.m, s, 2, x, 2, &needed), MNK_EBUFS);
+  EXPECT_EQ(mnk_manifold_reconstruct(l.m, s, 2, x, 2, &needed), MNK_EBUFS) << mnk_error_last()->message;
   EXPECT_EQ(needed, 3u);
   EXPECT_EQ(mnk_manifold_reconstruct(nullptr, s, 2, x, 3, &needed), MNK_EINVAL);
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <limits>
 
 #include "core/error.h"
@@ -181,6 +182,40 @@ TEST(ShapeManifold, RejectsBadQueries) {
   EXPECT_THROW(sm.reconstruct(Eigen::VectorXd::Zero(3)), InvalidInputError);
   EXPECT_THROW(sm.reconstruct(Eigen::Vector2d(std::numeric_limits<double>::infinity(), 0)), InvalidInputError);
   EXPECT_THROW(sm.project(Eigen::VectorXd::Zero(2)), InvalidInputError);
+}
+
+}  // namespace
+}  // namespace mnk::manifold
+
+namespace mnk::manifold {
+namespace {
+
+// A 4-dimensional nonlinear manifold in R^40 (x_j = sin(w_j . z + b_j)): k = 20 fills the
+// Cholesky factor, so Auto takes Lanczos; both solvers must span the same parameter space.
+TEST(ShapeManifold, LanczosAndShiftInvertAgree) {
+  test::Rng rng(21);
+  const int N = 500, n = 40, d = 4;
+  Eigen::MatrixXd W(d, n);
+  Eigen::RowVectorXd b(n);
+  for (Eigen::Index i = 0; i < W.size(); ++i) W.data()[i] = 0.7 * rng.normal();
+  for (int j = 0; j < n; ++j) b[j] = 6.283185307179586 * rng.uniform();
+  RowMatrix Z(N, d);
+  for (Eigen::Index i = 0; i < Z.size(); ++i) Z.data()[i] = rng.uniform();
+  const RowMatrix X = ((Z * W).rowwise() + b).array().sin().matrix();
+  ManifoldOptions o = options(20, 4);
+  o.eigensolver = Eigensolver::ShiftInvert;
+  const ShapeManifold a = ShapeManifold::learn(X, o);
+  o.eigensolver = Eigensolver::Lanczos;
+  const ShapeManifold l = ShapeManifold::learn(X, o);
+  o.eigensolver = Eigensolver::Auto;
+  EXPECT_EQ(ShapeManifold::learn(X, o).eigensolver_used(), Eigensolver::Lanczos);
+  EXPECT_EQ(ShapeManifold::learn(test::swiss_roll(800, 0.05, 2014).X, options(8, 2)).eigensolver_used(),
+            Eigensolver::ShiftInvert);
+  EXPECT_LT((a.eigenvalues() - l.eigenvalues()).norm(), 1e-8 * a.eigenvalues().norm());
+  // Same subspace: the singular values of S_a^T S_l / N are all 1.
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(a.parameters().transpose() * l.parameters() / N).singularValues();
+  EXPECT_NEAR(sv.minCoeff(), 1.0, 1e-6);
+  EXPECT_NEAR(sv.maxCoeff(), 1.0, 1e-6);
 }
 
 }  // namespace
