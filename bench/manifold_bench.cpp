@@ -4,13 +4,16 @@
 //     --benchmark_report_aggregates_only=true [--report | --report_only] [--sweep_csv=PATH]
 // --report prints, before the timings, the Swiss-roll accuracy tables, the kernel/sigma chosen
 // by LOOCV with its held-out error, and the time and memory at the model-build size;
-// --sweep_csv writes the Swiss-roll sigma sweep (the data of thesis Figs. 7.2-7.3).
+// --sweep_csv writes the Swiss-roll sigma sweep (the data of thesis Figs. 7.2-7.3) to PATH and
+// every local space's LOOCV and condition number to PATH.spaces.csv.
 // On a shared machine compare the CPU column: wall time includes other processes. Thesis figures (i7 3.07 GHz,
 // 2013): Swiss roll N = 800, k = 8, m = 2 in 0.267 s (LTSA 0.248 s); target here <= 30 ms.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -150,15 +153,32 @@ double rbf_rms(const rp::PiecewiseRbf& f, const HeldOut& h, double* nearest_rms)
   return std::sqrt(err / static_cast<double>(h.U.rows()));
 }
 
+// Mean over local spaces of each space's smallest LOOCV over sigma (the thesis' "average of
+// minimum errors", section 7.3.2).
+double mean_of_minima(const rp::SweepResult& r, rp::RbfKernel kernel) {
+  double sum = 0.0;
+  for (std::size_t b = 0; b < r.spaces.size(); ++b) {
+    double best = INFINITY;
+    for (std::size_t a = 0; a < r.rows.size(); ++a)
+      if (r.rows[a].kernel == kernel && std::isfinite(r.loocv[a][b])) best = std::min(best, r.loocv[a][b]);
+    sum += best;
+  }
+  return sum / static_cast<double>(r.spaces.size());
+}
+
 void rbf_table(const char* title, const rp::RbfProblem& problem, const HeldOut& held, const std::string& csv) {
-  const rp::SweepOptions so;
+  rp::SweepOptions so;
+  so.keep_per_space = true;
   const auto t0 = std::chrono::steady_clock::now();
   const rp::SweepResult r = rp::sweep_kernels(problem, so);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!csv.empty()) rp::write_sweep_csv(r, csv);
+  if (!csv.empty()) {
+    rp::write_sweep_csv(r, csv);
+    rp::write_sweep_per_space_csv(r, csv + ".spaces.csv");
+  }
   std::printf("\n== RBF reparameterization: %s (N = %d, k = %d; sweep %.2f s) ==\n", title,
               static_cast<int>(problem.Z.rows()), static_cast<int>(problem.neighbors.cols()), secs);
-  std::printf("kernel                best sigma  mean LOOCV   max cond   held-out RMS\n");
+  std::printf("kernel                best sigma  mean LOOCV   max cond   mean of per-space minima   held-out RMS\n");
   double nearest = 0.0;
   for (rp::RbfKernel kernel : so.kernels) {
     int best = -1;
@@ -172,8 +192,9 @@ void rbf_table(const char* title, const rp::RbfProblem& problem, const HeldOut& 
     }
     const rp::SweepRow& row = r.rows[static_cast<std::size_t>(best)];
     const rp::PiecewiseRbf f = rp::PiecewiseRbf::fit(problem, row.kernel, row.sigma);
-    std::printf("%-21s %9.4g  %10.4g  %9.3g   %.4f%s\n", rp::kernel_name(kernel), row.sigma, row.mean_loocv,
-                row.max_condition, rbf_rms(f, held, &nearest), best == r.best ? "   <- chosen" : "");
+    std::printf("%-21s %9.4g  %10.4g  %9.3g   %10.4g                 %.4f%s\n", rp::kernel_name(kernel), row.sigma,
+                row.mean_loocv, row.max_condition, mean_of_minima(r, kernel), rbf_rms(f, held, &nearest),
+                best == r.best ? "   <- chosen" : "");
   }
   std::printf("nearest sample's parameter (no RBF): held-out RMS %.4f\n", nearest);
 }
