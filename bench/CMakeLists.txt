@@ -15,3 +15,4 @@ target_compile_definitions(manikin_bench_support PUBLIC MANIKIN_DEFAULT_SHARED_D
 manikin_add_benchmark(mesh_io_bench mesh_io_bench.cpp)
 manikin_add_benchmark(measure_bench measure_bench.cpp)
 manikin_add_benchmark(model_file_bench model_file_bench.cpp)
+manikin_add_benchmark(manifold_bench manifold_bench.cpp)

@@ -29,3 +29,6 @@ if(NOT MANIKIN_SANITIZE)  # the consumer would need the sanitizer runtime too
   add_subdirectory(install)
 endif()
 add_subdirectory(abi)
+add_subdirectory(manifold)
+add_subdirectory(reparam)
+#add_subdirectory(install)

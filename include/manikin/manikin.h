@@ -13,6 +13,8 @@
 #include "manikin/measure.h"
 #include "manikin/render.h"
 #include "manikin/model.h"
+#include "manikin/manifold.h"
+#include "manikin/reparam.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,8 +1,10 @@
 # One C API file per capability.
 target_sources(manikin_obj PRIVATE
   error_capi.cpp
+  manifold_capi.cpp
   measure_capi.cpp
   mesh_capi.cpp
   model_capi.cpp
   render_capi.cpp
+  reparam_capi.cpp
 )
