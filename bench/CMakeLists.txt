@@ -7,7 +7,7 @@ function(manikin_add_benchmark name)
   target_compile_definitions(${name} PRIVATE MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")
 endfunction()
 
-add_library(manikin_bench_support STATIC ${PROJECT_SOURCE_DIR}/tests/support/test_meshes.cpp)
+add_library(manikin_bench_support STATIC ${PROJECT_SOURCE_DIR}/tests/support/test_meshes.cpp ${PROJECT_SOURCE_DIR}/tests/support/makehuman_bodies.cpp)
 target_link_libraries(manikin_bench_support PUBLIC manikin_static)
 target_include_directories(manikin_bench_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(manikin_bench_support PUBLIC MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")

@@ -1,7 +1,7 @@
 # Tests mirror src/: tests/<capability>/ holds the tests of src/<capability>/.
 include(GoogleTest)
 
-add_library(manikin_test_support STATIC support/test_meshes.cpp)
+add_library(manikin_test_support STATIC support/test_meshes.cpp support/makehuman_bodies.cpp)
 target_link_libraries(manikin_test_support PUBLIC manikin_static)
 target_include_directories(manikin_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(manikin_test_support PUBLIC MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")
@@ -18,6 +18,7 @@ endfunction()
 add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)
+add_subdirectory(iic)
 #add_subdirectory(capi)
 #add_subdirectory(header)
 #add_subdirectory(cli)
