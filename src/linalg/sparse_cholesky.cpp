@@ -96,6 +96,46 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
   cholmod_free_dense(&x, &impl_->common);
 }
 
+struct SolveWorkspace::Impl {
+  cholmod_common common;
+  cholmod_dense* x = nullptr;
+  cholmod_dense* y = nullptr;
+  cholmod_dense* e = nullptr;
+  Impl() {
+    cholmod_start(&common);
+    common.print = 0;
+    common.error_handler = nullptr;
+  }
+  ~Impl() {
+    cholmod_free_dense(&x, &common);
+    cholmod_free_dense(&y, &common);
+    cholmod_free_dense(&e, &common);
+    cholmod_finish(&common);
+  }
+};
+
+void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, SolveWorkspace& workspace) const {
+  if (!impl_->numeric) throw InternalError("solve() before a successful factorize()");
+  if (B.rows() != impl_->n) throw InvalidInputError("right-hand side has the wrong number of rows");
+  if (B.cols() == 0) return;
+  SolveWorkspace::Impl& w = *workspace.impl_;
+  cholmod_dense b{};
+  b.nrow = static_cast<size_t>(B.rows());
+  b.ncol = static_cast<size_t>(B.cols());
+  b.nzmax = b.nrow * b.ncol;
+  b.d = static_cast<size_t>(B.outerStride());
+  b.x = B.data();
+  b.xtype = CHOLMOD_REAL;
+  b.dtype = CHOLMOD_DOUBLE;
+  // cholmod_solve2 reuses x, y and e when their sizes fit, so repeated solves do not allocate.
+  if (!cholmod_solve2(CHOLMOD_A, impl_->factor, &b, nullptr, &w.x, nullptr, &w.y, &w.e, &w.common))
+    throw SolverError("CHOLMOD solve failed (status " + std::to_string(w.common.status) + ")");
+  const double* xv = static_cast<const double*>(w.x->x);
+  const auto ld = static_cast<Eigen::Index>(w.x->d);
+  for (Eigen::Index c = 0; c < B.cols(); ++c)
+    for (Eigen::Index r = 0; r < B.rows(); ++r) B(r, c) = xv[c * ld + r];
+}
+
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }
 bool SparseCholesky::factorized() const { return impl_->numeric; }
 const char* SparseCholesky::backend_name() { return "CHOLMOD"; }
@@ -134,11 +174,23 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
   B = impl_->ldlt.solve(Eigen::MatrixXd(B));
 }
 
+struct SolveWorkspace::Impl {};
+
+// Eigen's solve is const and keeps no scratch state, so it is already thread-safe.
+void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, SolveWorkspace&) const {
+  solve_in_place(B);
+}
+
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }
 bool SparseCholesky::factorized() const { return impl_->numeric; }
 const char* SparseCholesky::backend_name() { return "EIGEN"; }
 
 #endif
+
+SolveWorkspace::SolveWorkspace() : impl_(std::make_unique<Impl>()) {}
+SolveWorkspace::~SolveWorkspace() = default;
+SolveWorkspace::SolveWorkspace(SolveWorkspace&&) noexcept = default;
+SolveWorkspace& SolveWorkspace::operator=(SolveWorkspace&&) noexcept = default;
 
 SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;

@@ -11,6 +11,22 @@ namespace mnk::linalg {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+// Scratch memory for SparseCholesky::solve_in_place(B, workspace). One factorization may be
+// solved against from several threads at once when each thread brings its own workspace; a
+// reused workspace also saves the allocations of a solve.
+class SolveWorkspace {
+ public:
+  SolveWorkspace();
+  ~SolveWorkspace();
+  SolveWorkspace(SolveWorkspace&&) noexcept;
+  SolveWorkspace& operator=(SolveWorkspace&&) noexcept;
+
+ private:
+  friend class SparseCholesky;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 class SparseCholesky {
  public:
   SparseCholesky();
@@ -31,6 +47,9 @@ class SparseCholesky {
   // X = A^{-1} B for n by k B.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const;
+  // The same, thread-safe for distinct workspaces (the plain forms share one scratch area
+  // inside this object and must not run concurrently).
+  void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, SolveWorkspace& workspace) const;
 
   Eigen::Index rows() const;
   bool factorized() const;

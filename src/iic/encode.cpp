@@ -1,0 +1,47 @@
+#include "iic/encode.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "iic/geometry.h"
+
+namespace mnk::iic {
+
+Eigen::Matrix3d relative_rotation(const Eigen::Vector3d& e_loc, double theta, double phi) {
+  return rotation(e_loc, theta) * rotation(Eigen::Vector3d::UnitZ(), phi);
+}
+
+Coordinates encode(const Topology& topology, const MatrixX3d& V) {
+  if (V.rows() != topology.vertex_count())
+    throw InvalidInputError("IIC encode: the mesh has " + std::to_string(V.rows()) +
+                            " vertices, the topology " + std::to_string(topology.vertex_count()));
+  if (!V.allFinite()) throw InvalidInputError("IIC encode: vertex positions are not all finite");
+  const MatrixX3i& F = topology.faces();
+  std::vector<Eigen::Matrix3d> frames(static_cast<std::size_t>(F.rows()));
+  for (Eigen::Index f = 0; f < F.rows(); ++f) frames[static_cast<std::size_t>(f)] = face_frame(V, F, f);
+
+  const MatrixX2i& E = topology.edges();
+  const MatrixX2i& EF = topology.edge_faces();
+  Coordinates x(E.rows(), 3);
+  for (Eigen::Index e = 0; e < E.rows(); ++e) {
+    const Eigen::Vector3d d = (V.row(E(e, 1)) - V.row(E(e, 0))).transpose();
+    const double l = d.norm();
+    if (!(l > 0)) throw MeshError("IIC encode: edge " + std::to_string(e) + " has zero length");
+    x(e, 0) = l;
+    x(e, 1) = x(e, 2) = 0.0;
+    if (topology.is_boundary_edge(e)) continue;
+    const Eigen::Matrix3d& L = frames[static_cast<std::size_t>(EF(e, 0))];
+    const Eigen::Matrix3d& R = frames[static_cast<std::size_t>(EF(e, 1))];
+    const Eigen::Vector3d axis = d / l;
+    const Eigen::Vector3d nR = R.col(2), nL = L.col(2);
+    const double theta = wrap_pi(std::atan2(axis.dot(nR.cross(nL)), nR.dot(nL)));
+    const Eigen::Vector3d aL1 = rotation(axis, -theta) * L.col(0);
+    const Eigen::Vector3d aR = R.col(0);
+    x(e, 1) = theta;
+    x(e, 2) = wrap_2pi(std::atan2(nR.dot(aR.cross(aL1)), aR.dot(aL1)));
+  }
+  return x;
+}
+
+}  // namespace mnk::iic

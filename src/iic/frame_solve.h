@@ -1,0 +1,64 @@
+// The frame system of eq. 4.5: minimize over per-face 3x3 matrices X_f
+//   sum over interior edges ||X_L - X_R T_e||_F^2 + sum over soft faces w_f ||X_f - H_f||_F^2,
+// with X_f = H_f fixed at hard faces; T_e = relative_rotation(...) of encode.h.
+//
+// Two solvers for the same least-squares problem:
+//  - solve_frames_gauged (the default, fast): its system matrix depends on the angles, but in
+//    the gauge X_f = Y_f G_f, with rotations G_f close to the solution, it becomes the fixed
+//    scalar face Laplacian (x) I3 plus a small perturbation. G is found by propagating T_e along
+//    a spanning tree and then by Gauss-Newton steps of the linearized rotation problem, each one
+//    solve with the per-topology factorized face Laplacian; the exact eq. 4.5 system is then
+//    solved by conjugate gradients preconditioned with that same factorization. Nothing is
+//    factorized per body.
+//  - solve_frames_direct: assembles and factorizes the full 3F x 3F system (the straightforward
+//    decoder, reference and fallback).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "iic/iic_topology.h"
+#include "linalg/sparse_cholesky.h"
+
+namespace mnk::iic {
+
+// Targets of a frame solve, aligned with the FaceSystem's pattern: hard[i] for pattern.hard[i],
+// soft[i] for pattern.soft[i]; uniform (one per face) when pattern.uniform > 0.
+struct FrameTargets {
+  std::vector<Eigen::Matrix3d> hard, soft;
+  const std::vector<Eigen::Matrix3d>* uniform = nullptr;
+};
+
+struct FrameSolveSettings {
+  int gauge_steps = 2;            // Gauss-Newton steps on the gauge before CG
+  double tolerance = 1e-10;       // CG stops at ||b - A y|| <= tolerance * ||b||
+  int max_iterations = 300;
+};
+
+struct FrameSolveStats {
+  int gauge_steps = 0;
+  int iterations = 0;
+  double relative_residual = 0.0;
+  bool converged = false;
+};
+
+// The unnormalized LS frames X (one per face). Hard faces get their targets.
+std::vector<Eigen::Matrix3d> solve_frames_gauged(const IicTopology& topo, const FaceSystem& system,
+                                                 const std::vector<Eigen::Matrix3d>& T,
+                                                 const FrameTargets& targets,
+                                                 const FrameSolveSettings& settings,
+                                                 linalg::SolveWorkspace& ws, FrameSolveStats* stats);
+
+// Keeps the symbolic analysis of the last pattern it saw.
+class DirectFrameSolver {
+ public:
+  std::vector<Eigen::Matrix3d> solve(const IicTopology& topo, const FaceSystem& system,
+                                     const std::vector<Eigen::Matrix3d>& T, const FrameTargets& targets);
+
+ private:
+  Pattern analysed_;
+  bool has_analysis_ = false;
+  linalg::SparseCholesky factor_;
+};
+
+}  // namespace mnk::iic

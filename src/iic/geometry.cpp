@@ -1,0 +1,110 @@
+#include "iic/geometry.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+
+namespace mnk::iic {
+
+Eigen::Matrix3d face_frame(const MatrixX3d& V, const MatrixX3i& F, Eigen::Index f) {
+  const Eigen::Vector3d p0 = V.row(F(f, 0)).transpose(), p1 = V.row(F(f, 1)).transpose(),
+                        p2 = V.row(F(f, 2)).transpose();
+  const Eigen::Vector3d e0 = p1 - p0, e2 = p2 - p0;
+  const Eigen::Vector3d n = e0.cross(e2);
+  const double scale = e0.squaredNorm() * e2.squaredNorm();
+  if (!(n.squaredNorm() > 1e-28 * scale) || !(scale > 0))
+    throw MeshError("face " + std::to_string(f) + " has zero area; IIC needs a frame per face");
+  Eigen::Matrix3d frame;
+  frame.col(0) = e0.normalized();
+  frame.col(2) = n.normalized();
+  frame.col(1) = frame.col(2).cross(frame.col(0));
+  return frame;
+}
+
+std::array<Eigen::Vector3d, 3> local_edge_vectors(const Eigen::Vector3d& l, bool* flat) {
+  // Corner 0 at the origin, corner 1 on +x, corner 2 above the x axis (counter-clockwise).
+  const double c_raw = (l[0] * l[0] + l[2] * l[2] - l[1] * l[1]) / (2.0 * l[0] * l[2]);
+  const double c = std::clamp(c_raw, -1.0, 1.0);
+  if (flat) *flat = !(c_raw > -1.0 && c_raw < 1.0);
+  const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+  const Eigen::Vector3d p1(l[0], 0.0, 0.0), p2(l[2] * c, l[2] * s, 0.0);
+  return {p1, Eigen::Vector3d(p2 - p1), Eigen::Vector3d(-p2)};
+}
+
+Eigen::Matrix3d rotation(const Eigen::Vector3d& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+}
+
+Eigen::Matrix3d rotation_exp(const Eigen::Vector3d& w) {
+  const double t = w.norm();
+  if (t < 1e-300) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(t, w / t).toRotationMatrix();
+}
+
+Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+Eigen::Matrix3d orthonormalize(const Eigen::Matrix3d& X, Orthonormalization method) {
+  const double scale = X.norm();
+  auto fail = [] { throw SolverError("a reconstructed face frame is rank deficient"); };
+  if (!(scale > 0) || !std::isfinite(scale)) fail();
+  Eigen::Matrix3d Q;
+  switch (method) {
+    case Orthonormalization::QR: {  // modified Gram-Schmidt in column order = QR, R_ii > 0
+      Q.col(0) = X.col(0);
+      for (int k = 0; k < 3; ++k) {
+        Eigen::Vector3d q = X.col(k);
+        for (int j = 0; j < k; ++j) q -= Q.col(j).dot(q) * Q.col(j);
+        const double nq = q.norm();
+        if (!(nq > 1e-12 * scale)) fail();
+        Q.col(k) = q / nq;
+      }
+      if (Q.determinant() < 0) Q.col(2) = -Q.col(2);  // X is near a rotation: cannot flip sign
+      break;
+    }
+    case Orthonormalization::GramSchmidt: {
+      const double nn = X.col(2).norm();
+      if (!(nn > 1e-12 * scale)) fail();
+      Q.col(2) = X.col(2) / nn;
+      const Eigen::Vector3d a = X.col(1).cross(Q.col(2));
+      if (!(a.norm() > 1e-12 * scale)) fail();
+      Q.col(0) = a.normalized();
+      Q.col(1) = Q.col(2).cross(Q.col(0));
+      break;
+    }
+    case Orthonormalization::SVD: {
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(X, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      if (!(svd.singularValues()(2) > 1e-12 * scale)) fail();
+      Eigen::Matrix3d U = svd.matrixU();
+      if ((U * svd.matrixV().transpose()).determinant() < 0) U.col(2) = -U.col(2);
+      Q = U * svd.matrixV().transpose();
+      break;
+    }
+    default:
+      throw InvalidInputError("unknown orthonormalization method");
+  }
+  return Q;
+}
+
+double wrap_pi(double a) {
+  const double two_pi = 2.0 * M_PI;
+  double r = std::fmod(a + M_PI, two_pi);
+  if (r < 0) r += two_pi;
+  r -= M_PI;
+  return r >= M_PI ? -M_PI : r;
+}
+
+double wrap_2pi(double a) {
+  const double two_pi = 2.0 * M_PI;
+  double r = std::fmod(a, two_pi);
+  if (r < 0) r += two_pi;
+  return r >= two_pi ? 0.0 : r;
+}
+
+}  // namespace mnk::iic

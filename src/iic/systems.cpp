@@ -1,0 +1,111 @@
+#include "iic/systems.h"
+
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <string>
+
+#include "core/error.h"
+
+namespace mnk::iic {
+
+std::vector<DualEdge> dual_edges(const Topology& topology) {
+  const MatrixX2i& EF = topology.edge_faces();
+  const MatrixX3i& FE = topology.face_edges();
+  auto slot = [&](int32_t f, Eigen::Index e) {
+    for (int8_t k = 0; k < 3; ++k)
+      if (FE(f, k) == e) return k;
+    throw InternalError("face_edges disagrees with edge_faces");
+  };
+  std::vector<DualEdge> out;
+  out.reserve(static_cast<std::size_t>(topology.edge_count()));
+  for (Eigen::Index e = 0; e < topology.edge_count(); ++e) {
+    if (topology.is_boundary_edge(e)) continue;
+    const int32_t L = EF(e, 0), R = EF(e, 1);
+    out.push_back({static_cast<int32_t>(e), R, L, slot(R, e), slot(L, e)});
+  }
+  return out;
+}
+
+IndexedSystem::IndexedSystem(Pattern pattern, Eigen::Index n, const char* what)
+    : pattern_(std::move(pattern)), free_index_(static_cast<std::size_t>(n), 0) {
+  const std::string w(what);
+  auto check_sorted = [&](const std::vector<int32_t>& v, const char* kind) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (v[i] < 0 || v[i] >= n)
+        throw InvalidInputError(std::string(kind) + " " + w + " index " + std::to_string(v[i]) +
+                                " is outside [0, " + std::to_string(n) + ")");
+      if (i > 0 && v[i] <= v[i - 1])
+        throw InvalidInputError(std::string(kind) + " " + w + " " + std::to_string(v[i]) + " is repeated");
+    }
+  };
+  check_sorted(pattern_.hard, "hard");
+  check_sorted(pattern_.soft, "soft");
+  if (pattern_.soft_weights.size() != pattern_.soft.size())
+    throw InternalError("soft weights do not match soft indices");
+  if (!(pattern_.uniform >= 0.0) || !std::isfinite(pattern_.uniform))
+    throw InvalidInputError("uniform weight must be finite and >= 0");
+  for (int32_t h : pattern_.hard) free_index_[static_cast<std::size_t>(h)] = -1;
+  for (int32_t& fi : free_index_)
+    if (fi == 0) fi = static_cast<int32_t>(n_free_++);
+    else fi = -1;
+  if (n_free_ == 0) throw InvalidInputError("every " + w + " is hard: nothing to solve for");
+  soft_weight_ = Eigen::VectorXd::Constant(n_free_, pattern_.uniform);
+  for (std::size_t i = 0; i < pattern_.soft.size(); ++i) {
+    const double wt = pattern_.soft_weights[i];
+    if (!(wt > 0.0) || !std::isfinite(wt))
+      throw InvalidInputError("soft " + w + " weight " + std::to_string(wt) + " must be finite and > 0");
+    const int32_t fi = free_index_[static_cast<std::size_t>(pattern_.soft[i])];
+    if (fi < 0)
+      throw InvalidInputError(w + " " + std::to_string(pattern_.soft[i]) + " is both hard and soft");
+    soft_weight_[fi] += wt;
+  }
+}
+
+void IndexedSystem::factorize(std::vector<Eigen::Triplet<double>>& triplets) {
+  for (Eigen::Index i = 0; i < n_free_; ++i)
+    if (soft_weight_[i] != 0.0) triplets.emplace_back(i, i, soft_weight_[i]);
+  linalg::SparseMatrix A(n_free_, n_free_);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  A.makeCompressed();
+  try {
+    factor_.compute(A);
+  } catch (const SolverError&) {
+    throw SolverError("the constraints leave a part of the mesh free to move rigidly "
+                      "(add a hard or soft constraint there, or check that the mesh is connected)");
+  }
+}
+
+FaceSystem::FaceSystem(const Topology& topology, const std::vector<DualEdge>& dual, Pattern pattern)
+    : IndexedSystem(std::move(pattern), topology.face_count(), "face") {
+  degree_ = Eigen::VectorXd::Zero(n_free_);
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(dual.size() * 2 + static_cast<std::size_t>(n_free_));
+  for (const DualEdge& d : dual) {
+    const int32_t r = free_index_[static_cast<std::size_t>(d.R)], l = free_index_[static_cast<std::size_t>(d.L)];
+    if (r >= 0) degree_[r] += 1.0;
+    if (l >= 0) degree_[l] += 1.0;
+    if (r >= 0 && l >= 0) t.emplace_back(std::min(r, l), std::max(r, l), -1.0);
+  }
+  for (Eigen::Index i = 0; i < n_free_; ++i) t.emplace_back(i, i, degree_[i]);
+  factorize(t);
+}
+
+VertexSystem::VertexSystem(const Topology& topology, Pattern pattern)
+    : IndexedSystem(std::move(pattern), topology.vertex_count(), "vertex") {
+  const MatrixX2i& E = topology.edges();
+  const MatrixX2i& EF = topology.edge_faces();
+  Eigen::VectorXd diag = Eigen::VectorXd::Zero(n_free_);
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<std::size_t>(E.rows() + n_free_));
+  for (Eigen::Index e = 0; e < E.rows(); ++e) {
+    const double w = (EF(e, 0) >= 0 ? 1.0 : 0.0) + (EF(e, 1) >= 0 ? 1.0 : 0.0);
+    const int32_t a = free_index_[static_cast<std::size_t>(E(e, 0))], b = free_index_[static_cast<std::size_t>(E(e, 1))];
+    if (a >= 0) diag[a] += w;
+    if (b >= 0) diag[b] += w;
+    if (a >= 0 && b >= 0) t.emplace_back(std::min(a, b), std::max(a, b), -w);
+  }
+  for (Eigen::Index i = 0; i < n_free_; ++i) t.emplace_back(i, i, diag[i]);
+  factorize(t);
+}
+
+}  // namespace mnk::iic

@@ -1,0 +1,79 @@
+// The two fixed-pattern SPD systems of IIC decoding, factorized once per constraint pattern:
+//  - FaceSystem: the scalar face (dual-graph) Laplacian, one unknown per free face, with the
+//    diagonal raised by soft frame weights. It is the exact matrix of the linearized rotation
+//    problem and the preconditioner of the frame system (frame_solve.h).
+//  - VertexSystem: the matrix of eq. 4.6, the vertex graph Laplacian with each edge weighted by
+//    its number of faces, plus soft position weights.
+// Hard constraints remove their unknowns. Both are immutable after construction; solves take a
+// caller's workspace and so may run from several threads at once.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "linalg/sparse_cholesky.h"
+#include "mesh/topology.h"
+
+namespace mnk::iic {
+
+// Which unknowns are fixed (hard) or pulled toward a target (soft weight > 0). `uniform` adds
+// the same soft weight to every free unknown (the refinement's pull toward current frames).
+struct Pattern {
+  std::vector<int32_t> hard;          // sorted, distinct
+  std::vector<int32_t> soft;          // sorted, distinct, disjoint from hard
+  std::vector<double> soft_weights;   // one per soft entry, > 0
+  double uniform = 0.0;
+  bool operator==(const Pattern& o) const {
+    return hard == o.hard && soft == o.soft && soft_weights == o.soft_weights && uniform == o.uniform;
+  }
+};
+
+// An interior edge seen from the dual graph: faces R and L (encode.h) and the position k of
+// the edge in each face's face_edges.
+struct DualEdge {
+  int32_t edge, R, L;
+  int8_t kR, kL;
+};
+std::vector<DualEdge> dual_edges(const Topology& topology);
+
+class IndexedSystem {
+ public:
+  const Pattern& pattern() const { return pattern_; }
+  // Unknown index of an element, or -1 when it is hard.
+  const std::vector<int32_t>& free_index() const { return free_index_; }
+  Eigen::Index unknowns() const { return n_free_; }
+  // Soft weight per unknown (0 where none), uniform included.
+  const Eigen::VectorXd& soft_weight() const { return soft_weight_; }
+  void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, linalg::SolveWorkspace& ws) const {
+    factor_.solve_in_place(B, ws);
+  }
+
+ protected:
+  // Validates the pattern against n elements and fills the index maps.
+  IndexedSystem(Pattern pattern, Eigen::Index n, const char* what);
+  void factorize(std::vector<Eigen::Triplet<double>>& triplets);
+
+  Pattern pattern_;
+  std::vector<int32_t> free_index_;
+  Eigen::Index n_free_ = 0;
+  Eigen::VectorXd soft_weight_;
+  linalg::SparseCholesky factor_;
+};
+
+class FaceSystem : public IndexedSystem {
+ public:
+  FaceSystem(const Topology& topology, const std::vector<DualEdge>& dual, Pattern pattern);
+  // Number of dual edges at each free face (its Laplacian degree, hard neighbours included).
+  const Eigen::VectorXd& degree() const { return degree_; }
+
+ private:
+  Eigen::VectorXd degree_;
+};
+
+class VertexSystem : public IndexedSystem {
+ public:
+  VertexSystem(const Topology& topology, Pattern pattern);
+};
+
+}  // namespace mnk::iic
