@@ -43,22 +43,49 @@ Frames propagate(const IicTopology& topo, const Frames& T, int32_t root, const E
   return G;
 }
 
-double dot(const Frames& a, const Frames& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i].cwiseProduct(b[i]).sum();
-  return s;
-}
+
+
+// Vectors of the gauged CG: one 3x3 matrix Y_i per free face, stored as row i (row-major
+// 3x3) of an n by 9 row-major matrix, so that the preconditioner solves all nine at once.
+using Block = linalg::RowMatrixXd;
+using Map3 = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
+using CMap3 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
+
+inline CMap3 get(const Block& Y, Eigen::Index i) { return CMap3(Y.data() + 9 * i); }
+inline Map3 ref(Block& Y, Eigen::Index i) { return Map3(Y.data() + 9 * i); }
+
+// The gauged system sum ||Y_L - Y_R C_e||^2 + sum w ||Y_f - B_f||^2 over free faces and its
+// fixed-Laplacian preconditioner.
+struct GaugedSystem {
+  struct Link {
+    int32_t r, l;  // free indices
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> C;
+  };
+  std::vector<Link> links;  // dual edges with both faces free
+  Eigen::VectorXd diag;     // degree + soft weight
+  const FaceSystem* sys = nullptr;
+
+  void apply(const Block& Y, Block& out) const {
+    out = Y.array().colwise() * diag.array();
+    for (const Link& k : links) {
+      ref(out, k.l).noalias() -= get(Y, k.r) * k.C;
+      ref(out, k.r).noalias() -= get(Y, k.l) * k.C.transpose();
+    }
+  }
+  mutable Block scratch;
+  void precondition(const Block& R, Block& Z) const { sys->solve_rows(R, Z, scratch); }
+};
 
 }  // namespace
 
 Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const Frames& T,
                            const FrameTargets& targets, const FrameSolveSettings& settings,
-                           linalg::SolveWorkspace& ws, FrameSolveStats* stats) {
+                           FrameSolveStats* stats) {
   const Pattern& p = sys.pattern();
   const std::vector<int32_t>& fi = sys.free_index();
   const std::vector<DualEdge>& dual = topo.dual();
   const Eigen::Index nf = topo.topology().face_count();
-  const auto n = static_cast<std::size_t>(sys.unknowns());
+  const Eigen::Index n = sys.unknowns();
   FrameSolveStats st;
 
   // 1. Initial gauge by propagation from a constrained face (or face 0 with the identity).
@@ -79,7 +106,7 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
   const Eigen::VectorXd& w_soft = sys.soft_weight();
 
   // 2. Gauss-Newton on the rotations: min sum ||r_L - r_R - w_e||^2 (+ soft), G <- exp(r) G.
-  Eigen::MatrixXd rhs(static_cast<Eigen::Index>(n), 3);
+  linalg::RowMatrixXd rhs(n, 3);
   for (int step = 0; step < settings.gauge_steps; ++step) {
     rhs.setZero();
     double worst = 0;
@@ -99,7 +126,7 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
       rhs.row(i) += w_soft[i] * rotation_log(H * G[at(static_cast<int32_t>(f))].transpose()).transpose();
     }
     if (worst < 1e-13) break;
-    sys.solve_in_place(rhs, ws);
+    sys.solve_rows_in_place(rhs);
     for (Eigen::Index f = 0; f < nf; ++f) {
       const int32_t i = fi[at(static_cast<int32_t>(f))];
       if (i >= 0) G[at(static_cast<int32_t>(f))] = rotation_exp(rhs.row(i).transpose()) * G[at(static_cast<int32_t>(f))];
@@ -108,64 +135,58 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
   }
 
   // 3. CG on the exact system in the gauge: unknowns Y_i (X_f = Y_f G_f), connection
-  //    C_e = G_R T_e G_L^T, energy sum ||Y_L - Y_R C_e||^2 + soft.
-  Frames C(dual.size());
-  for (std::size_t d = 0; d < dual.size(); ++d)
-    C[d] = G[at(dual[d].R)] * T[d] * G[at(dual[d].L)].transpose();
-  const Eigen::VectorXd& deg = sys.degree();
-  Frames b(n, Eigen::Matrix3d::Zero());
+  //    C_e = G_R T_e G_L^T; hard faces have Y = H G^T = I.
+  GaugedSystem gs;
+  gs.sys = &sys;
+  gs.diag = sys.degree() + w_soft;
+  gs.links.reserve(dual.size());
+  Block b = Block::Zero(n, 9);
   for (Eigen::Index f = 0; f < nf; ++f) {
     const int32_t i = fi[at(static_cast<int32_t>(f))];
-    if (i >= 0 && w_soft[i] != 0) b[at(i)] = soft_sum[at(i)] * G[at(static_cast<int32_t>(f))].transpose();
+    if (i >= 0 && w_soft[i] != 0) ref(b, i) += soft_sum[at(i)] * G[at(static_cast<int32_t>(f))].transpose();
   }
-  // Hard faces: Y_h = H_h G_h^T = I (their gauge is their target).
   for (std::size_t d = 0; d < dual.size(); ++d) {
     const int32_t r = fi[at(dual[d].R)], l = fi[at(dual[d].L)];
-    if (r >= 0 && l < 0) b[at(r)] += C[d].transpose();
-    if (l >= 0 && r < 0) b[at(l)] += C[d];
+    const Eigen::Matrix3d C = G[at(dual[d].R)] * T[d] * G[at(dual[d].L)].transpose();
+    if (r >= 0 && l >= 0) gs.links.push_back({r, l, C});
+    else if (r >= 0) ref(b, r) += C.transpose();
+    else if (l >= 0) ref(b, l) += C;
   }
-  auto apply = [&](const Frames& y, Frames& out) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = (deg[static_cast<Eigen::Index>(i)] + w_soft[static_cast<Eigen::Index>(i)]) * y[i];
-    for (std::size_t d = 0; d < dual.size(); ++d) {
-      const int32_t r = fi[at(dual[d].R)], l = fi[at(dual[d].L)];
-      if (r < 0 || l < 0) continue;
-      out[at(l)].noalias() -= y[at(r)] * C[d];
-      out[at(r)].noalias() -= y[at(l)] * C[d].transpose();
-    }
-  };
-  Eigen::MatrixXd buf(static_cast<Eigen::Index>(n), 9);
-  auto precondition = [&](const Frames& r, Frames& z) {
-    for (std::size_t i = 0; i < n; ++i)
-      buf.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::Matrix<double, 1, 9>>(r[i].data());
-    sys.solve_in_place(buf, ws);
-    for (std::size_t i = 0; i < n; ++i)
-      Eigen::Map<Eigen::Matrix<double, 1, 9>>(z[i].data()) = buf.row(static_cast<Eigen::Index>(i));
-  };
-  Frames y(n, Eigen::Matrix3d::Identity()), res(n), z(n), dir(n), Ad(n);
-  apply(y, Ad);
-  for (std::size_t i = 0; i < n; ++i) res[i] = b[i] - Ad[i];
-  const double bnorm = std::sqrt(dot(b, b));
-  double rnorm = std::sqrt(dot(res, res));
+
+  Block y = Block::Zero(n, 9), res(n, 9), z(n, 9), dir(n, 9), Ad(n, 9);
+  for (Eigen::Index i = 0; i < n; ++i) ref(y, i).setIdentity();
+  gs.apply(y, Ad);
+  res = b - Ad;
+  const double bnorm = b.norm();
+  double rnorm = res.norm();
   const double goal = settings.tolerance * (bnorm > 0 ? bnorm : 1.0);
   if (rnorm > goal) {
-    precondition(res, z);
+    gs.precondition(res, z);
     dir = z;
-    double rz = dot(res, z);
+    double rz = res.cwiseProduct(z).sum();
+    const Eigen::Index len = n * 9;
     while (st.iterations < settings.max_iterations) {
-      apply(dir, Ad);
-      const double alpha = rz / dot(dir, Ad);
-      for (std::size_t i = 0; i < n; ++i) {
-        y[i] += alpha * dir[i];
-        res[i] -= alpha * Ad[i];
+      gs.apply(dir, Ad);
+      const double alpha = rz / dir.cwiseProduct(Ad).sum();
+      // One pass: y += alpha dir, res -= alpha Ad, |res|^2.
+      double* py = y.data();
+      double* pr = res.data();
+      const double* pd = dir.data();
+      const double* pa = Ad.data();
+      double rr = 0;
+      for (Eigen::Index q = 0; q < len; ++q) {
+        py[q] += alpha * pd[q];
+        pr[q] -= alpha * pa[q];
+        rr += pr[q] * pr[q];
       }
       ++st.iterations;
-      rnorm = std::sqrt(dot(res, res));
+      rnorm = std::sqrt(rr);
       if (rnorm <= goal) break;
-      precondition(res, z);
-      const double rz_new = dot(res, z);
+      gs.precondition(res, z);
+      const double rz_new = res.cwiseProduct(z).sum();
       const double beta = rz_new / rz;
       rz = rz_new;
-      for (std::size_t i = 0; i < n; ++i) dir[i] = z[i] + beta * dir[i];
+      dir = z + beta * dir;
     }
   }
   st.relative_residual = rnorm / (bnorm > 0 ? bnorm : 1.0);
@@ -175,7 +196,7 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
   Frames X(at(static_cast<int32_t>(nf)));
   for (Eigen::Index f = 0; f < nf; ++f) {
     const int32_t i = fi[at(static_cast<int32_t>(f))];
-    X[at(static_cast<int32_t>(f))] = i >= 0 ? Eigen::Matrix3d(y[at(i)] * G[at(static_cast<int32_t>(f))])
+    X[at(static_cast<int32_t>(f))] = i >= 0 ? Eigen::Matrix3d(get(y, i) * G[at(static_cast<int32_t>(f))])
                                             : G[at(static_cast<int32_t>(f))];
   }
   return X;

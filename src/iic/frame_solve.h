@@ -30,8 +30,8 @@ struct FrameTargets {
 };
 
 struct FrameSolveSettings {
-  int gauge_steps = 2;            // Gauss-Newton steps on the gauge before CG
-  double tolerance = 1e-10;       // CG stops at ||b - A y|| <= tolerance * ||b||
+  int gauge_steps = 1;            // Gauss-Newton steps on the gauge before CG
+  double tolerance = 1e-6;        // CG stops at ||b - A y||_F <= tolerance * ||b||_F
   int max_iterations = 300;
 };
 
@@ -47,7 +47,7 @@ std::vector<Eigen::Matrix3d> solve_frames_gauged(const IicTopology& topo, const 
                                                  const std::vector<Eigen::Matrix3d>& T,
                                                  const FrameTargets& targets,
                                                  const FrameSolveSettings& settings,
-                                                 linalg::SolveWorkspace& ws, FrameSolveStats* stats);
+                                                 FrameSolveStats* stats);
 
 // Keeps the symbolic analysis of the last pattern it saw.
 class DirectFrameSolver {

@@ -40,12 +40,24 @@ Eigen::Matrix3d rotation(const Eigen::Vector3d& axis, double angle) {
 }
 
 Eigen::Matrix3d rotation_exp(const Eigen::Vector3d& w) {
-  const double t = w.norm();
-  if (t < 1e-300) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(t, w / t).toRotationMatrix();
+  // Rodrigues: I + (sin t / t) W + ((1 - cos t) / t^2) W^2, with series near t = 0.
+  const double t2 = w.squaredNorm(), t = std::sqrt(t2);
+  const double a = t < 1e-4 ? 1.0 - t2 / 6.0 : std::sin(t) / t;
+  const double b = t < 1e-4 ? 0.5 - t2 / 24.0 : (1.0 - std::cos(t)) / t2;
+  Eigen::Matrix3d W;
+  W << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+  return Eigen::Matrix3d::Identity() + a * W + b * (W * W);
 }
 
 Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R) {
+  // Axis from the skew part, angle from atan2(|skew|, (tr - 1) / 2): exact away from pi, where
+  // the skew part vanishes and the axis comes from the symmetric part instead.
+  const Eigen::Vector3d v(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  const double s = 0.5 * v.norm(), c = 0.5 * (R.trace() - 1.0);
+  if (c > -0.99) {
+    const double angle = std::atan2(s, c);
+    return (s < 1e-12 ? 0.5 : 0.5 * angle / s) * v;
+  }
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
 }

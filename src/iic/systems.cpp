@@ -69,6 +69,7 @@ void IndexedSystem::factorize(std::vector<Eigen::Triplet<double>>& triplets) {
   A.makeCompressed();
   try {
     factor_.compute(A);
+    rows_ = factor_.row_solver();
   } catch (const SolverError&) {
     throw SolverError("the constraints leave a part of the mesh free to move rigidly "
                       "(add a hard or soft constraint there, or check that the mesh is connected)");

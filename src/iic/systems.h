@@ -48,6 +48,11 @@ class IndexedSystem {
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, linalg::SolveWorkspace& ws) const {
     factor_.solve_in_place(B, ws);
   }
+  // The same for row-major right-hand sides (one pass for all columns; thread-safe).
+  void solve_rows_in_place(Eigen::Ref<linalg::RowMatrixXd> B) const { rows_.solve_in_place(B); }
+  void solve_rows(const linalg::RowMatrixXd& B, linalg::RowMatrixXd& X, linalg::RowMatrixXd& scratch) const {
+    rows_.solve(B, X, scratch);
+  }
 
  protected:
   // Validates the pattern against n elements and fills the index maps.
@@ -59,6 +64,7 @@ class IndexedSystem {
   Eigen::Index n_free_ = 0;
   Eigen::VectorXd soft_weight_;
   linalg::SparseCholesky factor_;
+  linalg::LdltRowSolver rows_;
 };
 
 class FaceSystem : public IndexedSystem {

@@ -96,6 +96,37 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
   cholmod_free_dense(&x, &impl_->common);
 }
 
+LdltRowSolver SparseCholesky::row_solver() const {
+  if (!impl_->numeric) throw InternalError("row_solver() before a successful factorize()");
+  // A simplicial, packed LDL' copy, whatever form CHOLMOD chose for the factorization itself.
+  cholmod_factor* f = cholmod_copy_factor(impl_->factor, &impl_->common);
+  if (!f || !cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/0, /*to_super=*/0, /*to_packed=*/1,
+                                   /*to_monotonic=*/1, f, &impl_->common)) {
+    if (f) cholmod_free_factor(&f, &impl_->common);
+    throw SolverError("CHOLMOD could not convert the factor to LDL' form");
+  }
+  LdltRowSolver r;
+  r.n_ = impl_->n;
+  const int* p = static_cast<const int*>(f->p);
+  const int* i = static_cast<const int*>(f->i);
+  const double* x = static_cast<const double*>(f->x);
+  const int* perm = static_cast<const int*>(f->Perm);
+  r.perm_.assign(perm, perm + r.n_);
+  r.d_.resize(r.n_);
+  r.colptr_.assign(1, 0);
+  for (Eigen::Index j = 0; j < r.n_; ++j) {
+    // Column j: the diagonal D(j) first, then the strictly lower entries of L.
+    r.d_[j] = x[p[j]];
+    for (int q = p[j] + 1; q < p[j + 1]; ++q) {
+      r.rowind_.push_back(i[q]);
+      r.values_.push_back(x[q]);
+    }
+    r.colptr_.push_back(static_cast<int>(r.rowind_.size()));
+  }
+  cholmod_free_factor(&f, &impl_->common);
+  return r;
+}
+
 struct SolveWorkspace::Impl {
   cholmod_common common;
   cholmod_dense* x = nullptr;
@@ -176,6 +207,28 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
 
 struct SolveWorkspace::Impl {};
 
+LdltRowSolver SparseCholesky::row_solver() const {
+  if (!impl_->numeric) throw InternalError("row_solver() before a successful factorize()");
+  // Eigen: P A P^T = L D L^T with matrixL() unit lower and P = permutationP().
+  LdltRowSolver r;
+  r.n_ = impl_->n;
+  const auto& P = impl_->ldlt.permutationP();
+  r.perm_.resize(static_cast<std::size_t>(r.n_));
+  for (Eigen::Index k = 0; k < r.n_; ++k) r.perm_[static_cast<std::size_t>(P.indices()[k])] = static_cast<int>(k);
+  r.d_ = impl_->ldlt.vectorD();
+  const SparseMatrix L = impl_->ldlt.matrixL();
+  r.colptr_.assign(1, 0);
+  for (Eigen::Index j = 0; j < L.outerSize(); ++j) {
+    for (SparseMatrix::InnerIterator it(L, j); it; ++it)
+      if (it.row() > j) {
+        r.rowind_.push_back(static_cast<int>(it.row()));
+        r.values_.push_back(it.value());
+      }
+    r.colptr_.push_back(static_cast<int>(r.rowind_.size()));
+  }
+  return r;
+}
+
 // Eigen's solve is const and keeps no scratch state, so it is already thread-safe.
 void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, SolveWorkspace&) const {
   solve_in_place(B);
@@ -186,6 +239,69 @@ bool SparseCholesky::factorized() const { return impl_->numeric; }
 const char* SparseCholesky::backend_name() { return "EIGEN"; }
 
 #endif
+
+namespace {
+
+// Forward, diagonal and backward substitution over rows of K doubles (K = 0: runtime width).
+template <int K>
+void ldlt_row_sweep(Eigen::Index n, Eigen::Index kk, const std::vector<int>& colptr, const std::vector<int>& rowind,
+                    const std::vector<double>& values, const Eigen::VectorXd& d, double* y) {
+  const Eigen::Index k = K > 0 ? K : kk;
+  for (Eigen::Index j = 0; j < n; ++j) {  // L z = y
+    const double* yj = y + j * k;
+    for (int q = colptr[static_cast<std::size_t>(j)]; q < colptr[static_cast<std::size_t>(j) + 1]; ++q) {
+      double* yi = y + static_cast<Eigen::Index>(rowind[static_cast<std::size_t>(q)]) * k;
+      const double v = values[static_cast<std::size_t>(q)];
+      for (Eigen::Index c = 0; c < k; ++c) yi[c] -= v * yj[c];
+    }
+  }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double inv = 1.0 / d[j];
+    for (Eigen::Index c = 0; c < k; ++c) y[j * k + c] *= inv;
+  }
+  for (Eigen::Index j = n - 1; j >= 0; --j) {  // L^T x = z
+    double acc[K > 0 ? K : 1];
+    double* yj = y + j * k;
+    if constexpr (K > 0) {
+      for (int c = 0; c < K; ++c) acc[c] = yj[c];
+      for (int q = colptr[static_cast<std::size_t>(j)]; q < colptr[static_cast<std::size_t>(j) + 1]; ++q) {
+        const double* yi = y + static_cast<Eigen::Index>(rowind[static_cast<std::size_t>(q)]) * K;
+        const double v = values[static_cast<std::size_t>(q)];
+        for (int c = 0; c < K; ++c) acc[c] -= v * yi[c];
+      }
+      for (int c = 0; c < K; ++c) yj[c] = acc[c];
+    } else {
+      (void)acc;
+      for (int q = colptr[static_cast<std::size_t>(j)]; q < colptr[static_cast<std::size_t>(j) + 1]; ++q) {
+        const double* yi = y + static_cast<Eigen::Index>(rowind[static_cast<std::size_t>(q)]) * k;
+        const double v = values[static_cast<std::size_t>(q)];
+        for (Eigen::Index c = 0; c < k; ++c) yj[c] -= v * yi[c];
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void LdltRowSolver::solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& Y) const {
+  if (B.rows() != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
+  const Eigen::Index k = B.cols();
+  Y.resize(n_, k);
+  X.resize(n_, k);
+  for (Eigen::Index j = 0; j < n_; ++j) Y.row(j) = B.row(perm_[static_cast<std::size_t>(j)]);
+  switch (k) {
+    case 3: ldlt_row_sweep<3>(n_, k, colptr_, rowind_, values_, d_, Y.data()); break;
+    case 9: ldlt_row_sweep<9>(n_, k, colptr_, rowind_, values_, d_, Y.data()); break;
+    default: ldlt_row_sweep<0>(n_, k, colptr_, rowind_, values_, d_, Y.data()); break;
+  }
+  for (Eigen::Index j = 0; j < n_; ++j) X.row(perm_[static_cast<std::size_t>(j)]) = Y.row(j);
+}
+
+void LdltRowSolver::solve_in_place(Eigen::Ref<RowMatrixXd> B) const {
+  RowMatrixXd in = B, out, scratch;
+  solve(in, out, scratch);
+  B = out;
+}
 
 SolveWorkspace::SolveWorkspace() : impl_(std::make_unique<Impl>()) {}
 SolveWorkspace::~SolveWorkspace() = default;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
+#include <vector>
 
 namespace mnk::linalg {
 
@@ -25,6 +26,30 @@ class SolveWorkspace {
   friend class SparseCholesky;
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// A factorization P A P^T = L D L^T copied out of a SparseCholesky into plain arrays, solved
+// against row-major right-hand sides: one pass over L serves all k columns with contiguous
+// k-wide row updates, which beats k column solves when k is around 4 to 16. Immutable, so solves
+// may run from several threads at once.
+class LdltRowSolver {
+ public:
+  LdltRowSolver() = default;
+  // X = A^{-1} B in place for n by k row-major B.
+  void solve_in_place(Eigen::Ref<RowMatrixXd> B) const;
+  // X = A^{-1} B into X (n by k, resized; must not alias B); `scratch` is reused between calls.
+  void solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& scratch) const;
+  Eigen::Index rows() const { return n_; }
+
+ private:
+  friend class SparseCholesky;
+  Eigen::Index n_ = 0;
+  std::vector<int> perm_;  // row j of the permuted system is row perm_[j] of A
+  std::vector<int> colptr_, rowind_;  // strictly lower part of the unit L, by column
+  std::vector<double> values_;
+  Eigen::VectorXd d_;
 };
 
 class SparseCholesky {
@@ -50,6 +75,9 @@ class SparseCholesky {
   // The same, thread-safe for distinct workspaces (the plain forms share one scratch area
   // inside this object and must not run concurrently).
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, SolveWorkspace& workspace) const;
+
+  // The current numeric factor as an LdltRowSolver (a copy; this object is unchanged).
+  LdltRowSolver row_solver() const;
 
   Eigen::Index rows() const;
   bool factorized() const;
