@@ -69,7 +69,7 @@ void check_weights(const std::vector<double>& w, std::size_t n_sets) {
 Coordinates blend(const std::vector<const Coordinates*>& sets, const std::vector<double>& w) {
   return blend_impl(sets, w);
 }
-Coordinates blend(const std::vector<const CoordinatesF*>& sets, const std::vector<double>& w) {
+Coordinates blend_f32(const std::vector<const CoordinatesF*>& sets, const std::vector<double>& w) {
   return blend_impl(sets, w);
 }
 

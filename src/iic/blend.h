@@ -20,7 +20,7 @@ namespace mnk::iic {
 using CoordinatesF = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 Coordinates blend(const std::vector<const Coordinates*>& sets, const std::vector<double>& weights);
-Coordinates blend(const std::vector<const CoordinatesF*>& sets, const std::vector<double>& weights);
+Coordinates blend_f32(const std::vector<const CoordinatesF*>& sets, const std::vector<double>& weights);
 
 // Blends two angles (the primitive used above), exposed for tests: weights (1 - t, t).
 double blend_angle(double a, double b, double t);
