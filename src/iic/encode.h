@@ -4,7 +4,7 @@
 //    face in which it runs j -> i. The axis is e_ij = (v_j - v_i) / |v_j - v_i|.
 //  - Face frames (geometry.h face_frame): a along the face's first edge, n the unit normal,
 //    b = n x a; written as 3x3 matrices with columns a, b, n.
-//  - theta in [-pi, pi): the right-handed angle about e_ij from n_R to n_L.
+//  - theta in [-pi, pi): the right-handed angle about e_ij from n_R to n_L (< 0 where convex).
 //  - phi in [0, 2pi): the right-handed angle about n_R from a_R to a_L', where
 //    L' = Rot(e_ij, -theta) L has R's normal.
 //  Then L = Rot(e_ij, theta) Rot(n_R, phi) R (eq. 4.4); in R's own coordinates

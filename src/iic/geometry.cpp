@@ -92,7 +92,8 @@ Eigen::Matrix3d orthonormalize(const Eigen::Matrix3d& X, Orthonormalization meth
     }
     case Orthonormalization::SVD: {
       const Eigen::JacobiSVD<Eigen::Matrix3d> svd(X, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      if (!(svd.singularValues()(2) > 1e-12 * scale)) fail();
+      const Eigen::Vector3d sv = svd.singularValues();
+      if (!(sv.minCoeff() > 1e-12 * scale)) fail();
       Eigen::Matrix3d U = svd.matrixU();
       if ((U * svd.matrixV().transpose()).determinant() < 0) U.col(2) = -U.col(2);
       Q = U * svd.matrixV().transpose();

@@ -35,6 +35,14 @@ TEST(IicEncode, ConventionsHoldOnEveryInteriorEdge) {
   }
 }
 
+TEST(IicEncode, ThetaIsNegativeWhereConvex) {
+  const TriMesh m = icosphere(2);
+  const Topology topo(m.F, m.V.rows());
+  const iic::Coordinates x = iic::encode(topo, m.V);
+  EXPECT_LT(x.col(1).maxCoeff(), 0.0);
+  EXPECT_GT(x.col(1).minCoeff(), -0.5);
+}
+
 TEST(IicEncode, InvariantToRigidMotions) {
   const TriMesh& body = makehuman_base_body();
   const Topology topo(body.F, body.V.rows());
