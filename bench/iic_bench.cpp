@@ -159,6 +159,21 @@ void BM_DecodeWarmDirect(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodeWarmDirect)->Arg(0)->Unit(benchmark::kMillisecond);
 
+// The preconditioner apply: the face Laplacian (factorized once per topology) solved for the
+// nine right-hand sides of the frame CG.
+void BM_FaceLaplacianSolve9(benchmark::State& state) {
+  const Data& d = data(static_cast<int>(state.range(0)));
+  const auto& sys = d.topo->default_faces();
+  const mnk::linalg::RowMatrixXd B = mnk::linalg::RowMatrixXd::Random(sys.unknowns(), 9);
+  mnk::linalg::RowMatrixXd X, scratch;
+  for (auto _ : state) {
+    sys.solve_rows(B, X, scratch);
+    benchmark::DoNotOptimize(X.data());
+  }
+  set_size_label(state, d);
+}
+BENCHMARK(BM_FaceLaplacianSolve9)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

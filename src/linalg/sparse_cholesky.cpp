@@ -124,6 +124,7 @@ LdltRowSolver SparseCholesky::row_solver() const {
     r.colptr_.push_back(static_cast<int>(r.rowind_.size()));
   }
   cholmod_free_factor(&f, &impl_->common);
+  r.build_rows();
   return r;
 }
 
@@ -226,6 +227,7 @@ LdltRowSolver SparseCholesky::row_solver() const {
       }
     r.colptr_.push_back(static_cast<int>(r.rowind_.size()));
   }
+  r.build_rows();
   return r;
 }
 
@@ -242,46 +244,64 @@ const char* SparseCholesky::backend_name() { return "EIGEN"; }
 
 namespace {
 
-// Forward, diagonal and backward substitution over rows of K doubles (K = 0: runtime width).
+// y_j -= sum_q v_q y_{idx_q} over the entries of row/column j, for rows of K doubles.
 template <int K>
-void ldlt_row_sweep(Eigen::Index n, Eigen::Index kk, const std::vector<int>& colptr, const std::vector<int>& rowind,
-                    const std::vector<double>& values, const Eigen::VectorXd& d, double* y) {
+void gather_sweep(Eigen::Index n, Eigen::Index kk, const std::vector<int>& ptr, const std::vector<int>& idx,
+                  const std::vector<double>& val, double* y, bool forward) {
   const Eigen::Index k = K > 0 ? K : kk;
-  for (Eigen::Index j = 0; j < n; ++j) {  // L z = y
-    const double* yj = y + j * k;
-    for (int q = colptr[static_cast<std::size_t>(j)]; q < colptr[static_cast<std::size_t>(j) + 1]; ++q) {
-      double* yi = y + static_cast<Eigen::Index>(rowind[static_cast<std::size_t>(q)]) * k;
-      const double v = values[static_cast<std::size_t>(q)];
-      for (Eigen::Index c = 0; c < k; ++c) yi[c] -= v * yj[c];
-    }
-  }
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double inv = 1.0 / d[j];
-    for (Eigen::Index c = 0; c < k; ++c) y[j * k + c] *= inv;
-  }
-  for (Eigen::Index j = n - 1; j >= 0; --j) {  // L^T x = z
-    double acc[K > 0 ? K : 1];
+  for (Eigen::Index step = 0; step < n; ++step) {
+    const Eigen::Index j = forward ? step : n - 1 - step;
     double* yj = y + j * k;
+    const int q0 = ptr[static_cast<std::size_t>(j)], q1 = ptr[static_cast<std::size_t>(j) + 1];
     if constexpr (K > 0) {
+      double acc[K];
       for (int c = 0; c < K; ++c) acc[c] = yj[c];
-      for (int q = colptr[static_cast<std::size_t>(j)]; q < colptr[static_cast<std::size_t>(j) + 1]; ++q) {
-        const double* yi = y + static_cast<Eigen::Index>(rowind[static_cast<std::size_t>(q)]) * K;
-        const double v = values[static_cast<std::size_t>(q)];
+      for (int q = q0; q < q1; ++q) {
+        const double* yi = y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * K;
+        const double v = val[static_cast<std::size_t>(q)];
         for (int c = 0; c < K; ++c) acc[c] -= v * yi[c];
       }
       for (int c = 0; c < K; ++c) yj[c] = acc[c];
     } else {
-      (void)acc;
-      for (int q = colptr[static_cast<std::size_t>(j)]; q < colptr[static_cast<std::size_t>(j) + 1]; ++q) {
-        const double* yi = y + static_cast<Eigen::Index>(rowind[static_cast<std::size_t>(q)]) * k;
-        const double v = values[static_cast<std::size_t>(q)];
+      for (int q = q0; q < q1; ++q) {
+        const double* yi = y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * k;
+        const double v = val[static_cast<std::size_t>(q)];
         for (Eigen::Index c = 0; c < k; ++c) yj[c] -= v * yi[c];
       }
     }
   }
 }
 
+// Forward (L, by row), diagonal and backward (L^T, by column) substitution.
+template <int K>
+void ldlt_row_sweep(Eigen::Index n, Eigen::Index k, const std::vector<int>& rowptr, const std::vector<int>& colind,
+                    const std::vector<double>& rvalues, const std::vector<int>& colptr,
+                    const std::vector<int>& rowind, const std::vector<double>& values, const Eigen::VectorXd& d,
+                    double* y) {
+  gather_sweep<K>(n, k, rowptr, colind, rvalues, y, true);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double inv = 1.0 / d[j];
+    for (Eigen::Index c = 0; c < k; ++c) y[j * k + c] *= inv;
+  }
+  gather_sweep<K>(n, k, colptr, rowind, values, y, false);
+}
+
 }  // namespace
+
+void LdltRowSolver::build_rows() {
+  rowptr_.assign(static_cast<std::size_t>(n_) + 1, 0);
+  for (int i : rowind_) ++rowptr_[static_cast<std::size_t>(i) + 1];
+  for (Eigen::Index i = 0; i < n_; ++i) rowptr_[static_cast<std::size_t>(i) + 1] += rowptr_[static_cast<std::size_t>(i)];
+  colind_.resize(rowind_.size());
+  rvalues_.resize(values_.size());
+  std::vector<int> next(rowptr_.begin(), rowptr_.end() - 1);
+  for (Eigen::Index j = 0; j < n_; ++j)
+    for (int q = colptr_[static_cast<std::size_t>(j)]; q < colptr_[static_cast<std::size_t>(j) + 1]; ++q) {
+      const int at = next[static_cast<std::size_t>(rowind_[static_cast<std::size_t>(q)])]++;
+      colind_[static_cast<std::size_t>(at)] = static_cast<int>(j);
+      rvalues_[static_cast<std::size_t>(at)] = values_[static_cast<std::size_t>(q)];
+    }
+}
 
 void LdltRowSolver::solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& Y) const {
   if (B.rows() != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
@@ -290,9 +310,9 @@ void LdltRowSolver::solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& Y) 
   X.resize(n_, k);
   for (Eigen::Index j = 0; j < n_; ++j) Y.row(j) = B.row(perm_[static_cast<std::size_t>(j)]);
   switch (k) {
-    case 3: ldlt_row_sweep<3>(n_, k, colptr_, rowind_, values_, d_, Y.data()); break;
-    case 9: ldlt_row_sweep<9>(n_, k, colptr_, rowind_, values_, d_, Y.data()); break;
-    default: ldlt_row_sweep<0>(n_, k, colptr_, rowind_, values_, d_, Y.data()); break;
+    case 3: ldlt_row_sweep<3>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, Y.data()); break;
+    case 9: ldlt_row_sweep<9>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, Y.data()); break;
+    default: ldlt_row_sweep<0>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, Y.data()); break;
   }
   for (Eigen::Index j = 0; j < n_; ++j) X.row(perm_[static_cast<std::size_t>(j)]) = Y.row(j);
 }

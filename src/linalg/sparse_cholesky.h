@@ -45,10 +45,14 @@ class LdltRowSolver {
 
  private:
   friend class SparseCholesky;
+  void build_rows();  // fills the by-row copy from the by-column one
+
   Eigen::Index n_ = 0;
   std::vector<int> perm_;  // row j of the permuted system is row perm_[j] of A
-  std::vector<int> colptr_, rowind_;  // strictly lower part of the unit L, by column
-  std::vector<double> values_;
+  // Strictly lower part of the unit L by column (for L^T x = z) and by row (for L z = y), so
+  // that both sweeps gather into registers instead of scattering.
+  std::vector<int> colptr_, rowind_, rowptr_, colind_;
+  std::vector<double> values_, rvalues_;
   Eigen::VectorXd d_;
 };
 
