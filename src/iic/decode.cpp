@@ -54,6 +54,7 @@ Pattern make_pattern(const std::vector<Handle>& handles, Eigen::Index limit, con
 
 struct Decoder::Cache {
   linalg::SolveWorkspace ws;
+  FrameScratch frame_scratch;
   std::vector<std::unique_ptr<FaceSystem>> faces;
   std::vector<std::unique_ptr<VertexSystem>> vertices;
   DirectFrameSolver direct;
@@ -176,7 +177,7 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
   auto solve_frames = [&](const FaceSystem& sys, const FrameTargets& targets, FrameSolveStats* st) {
     if (opt.solver == FrameSolver::Gauged) {
       FrameSolveStats local_st;
-      auto X = solve_frames_gauged(topo, sys, T, targets, opt.gauged, &local_st);
+      auto X = solve_frames_gauged(topo, sys, T, targets, opt.gauged, cache_->frame_scratch, &local_st);
       if (st) *st = local_st;
       if (local_st.converged) return X;
       if (!opt.direct_fallback)

@@ -65,22 +65,30 @@ struct GaugedSystem {
   Eigen::VectorXd diag;     // degree + soft weight
   const FaceSystem* sys = nullptr;
 
-  void apply(const Block& Y, Block& out) const {
+  // out = A Y; returns <Y, A Y> (accumulated on the way, saving a pass over the vectors).
+  double apply(const Block& Y, Block& out) const {
     out = Y.array().colwise() * diag.array();
+    double yay = Y.cwiseProduct(out).sum();
     for (const Link& k : links) {
-      ref(out, k.l).noalias() -= get(Y, k.r) * k.C;
+      const Eigen::Matrix3d YrC = get(Y, k.r) * k.C;
+      ref(out, k.l) -= YrC;
       ref(out, k.r).noalias() -= get(Y, k.l) * k.C.transpose();
+      yay -= 2.0 * get(Y, k.l).cwiseProduct(YrC).sum();
     }
+    return yay;
   }
-  mutable Block scratch;
-  void precondition(const Block& R, Block& Z) const { sys->solve_rows(R, Z, scratch); }
+  // Vectors are kept in the factor's row order, so the solve needs no permuting copies.
+  void precondition(const Block& R, Block& Z) const {
+    Z = R;
+    sys->row_solver().solve_permuted_in_place(Z);
+  }
 };
 
 }  // namespace
 
 Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const Frames& T,
                            const FrameTargets& targets, const FrameSolveSettings& settings,
-                           FrameSolveStats* stats) {
+                           FrameScratch& sc, FrameSolveStats* stats) {
   const Pattern& p = sys.pattern();
   const std::vector<int32_t>& fi = sys.free_index();
   const std::vector<DualEdge>& dual = topo.dual();
@@ -136,24 +144,36 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
 
   // 3. CG on the exact system in the gauge: unknowns Y_i (X_f = Y_f G_f), connection
   //    C_e = G_R T_e G_L^T; hard faces have Y = H G^T = I.
+  // Unknown i lives at row pos[i] of the CG vectors (the preconditioner factor's order).
+  const std::vector<int>& perm = sys.row_solver().permutation();
+  std::vector<int32_t> pos(perm.size());
+  for (std::size_t j = 0; j < perm.size(); ++j) pos[at(perm[j])] = static_cast<int32_t>(j);
+  auto slot = [&](int32_t i) { return i < 0 ? -1 : pos[at(i)]; };
   GaugedSystem gs;
   gs.sys = &sys;
-  gs.diag = sys.degree() + w_soft;
+  gs.diag.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) gs.diag[pos[at(static_cast<int32_t>(i))]] = sys.degree()[i] + w_soft[i];
   gs.links.reserve(dual.size());
-  Block b = Block::Zero(n, 9);
+  Block& b = sc.b;
+  b.setZero(n, 9);
   for (Eigen::Index f = 0; f < nf; ++f) {
     const int32_t i = fi[at(static_cast<int32_t>(f))];
-    if (i >= 0 && w_soft[i] != 0) ref(b, i) += soft_sum[at(i)] * G[at(static_cast<int32_t>(f))].transpose();
+    if (i >= 0 && w_soft[i] != 0) ref(b, slot(i)) += soft_sum[at(i)] * G[at(static_cast<int32_t>(f))].transpose();
   }
   for (std::size_t d = 0; d < dual.size(); ++d) {
-    const int32_t r = fi[at(dual[d].R)], l = fi[at(dual[d].L)];
+    const int32_t r = slot(fi[at(dual[d].R)]), l = slot(fi[at(dual[d].L)]);
     const Eigen::Matrix3d C = G[at(dual[d].R)] * T[d] * G[at(dual[d].L)].transpose();
     if (r >= 0 && l >= 0) gs.links.push_back({r, l, C});
     else if (r >= 0) ref(b, r) += C.transpose();
     else if (l >= 0) ref(b, l) += C;
   }
 
-  Block y = Block::Zero(n, 9), res(n, 9), z(n, 9), dir(n, 9), Ad(n, 9);
+  Block &y = sc.y, &res = sc.res, &z = sc.z, &dir = sc.dir, &Ad = sc.Ad;
+  y.setZero(n, 9);
+  res.resize(n, 9);
+  z.resize(n, 9);
+  dir.resize(n, 9);
+  Ad.resize(n, 9);
   for (Eigen::Index i = 0; i < n; ++i) ref(y, i).setIdentity();
   gs.apply(y, Ad);
   res = b - Ad;
@@ -166,8 +186,7 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
     double rz = res.cwiseProduct(z).sum();
     const Eigen::Index len = n * 9;
     while (st.iterations < settings.max_iterations) {
-      gs.apply(dir, Ad);
-      const double alpha = rz / dir.cwiseProduct(Ad).sum();
+      const double alpha = rz / gs.apply(dir, Ad);
       // One pass: y += alpha dir, res -= alpha Ad, |res|^2.
       double* py = y.data();
       double* pr = res.data();
@@ -196,7 +215,7 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
   Frames X(at(static_cast<int32_t>(nf)));
   for (Eigen::Index f = 0; f < nf; ++f) {
     const int32_t i = fi[at(static_cast<int32_t>(f))];
-    X[at(static_cast<int32_t>(f))] = i >= 0 ? Eigen::Matrix3d(get(y, i) * G[at(static_cast<int32_t>(f))])
+    X[at(static_cast<int32_t>(f))] = i >= 0 ? Eigen::Matrix3d(get(y, slot(i)) * G[at(static_cast<int32_t>(f))])
                                             : G[at(static_cast<int32_t>(f))];
   }
   return X;

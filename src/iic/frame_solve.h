@@ -42,12 +42,17 @@ struct FrameSolveStats {
   bool converged = false;
 };
 
+// Vectors of the gauged CG, kept by a decoder so that repeated decodes do not allocate.
+struct FrameScratch {
+  linalg::RowMatrixXd y, res, z, dir, Ad, b;
+};
+
 // The unnormalized LS frames X (one per face). Hard faces get their targets.
 std::vector<Eigen::Matrix3d> solve_frames_gauged(const IicTopology& topo, const FaceSystem& system,
                                                  const std::vector<Eigen::Matrix3d>& T,
                                                  const FrameTargets& targets,
                                                  const FrameSolveSettings& settings,
-                                                 FrameSolveStats* stats);
+                                                 FrameScratch& scratch, FrameSolveStats* stats);
 
 // Keeps the symbolic analysis of the last pattern it saw.
 class DirectFrameSolver {

@@ -53,6 +53,8 @@ class IndexedSystem {
   void solve_rows(const linalg::RowMatrixXd& B, linalg::RowMatrixXd& X, linalg::RowMatrixXd& scratch) const {
     rows_.solve(B, X, scratch);
   }
+  // Row solves in the factor's order (see LdltRowSolver::solve_permuted_in_place).
+  const linalg::LdltRowSolver& row_solver() const { return rows_; }
 
  protected:
   // Validates the pattern against n elements and fills the index maps.

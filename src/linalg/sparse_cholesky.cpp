@@ -309,12 +309,22 @@ void LdltRowSolver::solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& Y) 
   Y.resize(n_, k);
   X.resize(n_, k);
   for (Eigen::Index j = 0; j < n_; ++j) Y.row(j) = B.row(perm_[static_cast<std::size_t>(j)]);
-  switch (k) {
-    case 3: ldlt_row_sweep<3>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, Y.data()); break;
-    case 9: ldlt_row_sweep<9>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, Y.data()); break;
-    default: ldlt_row_sweep<0>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, Y.data()); break;
-  }
+  sweep(Y.data(), k);
   for (Eigen::Index j = 0; j < n_; ++j) X.row(perm_[static_cast<std::size_t>(j)]) = Y.row(j);
+}
+
+void LdltRowSolver::solve_permuted_in_place(Eigen::Ref<RowMatrixXd> B) const {
+  if (B.rows() != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
+  if (B.outerStride() != B.cols()) throw InternalError("row solve needs contiguous rows");
+  sweep(B.data(), B.cols());
+}
+
+void LdltRowSolver::sweep(double* y, Eigen::Index k) const {
+  switch (k) {
+    case 3: ldlt_row_sweep<3>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y); break;
+    case 9: ldlt_row_sweep<9>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y); break;
+    default: ldlt_row_sweep<0>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y); break;
+  }
 }
 
 void LdltRowSolver::solve_in_place(Eigen::Ref<RowMatrixXd> B) const {

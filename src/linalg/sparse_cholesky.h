@@ -41,11 +41,16 @@ class LdltRowSolver {
   void solve_in_place(Eigen::Ref<RowMatrixXd> B) const;
   // X = A^{-1} B into X (n by k, resized; must not alias B); `scratch` is reused between calls.
   void solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& scratch) const;
+  // The same in the factor's own row order: row j of B is row permutation()[j] of the system.
+  // Callers that keep their vectors in that order save two permuting copies per solve.
+  void solve_permuted_in_place(Eigen::Ref<RowMatrixXd> B) const;
+  const std::vector<int>& permutation() const { return perm_; }
   Eigen::Index rows() const { return n_; }
 
  private:
   friend class SparseCholesky;
-  void build_rows();  // fills the by-row copy from the by-column one
+  void build_rows();
+  void sweep(double* y, Eigen::Index k) const;  // fills the by-row copy from the by-column one
 
   Eigen::Index n_ = 0;
   std::vector<int> perm_;  // row j of the permuted system is row perm_[j] of A
