@@ -160,12 +160,16 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
     const int32_t i = fi[at(static_cast<int32_t>(f))];
     if (i >= 0 && w_soft[i] != 0) ref(b, slot(i)) += soft_sum[at(i)] * G[at(static_cast<int32_t>(f))].transpose();
   }
-  for (std::size_t d = 0; d < dual.size(); ++d) {
+  for (int32_t d : sys.free_links()) {
+    const int32_t r = slot(fi[at(dual[at(d)].R)]), l = slot(fi[at(dual[at(d)].L)]);
+    gs.links.push_back({r, l, G[at(dual[at(d)].R)] * T[at(d)] * G[at(dual[at(d)].L)].transpose()});
+  }
+  for (std::size_t d = 0; d < dual.size(); ++d) {  // edges to hard faces feed the right-hand side
     const int32_t r = slot(fi[at(dual[d].R)]), l = slot(fi[at(dual[d].L)]);
+    if ((r >= 0) == (l >= 0)) continue;
     const Eigen::Matrix3d C = G[at(dual[d].R)] * T[d] * G[at(dual[d].L)].transpose();
-    if (r >= 0 && l >= 0) gs.links.push_back({r, l, C});
-    else if (r >= 0) ref(b, r) += C.transpose();
-    else if (l >= 0) ref(b, l) += C;
+    if (r >= 0) ref(b, r) += C.transpose();
+    else ref(b, l) += C;
   }
 
   Block &y = sc.y, &res = sc.res, &z = sc.z, &dir = sc.dir, &Ad = sc.Ad;

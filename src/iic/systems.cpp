@@ -89,6 +89,17 @@ FaceSystem::FaceSystem(const Topology& topology, const std::vector<DualEdge>& du
   }
   for (Eigen::Index i = 0; i < n_free_; ++i) t.emplace_back(i, i, degree_[i]);
   factorize(t);
+  const std::vector<int>& perm = rows_.permutation();
+  std::vector<int32_t> pos(perm.size());
+  for (std::size_t j = 0; j < perm.size(); ++j) pos[static_cast<std::size_t>(perm[j])] = static_cast<int32_t>(j);
+  std::vector<std::pair<int32_t, int32_t>> keyed;
+  for (std::size_t d = 0; d < dual.size(); ++d) {
+    const int32_t r = free_index_[static_cast<std::size_t>(dual[d].R)], l = free_index_[static_cast<std::size_t>(dual[d].L)];
+    if (r >= 0 && l >= 0) keyed.emplace_back(pos[static_cast<std::size_t>(l)], static_cast<int32_t>(d));
+  }
+  std::sort(keyed.begin(), keyed.end());
+  free_links_.reserve(keyed.size());
+  for (const auto& kd : keyed) free_links_.push_back(kd.second);
 }
 
 VertexSystem::VertexSystem(const Topology& topology, Pattern pattern)

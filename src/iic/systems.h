@@ -74,9 +74,13 @@ class FaceSystem : public IndexedSystem {
   FaceSystem(const Topology& topology, const std::vector<DualEdge>& dual, Pattern pattern);
   // Number of dual edges at each free face (its Laplacian degree, hard neighbours included).
   const Eigen::VectorXd& degree() const { return degree_; }
+  // Dual edges with both faces free, ordered by their L face's row in the factor's order, so
+  // that a sweep over them touches the frame CG's vectors nearly in sequence.
+  const std::vector<int32_t>& free_links() const { return free_links_; }
 
  private:
   Eigen::VectorXd degree_;
+  std::vector<int32_t> free_links_;
 };
 
 class VertexSystem : public IndexedSystem {
