@@ -42,5 +42,46 @@ TEST(SparseCholesky, IndefiniteMatrixIsSolverError) {
   EXPECT_THROW(chol.solve(Eigen::MatrixXd::Ones(50, 1)), InternalError);
 }
 
+// A 2-D grid Laplacian (fill-reducing ordering matters) plus a shift.
+SparseMatrix shifted_grid_laplacian(int m, double shift) {
+  std::vector<Eigen::Triplet<double>> t;
+  auto id = [m](int i, int j) { return i * m + j; };
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      t.emplace_back(id(i, j), id(i, j), 4.0 + shift);
+      if (i + 1 < m) t.emplace_back(id(i, j), id(i + 1, j), -1.0), t.emplace_back(id(i + 1, j), id(i, j), -1.0);
+      if (j + 1 < m) t.emplace_back(id(i, j), id(i, j + 1), -1.0), t.emplace_back(id(i, j + 1), id(i, j), -1.0);
+    }
+  SparseMatrix A(m * m, m * m);
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  return A;
+}
+
+TEST(SparseCholesky, RowSolverMatchesColumnSolves) {
+  const SparseMatrix A = shifted_grid_laplacian(30, 0.05);
+  SparseCholesky chol;
+  chol.compute(A);
+  const LdltRowSolver rows = chol.row_solver();
+  SolveWorkspace ws;
+  for (int k : {1, 3, 5, 9}) {
+    const RowMatrixXd B = RowMatrixXd::Random(A.rows(), k);
+    Eigen::MatrixXd Xc = B;
+    chol.solve_in_place(Xc, ws);
+    RowMatrixXd X, scratch;
+    rows.solve(B, X, scratch);
+    EXPECT_LT((X - Xc).norm(), 1e-12 * Xc.norm()) << k << " columns";
+    // In the factor's own order.
+    const std::vector<int>& p = rows.permutation();
+    RowMatrixXd Bp(B.rows(), k);
+    for (Eigen::Index j = 0; j < B.rows(); ++j) Bp.row(j) = B.row(p[static_cast<std::size_t>(j)]);
+    rows.solve_permuted_in_place(Bp);
+    for (Eigen::Index j = 0; j < B.rows(); ++j)
+      EXPECT_LT((Bp.row(j) - X.row(p[static_cast<std::size_t>(j)])).norm(), 1e-12 * (1.0 + X.norm()));
+  }
+  RowMatrixXd wrong = RowMatrixXd::Ones(5, 2);
+  EXPECT_THROW(rows.solve_in_place(wrong), InvalidInputError);
+}
+
 }  // namespace
 }  // namespace mnk::linalg
