@@ -91,10 +91,12 @@ MNK_API int mnk_iic_coords_values(const mnk_iic_coords *coords, double *buffer, 
                                   size_t *needed);
 
 /* Blends n sets of one topology with weights that sum to 1 (within 1e-9); negative weights
- * extrapolate. Lengths blend linearly; each angle blends on the circle in a chart centred at
- * the weighted circular mean of its inputs, so the result does not depend on the order of the
- * inputs (blend(A, B, t) = blend(B, A, 1 - t)). A blended length <= 0 fails with MNK_ERANGE;
- * sets of different topologies with MNK_ETOPOLOGY. */
+ * extrapolate. Lengths blend linearly. Each angle blends on the circle (thesis 4.3.1): the
+ * differences to a reference angle are wrapped into [-pi, pi) and blended linearly; the
+ * reference is the angle of the input with the largest weight (ties: the smallest angle), so
+ * the result does not depend on the order of the inputs (blend(A, B, t) = blend(B, A, 1 - t)).
+ * A blended length <= 0 fails with MNK_ERANGE; sets of different topologies with
+ * MNK_ETOPOLOGY. */
 MNK_API int mnk_iic_blend(mnk_iic_coords **out, const mnk_iic_coords *const *sets, const double *weights,
                           size_t n, int storage);
 

@@ -9,17 +9,21 @@
 namespace mnk::iic {
 namespace {
 
-// Weighted circular blend of n angles a(k) with weights w[k] (summing to 1).
+// Weighted blend of n angles a(k) (weights summing to 1) in the chart centred at the input of
+// largest weight (ties: the smallest angle), so that the choice does not depend on the order.
 template <class Get>
 double circular(std::size_t n, const std::vector<double>& w, Get a) {
-  double s = 0, c = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    s += w[k] * std::sin(a(k));
-    c += w[k] * std::cos(a(k));
-  }
-  const double ref = std::hypot(s, c) < 1e-12 ? 0.0 : std::atan2(s, c);
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (w[k] > w[best] || (w[k] == w[best] && a(k) < a(best))) best = k;
+  const double ref = a(best);
   double sum = 0;
-  for (std::size_t k = 0; k < n; ++k) sum += w[k] * wrap_pi(a(k) - ref);
+  for (std::size_t k = 0; k < n; ++k) {
+    double d = a(k) - ref;  // inputs lie in [-pi, 2pi): one correction step wraps d into [-pi, pi)
+    if (d >= M_PI) d -= 2.0 * M_PI;
+    else if (d < -M_PI) d += 2.0 * M_PI;
+    sum += w[k] * (d >= M_PI || d < -M_PI ? wrap_pi(d) : d);
+  }
   return ref + sum;
 }
 

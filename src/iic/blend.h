@@ -1,12 +1,14 @@
 // Blending of IIC coordinate sets (thesis 4.3.1): lengths linearly, angles on the circle.
 //
-// Weights must be finite and sum to 1 (within 1e-9); negative weights extrapolate. For each
-// angle the chart is centred at the weighted circular mean ref = atan2(sum w sin a, sum w cos a),
-// a symmetric function of the inputs, and the result is ref + sum w wrap(a - ref), wrapped
-// back into theta's [-pi, pi) and phi's [0, 2pi). Because the reference does not single out an
-// input, the result does not depend on the inputs' order (the thesis's "choose one angle as
-// reference" would). When the weighted unit vectors cancel (|sum w e^{ia}| < 1e-12) the mean is
-// undefined and the chart is centred at 0.
+// Weights must be finite and sum to 1 (within 1e-9); negative weights extrapolate. Angles use
+// the thesis's scheme: subtract a reference angle, wrap the differences into [-pi, pi), blend
+// them linearly, add the reference back, and wrap into theta's [-pi, pi) or phi's [0, 2pi).
+// The thesis picks "one of the angles" as reference, which makes the result depend on the
+// order of the inputs whenever they spread over more than half a circle; here the reference is
+// the angle of the input with the largest weight (ties: the smallest angle), a choice that does
+// not depend on the order, so blend(A, B, t) = blend(B, A, 1 - t) and any permutation of an
+// n-way blend gives the same result. Inputs within half a circle of each other blend to the same
+// value for any reference, so the result is continuous in the weights.
 // A blended length <= 0 (far extrapolation) has no triangle to describe: RangeError naming the
 // edge. Inputs may be stored in double or float.
 #pragma once
