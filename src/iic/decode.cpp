@@ -20,13 +20,14 @@ void check_rotation(const Eigen::Matrix3d& R, const std::string& what) {
     throw InvalidInputError(what + " is not a rotation matrix (orthonormal columns a, b, n, det +1)");
 }
 
-// Sorted pattern plus targets in the pattern's order, from a list of (index, hard, weight, target).
-template <class Target, class Handle, class Get>
-Pattern make_pattern(const std::vector<Handle>& handles, Eigen::Index limit, const char* what,
-                     Get get, std::vector<Target>& hard_t, std::vector<Target>& soft_t) {
+// Sorted pattern plus targets in the pattern's order, from handles with fields (hard, weight),
+// an index (Index) and a target (Target).
+template <class Handle, class Index, class TargetOf, class Target>
+Pattern make_pattern(const std::vector<Handle>& handles, Eigen::Index limit, const char* what, Index index_of,
+                     TargetOf target_of, std::vector<Target>& hard_t, std::vector<Target>& soft_t) {
   std::map<int32_t, const Handle*> hard, soft;
   for (const Handle& h : handles) {
-    const int32_t idx = get(h);
+    const int32_t idx = index_of(h);
     if (idx < 0 || idx >= limit)
       throw InvalidInputError(std::string(what) + " handle index " + std::to_string(idx) + " is outside [0, " +
                               std::to_string(limit) + ")");
@@ -45,8 +46,8 @@ Pattern make_pattern(const std::vector<Handle>& handles, Eigen::Index limit, con
   }
   hard_t.clear();
   soft_t.clear();
-  for (const auto& [i, h] : hard) hard_t.push_back(Target(*h));
-  for (const auto& [i, h] : soft) soft_t.push_back(Target(*h));
+  for (const auto& [i, h] : hard) hard_t.push_back(target_of(*h));
+  for (const auto& [i, h] : soft) soft_t.push_back(target_of(*h));
   return p;
 }
 
@@ -121,14 +122,9 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
   ft.hard = {Eigen::Matrix3d::Identity()};
   if (!handles.frames.empty()) {
     for (const FrameHandle& h : handles.frames) check_rotation(h.frame, "frame handle of face " + std::to_string(h.face));
-    struct T : Eigen::Matrix3d {
-      explicit T(const FrameHandle& h) : Eigen::Matrix3d(h.frame) {}
-    };
-    std::vector<T> hard_t, soft_t;
-    fp = make_pattern(handles.frames, top.face_count(), "face", [](const FrameHandle& h) { return h.face; },
-                      hard_t, soft_t);
-    ft.hard.assign(hard_t.begin(), hard_t.end());
-    ft.soft.assign(soft_t.begin(), soft_t.end());
+    fp = make_pattern(
+        handles.frames, top.face_count(), "face", [](const FrameHandle& h) { return h.face; },
+        [](const FrameHandle& h) { return h.frame; }, ft.hard, ft.soft);
   }
   PositionTargets pt;
   Pattern vp = IicTopology::default_pattern();
@@ -137,14 +133,9 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
     for (const PositionHandle& h : handles.positions)
       if (!h.position.allFinite())
         throw InvalidInputError("position handle of vertex " + std::to_string(h.vertex) + " is not finite");
-    struct P : Eigen::Vector3d {
-      explicit P(const PositionHandle& h) : Eigen::Vector3d(h.position) {}
-    };
-    std::vector<P> hard_t, soft_t;
-    vp = make_pattern(handles.positions, top.vertex_count(), "vertex",
-                      [](const PositionHandle& h) { return h.vertex; }, hard_t, soft_t);
-    pt.hard.assign(hard_t.begin(), hard_t.end());
-    pt.soft.assign(soft_t.begin(), soft_t.end());
+    vp = make_pattern(
+        handles.positions, top.vertex_count(), "vertex", [](const PositionHandle& h) { return h.vertex; },
+        [](const PositionHandle& h) { return h.position; }, pt.hard, pt.soft);
   }
   auto face_system = [&](const Pattern& p) -> const FaceSystem& {
     if (p == topo.default_faces().pattern()) return topo.default_faces();
