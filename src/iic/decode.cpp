@@ -198,6 +198,7 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
     std::vector<Eigen::Matrix3d> current(at(top.face_count()));
     FrameTargets rt = ft;
     rt.uniform = &current;
+    rt.gauge = &current;
     for (int it = 0; it < opt.refine_max_iterations && e > opt.refine_epsilon; ++it) {
       for (Eigen::Index f = 0; f < top.face_count(); ++f) {
         try {

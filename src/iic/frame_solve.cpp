@@ -106,7 +106,7 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
     root = p.soft[0];
     G_root = orthonormalize(targets.soft[0], Orthonormalization::SVD);
   }
-  Frames G = propagate(topo, T, root, G_root);
+  Frames G = targets.gauge ? *targets.gauge : propagate(topo, T, root, G_root);
   for (std::size_t h = 0; h < p.hard.size(); ++h) G[at(p.hard[h])] = targets.hard[h];
 
   // Soft targets (sum of w * H per free face) and their rotation part for the gauge steps.
@@ -115,7 +115,7 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
 
   // 2. Gauss-Newton on the rotations: min sum ||r_L - r_R - w_e||^2 (+ soft), G <- exp(r) G.
   linalg::RowMatrixXd rhs(n, 3);
-  for (int step = 0; step < settings.gauge_steps; ++step) {
+  for (int step = 0; step < (targets.gauge ? 0 : settings.gauge_steps); ++step) {
     rhs.setZero();
     double worst = 0;
     for (std::size_t d = 0; d < dual.size(); ++d) {

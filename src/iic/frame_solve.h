@@ -27,6 +27,9 @@ namespace mnk::iic {
 struct FrameTargets {
   std::vector<Eigen::Matrix3d> hard, soft;
   const std::vector<Eigen::Matrix3d>* uniform = nullptr;
+  // Rotations (one per face) known to be close to the solution, e.g. the current frames in a
+  // refinement round: used as the gauge as they are, skipping propagation and gauge steps.
+  const std::vector<Eigen::Matrix3d>* gauge = nullptr;
 };
 
 struct FrameSolveSettings {
