@@ -78,10 +78,7 @@ struct GaugedSystem {
     return yay;
   }
   // Vectors are kept in the factor's row order, so the solve needs no permuting copies.
-  void precondition(const Block& R, Block& Z) const {
-    Z = R;
-    sys->row_solver().solve_permuted_in_place(Z);
-  }
+  void precondition(const Block& R, Block& Z) const { sys->row_solver().solve_permuted(R, Z); }
 };
 
 }  // namespace

@@ -245,17 +245,19 @@ const char* SparseCholesky::backend_name() { return "EIGEN"; }
 namespace {
 
 // y_j -= sum_q v_q y_{idx_q} over the entries of row/column j, for rows of K doubles.
+// The first sweep may read its right-hand side from `src` (src == y: in place).
 template <int K>
 void gather_sweep(Eigen::Index n, Eigen::Index kk, const std::vector<int>& ptr, const std::vector<int>& idx,
-                  const std::vector<double>& val, double* y, bool forward) {
+                  const std::vector<double>& val, double* y, bool forward, const double* src) {
   const Eigen::Index k = K > 0 ? K : kk;
   for (Eigen::Index step = 0; step < n; ++step) {
     const Eigen::Index j = forward ? step : n - 1 - step;
     double* yj = y + j * k;
+    const double* sj = src + j * k;
     const int q0 = ptr[static_cast<std::size_t>(j)], q1 = ptr[static_cast<std::size_t>(j) + 1];
     if constexpr (K > 0) {
       double acc[K];
-      for (int c = 0; c < K; ++c) acc[c] = yj[c];
+      for (int c = 0; c < K; ++c) acc[c] = sj[c];
       for (int q = q0; q < q1; ++q) {
         const double* yi = y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * K;
         const double v = val[static_cast<std::size_t>(q)];
@@ -263,6 +265,8 @@ void gather_sweep(Eigen::Index n, Eigen::Index kk, const std::vector<int>& ptr, 
       }
       for (int c = 0; c < K; ++c) yj[c] = acc[c];
     } else {
+      if (sj != yj)
+        for (Eigen::Index c = 0; c < k; ++c) yj[c] = sj[c];
       for (int q = q0; q < q1; ++q) {
         const double* yi = y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * k;
         const double v = val[static_cast<std::size_t>(q)];
@@ -277,13 +281,13 @@ template <int K>
 void ldlt_row_sweep(Eigen::Index n, Eigen::Index k, const std::vector<int>& rowptr, const std::vector<int>& colind,
                     const std::vector<double>& rvalues, const std::vector<int>& colptr,
                     const std::vector<int>& rowind, const std::vector<double>& values, const Eigen::VectorXd& d,
-                    double* y) {
-  gather_sweep<K>(n, k, rowptr, colind, rvalues, y, true);
+                    double* y, const double* src) {
+  gather_sweep<K>(n, k, rowptr, colind, rvalues, y, true, src);
   for (Eigen::Index j = 0; j < n; ++j) {
     const double inv = 1.0 / d[j];
     for (Eigen::Index c = 0; c < k; ++c) y[j * k + c] *= inv;
   }
-  gather_sweep<K>(n, k, colptr, rowind, values, y, false);
+  gather_sweep<K>(n, k, colptr, rowind, values, y, false, y);
 }
 
 }  // namespace
@@ -309,21 +313,27 @@ void LdltRowSolver::solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& Y) 
   Y.resize(n_, k);
   X.resize(n_, k);
   for (Eigen::Index j = 0; j < n_; ++j) Y.row(j) = B.row(perm_[static_cast<std::size_t>(j)]);
-  sweep(Y.data(), k);
+  sweep(Y.data(), Y.data(), k);
   for (Eigen::Index j = 0; j < n_; ++j) X.row(perm_[static_cast<std::size_t>(j)]) = Y.row(j);
 }
 
 void LdltRowSolver::solve_permuted_in_place(Eigen::Ref<RowMatrixXd> B) const {
   if (B.rows() != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
   if (B.outerStride() != B.cols()) throw InternalError("row solve needs contiguous rows");
-  sweep(B.data(), B.cols());
+  sweep(B.data(), B.data(), B.cols());
 }
 
-void LdltRowSolver::sweep(double* y, Eigen::Index k) const {
+void LdltRowSolver::solve_permuted(const RowMatrixXd& B, RowMatrixXd& X) const {
+  if (B.rows() != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
+  X.resize(n_, B.cols());
+  sweep(X.data(), B.data(), B.cols());
+}
+
+void LdltRowSolver::sweep(double* y, const double* src, Eigen::Index k) const {
   switch (k) {
-    case 3: ldlt_row_sweep<3>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y); break;
-    case 9: ldlt_row_sweep<9>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y); break;
-    default: ldlt_row_sweep<0>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y); break;
+    case 3: ldlt_row_sweep<3>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y, src); break;
+    case 9: ldlt_row_sweep<9>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y, src); break;
+    default: ldlt_row_sweep<0>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y, src); break;
   }
 }
 

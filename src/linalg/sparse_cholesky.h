@@ -44,13 +44,15 @@ class LdltRowSolver {
   // The same in the factor's own row order: row j of B is row permutation()[j] of the system.
   // Callers that keep their vectors in that order save two permuting copies per solve.
   void solve_permuted_in_place(Eigen::Ref<RowMatrixXd> B) const;
+  // X = A^{-1} B in the factor's order, into X (resized; must not alias B): no copy of B.
+  void solve_permuted(const RowMatrixXd& B, RowMatrixXd& X) const;
   const std::vector<int>& permutation() const { return perm_; }
   Eigen::Index rows() const { return n_; }
 
  private:
   friend class SparseCholesky;
   void build_rows();
-  void sweep(double* y, Eigen::Index k) const;  // fills the by-row copy from the by-column one
+  void sweep(double* y, const double* src, Eigen::Index k) const;  // fills the by-row copy from the by-column one
 
   Eigen::Index n_ = 0;
   std::vector<int> perm_;  // row j of the permuted system is row perm_[j] of A

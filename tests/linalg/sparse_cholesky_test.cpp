@@ -75,7 +75,10 @@ TEST(SparseCholesky, RowSolverMatchesColumnSolves) {
     const std::vector<int>& p = rows.permutation();
     RowMatrixXd Bp(B.rows(), k);
     for (Eigen::Index j = 0; j < B.rows(); ++j) Bp.row(j) = B.row(p[static_cast<std::size_t>(j)]);
+    RowMatrixXd Xp;
+    rows.solve_permuted(Bp, Xp);
     rows.solve_permuted_in_place(Bp);
+    EXPECT_EQ((Xp - Bp).cwiseAbs().maxCoeff(), 0.0);
     for (Eigen::Index j = 0; j < B.rows(); ++j)
       EXPECT_LT((Bp.row(j) - X.row(p[static_cast<std::size_t>(j)])).norm(), 1e-12 * (1.0 + X.norm()));
   }
