@@ -28,6 +28,7 @@ add_subdirectory(render)
 add_subdirectory(model)
 add_subdirectory(manifold)
 add_subdirectory(reparam)
+add_subdirectory(iic)
 add_subdirectory(capi)
 
 set(MANIKIN_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/capi/manikin.map)

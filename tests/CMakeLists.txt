@@ -1,7 +1,7 @@
 # Tests mirror src/: tests/<capability>/ holds the tests of src/<capability>/.
 include(GoogleTest)
 
-add_library(manikin_test_support STATIC support/test_meshes.cpp)
+add_library(manikin_test_support STATIC support/test_meshes.cpp support/makehuman_bodies.cpp)
 target_link_libraries(manikin_test_support PUBLIC manikin_static)
 target_include_directories(manikin_test_support PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(manikin_test_support PUBLIC MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")
@@ -31,4 +31,5 @@ endif()
 add_subdirectory(abi)
 add_subdirectory(manifold)
 add_subdirectory(reparam)
+add_subdirectory(iic)
 #add_subdirectory(install)

@@ -15,6 +15,7 @@
 #include "manikin/model.h"
 #include "manikin/manifold.h"
 #include "manikin/reparam.h"
+#include "manikin/iic.h"
 
 #ifdef __cplusplus
 extern "C" {

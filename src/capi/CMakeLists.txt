@@ -1,6 +1,7 @@
 # One C API file per capability.
 target_sources(manikin_obj PRIVATE
   error_capi.cpp
+  iic_capi.cpp
   manifold_capi.cpp
   measure_capi.cpp
   mesh_capi.cpp

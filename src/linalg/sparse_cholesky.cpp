@@ -96,6 +96,78 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
   cholmod_free_dense(&x, &impl_->common);
 }
 
+LdltRowSolver SparseCholesky::row_solver() const {
+  if (!impl_->numeric) throw InternalError("row_solver() before a successful factorize()");
+  // A simplicial, packed LDL' copy, whatever form CHOLMOD chose for the factorization itself.
+  cholmod_factor* f = cholmod_copy_factor(impl_->factor, &impl_->common);
+  if (!f || !cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/0, /*to_super=*/0, /*to_packed=*/1,
+                                   /*to_monotonic=*/1, f, &impl_->common)) {
+    if (f) cholmod_free_factor(&f, &impl_->common);
+    throw SolverError("CHOLMOD could not convert the factor to LDL' form");
+  }
+  LdltRowSolver r;
+  r.n_ = impl_->n;
+  const int* p = static_cast<const int*>(f->p);
+  const int* i = static_cast<const int*>(f->i);
+  const double* x = static_cast<const double*>(f->x);
+  const int* perm = static_cast<const int*>(f->Perm);
+  r.perm_.assign(perm, perm + r.n_);
+  r.d_.resize(r.n_);
+  r.colptr_.assign(1, 0);
+  for (Eigen::Index j = 0; j < r.n_; ++j) {
+    // Column j: the diagonal D(j) first, then the strictly lower entries of L.
+    r.d_[j] = x[p[j]];
+    for (int q = p[j] + 1; q < p[j + 1]; ++q) {
+      r.rowind_.push_back(i[q]);
+      r.values_.push_back(x[q]);
+    }
+    r.colptr_.push_back(static_cast<int>(r.rowind_.size()));
+  }
+  cholmod_free_factor(&f, &impl_->common);
+  r.build_rows();
+  return r;
+}
+
+struct SolveWorkspace::Impl {
+  cholmod_common common;
+  cholmod_dense* x = nullptr;
+  cholmod_dense* y = nullptr;
+  cholmod_dense* e = nullptr;
+  Impl() {
+    cholmod_start(&common);
+    common.print = 0;
+    common.error_handler = nullptr;
+  }
+  ~Impl() {
+    cholmod_free_dense(&x, &common);
+    cholmod_free_dense(&y, &common);
+    cholmod_free_dense(&e, &common);
+    cholmod_finish(&common);
+  }
+};
+
+void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, SolveWorkspace& workspace) const {
+  if (!impl_->numeric) throw InternalError("solve() before a successful factorize()");
+  if (B.rows() != impl_->n) throw InvalidInputError("right-hand side has the wrong number of rows");
+  if (B.cols() == 0) return;
+  SolveWorkspace::Impl& w = *workspace.impl_;
+  cholmod_dense b{};
+  b.nrow = static_cast<size_t>(B.rows());
+  b.ncol = static_cast<size_t>(B.cols());
+  b.nzmax = b.nrow * b.ncol;
+  b.d = static_cast<size_t>(B.outerStride());
+  b.x = B.data();
+  b.xtype = CHOLMOD_REAL;
+  b.dtype = CHOLMOD_DOUBLE;
+  // cholmod_solve2 reuses x, y and e when their sizes fit, so repeated solves do not allocate.
+  if (!cholmod_solve2(CHOLMOD_A, impl_->factor, &b, nullptr, &w.x, nullptr, &w.y, &w.e, &w.common))
+    throw SolverError("CHOLMOD solve failed (status " + std::to_string(w.common.status) + ")");
+  const double* xv = static_cast<const double*>(w.x->x);
+  const auto ld = static_cast<Eigen::Index>(w.x->d);
+  for (Eigen::Index c = 0; c < B.cols(); ++c)
+    for (Eigen::Index r = 0; r < B.rows(); ++r) B(r, c) = xv[c * ld + r];
+}
+
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }
 bool SparseCholesky::factorized() const { return impl_->numeric; }
 const char* SparseCholesky::backend_name() { return "CHOLMOD"; }
@@ -135,12 +207,148 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
   B = impl_->ldlt.solve(Eigen::MatrixXd(B));
 }
 
+struct SolveWorkspace::Impl {};
+
+LdltRowSolver SparseCholesky::row_solver() const {
+  if (!impl_->numeric) throw InternalError("row_solver() before a successful factorize()");
+  // Eigen: P A P^T = L D L^T with matrixL() unit lower and P = permutationP().
+  LdltRowSolver r;
+  r.n_ = impl_->n;
+  const auto& P = impl_->ldlt.permutationP();
+  r.perm_.resize(static_cast<std::size_t>(r.n_));
+  for (Eigen::Index k = 0; k < r.n_; ++k) r.perm_[static_cast<std::size_t>(P.indices()[k])] = static_cast<int>(k);
+  r.d_ = impl_->ldlt.vectorD();
+  const SparseMatrix L = impl_->ldlt.matrixL();
+  r.colptr_.assign(1, 0);
+  for (Eigen::Index j = 0; j < L.outerSize(); ++j) {
+    for (SparseMatrix::InnerIterator it(L, j); it; ++it)
+      if (it.row() > j) {
+        r.rowind_.push_back(static_cast<int>(it.row()));
+        r.values_.push_back(it.value());
+      }
+    r.colptr_.push_back(static_cast<int>(r.rowind_.size()));
+  }
+  r.build_rows();
+  return r;
+}
+
+// Eigen's solve is const and keeps no scratch state, so it is already thread-safe.
+void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, SolveWorkspace&) const {
+  solve_in_place(B);
+}
+
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }
 bool SparseCholesky::factorized() const { return impl_->numeric; }
 const char* SparseCholesky::backend_name() { return "EIGEN"; }
 double SparseCholesky::analyzed_factor_nonzeros() const { return -1.0; }
 
 #endif
+
+namespace {
+
+// y_j -= sum_q v_q y_{idx_q} over the entries of row/column j, for rows of K doubles.
+// The first sweep may read its right-hand side from `src` (src == y: in place).
+template <int K>
+void gather_sweep(Eigen::Index n, Eigen::Index kk, const std::vector<int>& ptr, const std::vector<int>& idx,
+                  const std::vector<double>& val, double* y, bool forward, const double* src) {
+  const Eigen::Index k = K > 0 ? K : kk;
+  for (Eigen::Index step = 0; step < n; ++step) {
+    const Eigen::Index j = forward ? step : n - 1 - step;
+    double* yj = y + j * k;
+    const double* sj = src + j * k;
+    const int q0 = ptr[static_cast<std::size_t>(j)], q1 = ptr[static_cast<std::size_t>(j) + 1];
+    if constexpr (K > 0) {
+      double acc[K];
+      for (int c = 0; c < K; ++c) acc[c] = sj[c];
+      for (int q = q0; q < q1; ++q) {
+        const double* yi = y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * K;
+        const double v = val[static_cast<std::size_t>(q)];
+        for (int c = 0; c < K; ++c) acc[c] -= v * yi[c];
+      }
+      for (int c = 0; c < K; ++c) yj[c] = acc[c];
+    } else {
+      if (sj != yj)
+        for (Eigen::Index c = 0; c < k; ++c) yj[c] = sj[c];
+      for (int q = q0; q < q1; ++q) {
+        const double* yi = y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * k;
+        const double v = val[static_cast<std::size_t>(q)];
+        for (Eigen::Index c = 0; c < k; ++c) yj[c] -= v * yi[c];
+      }
+    }
+  }
+}
+
+// Forward (L, by row), diagonal and backward (L^T, by column) substitution.
+template <int K>
+void ldlt_row_sweep(Eigen::Index n, Eigen::Index k, const std::vector<int>& rowptr, const std::vector<int>& colind,
+                    const std::vector<double>& rvalues, const std::vector<int>& colptr,
+                    const std::vector<int>& rowind, const std::vector<double>& values, const Eigen::VectorXd& d,
+                    double* y, const double* src) {
+  gather_sweep<K>(n, k, rowptr, colind, rvalues, y, true, src);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double inv = 1.0 / d[j];
+    for (Eigen::Index c = 0; c < k; ++c) y[j * k + c] *= inv;
+  }
+  gather_sweep<K>(n, k, colptr, rowind, values, y, false, y);
+}
+
+}  // namespace
+
+void LdltRowSolver::build_rows() {
+  rowptr_.assign(static_cast<std::size_t>(n_) + 1, 0);
+  for (int i : rowind_) ++rowptr_[static_cast<std::size_t>(i) + 1];
+  for (Eigen::Index i = 0; i < n_; ++i) rowptr_[static_cast<std::size_t>(i) + 1] += rowptr_[static_cast<std::size_t>(i)];
+  colind_.resize(rowind_.size());
+  rvalues_.resize(values_.size());
+  std::vector<int> next(rowptr_.begin(), rowptr_.end() - 1);
+  for (Eigen::Index j = 0; j < n_; ++j)
+    for (int q = colptr_[static_cast<std::size_t>(j)]; q < colptr_[static_cast<std::size_t>(j) + 1]; ++q) {
+      const int at = next[static_cast<std::size_t>(rowind_[static_cast<std::size_t>(q)])]++;
+      colind_[static_cast<std::size_t>(at)] = static_cast<int>(j);
+      rvalues_[static_cast<std::size_t>(at)] = values_[static_cast<std::size_t>(q)];
+    }
+}
+
+void LdltRowSolver::solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& Y) const {
+  if (B.rows() != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
+  const Eigen::Index k = B.cols();
+  Y.resize(n_, k);
+  X.resize(n_, k);
+  for (Eigen::Index j = 0; j < n_; ++j) Y.row(j) = B.row(perm_[static_cast<std::size_t>(j)]);
+  sweep(Y.data(), Y.data(), k);
+  for (Eigen::Index j = 0; j < n_; ++j) X.row(perm_[static_cast<std::size_t>(j)]) = Y.row(j);
+}
+
+void LdltRowSolver::solve_permuted_in_place(Eigen::Ref<RowMatrixXd> B) const {
+  if (B.rows() != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
+  if (B.outerStride() != B.cols()) throw InternalError("row solve needs contiguous rows");
+  sweep(B.data(), B.data(), B.cols());
+}
+
+void LdltRowSolver::solve_permuted(const RowMatrixXd& B, RowMatrixXd& X) const {
+  if (B.rows() != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
+  X.resize(n_, B.cols());
+  sweep(X.data(), B.data(), B.cols());
+}
+
+void LdltRowSolver::sweep(double* y, const double* src, Eigen::Index k) const {
+  switch (k) {
+    case 3: ldlt_row_sweep<3>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y, src); break;
+    case 9: ldlt_row_sweep<9>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y, src); break;
+    default: ldlt_row_sweep<0>(n_, k, rowptr_, colind_, rvalues_, colptr_, rowind_, values_, d_, y, src); break;
+  }
+}
+
+void LdltRowSolver::solve_in_place(Eigen::Ref<RowMatrixXd> B) const {
+  RowMatrixXd in = B, out, scratch;
+  solve(in, out, scratch);
+  B = out;
+}
+
+SolveWorkspace::SolveWorkspace() : impl_(std::make_unique<Impl>()) {}
+SolveWorkspace::~SolveWorkspace() = default;
+SolveWorkspace::SolveWorkspace(SolveWorkspace&&) noexcept = default;
+SolveWorkspace& SolveWorkspace::operator=(SolveWorkspace&&) noexcept = default;
 
 SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
