@@ -3,6 +3,7 @@
 #include <arpack/arpack.h>
 
 #include <algorithm>
+#include <mutex>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -12,6 +13,11 @@
 namespace mnk::linalg {
 
 namespace {
+
+// ARPACK's info = 3 ("no shifts could be applied"): its documented remedy is a larger ncv.
+struct NoShiftsError : ConvergenceError {
+  using ConvergenceError::ConvergenceError;
+};
 
 std::string arpack_message(const char* routine, int info) {
   return std::string("ARPACK ") + routine + " failed with info = " + std::to_string(info);
@@ -77,7 +83,7 @@ EigsResult run(int n, int mode, double sigma, const LinearOp& op, const LinearOp
                            std::to_string(iparam[4]) + " of " + std::to_string(o.nev) +
                            " eigenvalues converged");
   if (info == 3)
-    throw ConvergenceError("ARPACK could not apply shifts (ncv = " + std::to_string(ncv) +
+    throw NoShiftsError("ARPACK could not apply shifts (ncv = " + std::to_string(ncv) +
                            " too small?); " + std::to_string(iparam[4]) + " of " +
                            std::to_string(o.nev) + " eigenvalues converged");
   if (info < 0) throw SolverError(arpack_message("dsaupd", info));
@@ -108,18 +114,41 @@ EigsResult run(int n, int mode, double sigma, const LinearOp& op, const LinearOp
   return result;
 }
 
+// ARPACK keeps its reverse-communication state in Fortran SAVE variables, so two solves may not
+// overlap anywhere in the process: every solve holds this lock from its first dsaupd call to
+// its dseupd. (Measured: two SpectrumBatch threads crash inside dsapps without it.)
+std::mutex& arpack_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Retries with a doubled Lanczos basis (twice at most) when ARPACK could not apply shifts.
+EigsResult run_with_retry(int n, int mode, double sigma, const LinearOp& op, const LinearOp& apply_b,
+                          const char* which, EigsOptions o) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      std::lock_guard<std::mutex> lock(arpack_mutex());
+      return run(n, mode, sigma, op, apply_b, which, o);
+    } catch (const NoShiftsError&) {
+      const int ncv = o.ncv > 0 ? o.ncv : std::max(2 * o.nev + 1, o.nev + 20);
+      if (attempt == 2 || ncv >= n) throw;
+      o.ncv = std::min(n, 2 * ncv);
+    }
+  }
+}
+
 }  // namespace
 
 EigsResult eigs_shift_invert(int n, double sigma, const LinearOp& solve_shifted,
                              const LinearOp& apply_b, const EigsOptions& options) {
-  return run(n, 3, sigma, solve_shifted, apply_b, "LM", options);
+  return run_with_retry(n, 3, sigma, solve_shifted, apply_b, "LM", options);
 }
 
 EigsResult eigs_regular(int n, const LinearOp& apply_a, const char* which, const EigsOptions& options) {
   const std::string w = which ? which : "";
   if (w != "SA" && w != "LA" && w != "SM" && w != "LM")
     throw InvalidInputError("eigs_regular: 'which' must be SA, LA, SM or LM");
-  return run(n, 1, 0.0, apply_a, LinearOp(), which, options);
+  return run_with_retry(n, 1, 0.0, apply_a, LinearOp(), which, options);
 }
 
 }  // namespace mnk::linalg

@@ -1,5 +1,9 @@
 // A few eigenpairs of large sparse symmetric (generalized) problems through ARPACK-ng's
 // implicitly restarted Lanczos (dsaupd/dseupd reverse communication).
+//
+// Thread-safety: ARPACK is not reentrant (its state lives in Fortran SAVE variables), so the
+// functions below serialize their solves process-wide; callers may call them from any thread,
+// but solves never run in parallel. The operator callbacks must not start another solve.
 #pragma once
 
 #include <Eigen/Core>

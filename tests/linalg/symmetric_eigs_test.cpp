@@ -4,6 +4,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "core/error.h"
 #include "linalg/sparse_cholesky.h"
@@ -113,6 +115,37 @@ TEST(SymmetricEigs, BadArgumentsAndNonConvergence) {
   } catch (const ConvergenceError& e) {
     EXPECT_NE(std::string(e.what()).find("converged"), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace mnk::linalg
+
+namespace mnk::linalg {
+namespace {
+
+// ARPACK keeps its state in Fortran SAVE variables: solves from several threads must not
+// overlap (they crashed inside dsapps before the wrapper serialized them).
+TEST(SymmetricEigs, SolvesFromSeveralThreadsAgree) {
+  const int n = 300;
+  Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 1.0, 300.0);
+  auto solve = [&] {
+    EigsOptions o;
+    o.nev = 6;
+    return eigs_regular(
+        n, [&](const double* x, double* y) {
+          Eigen::Map<Eigen::VectorXd>(y, n) = d.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(x, n));
+        },
+        "SA", o).values;
+  };
+  const Eigen::VectorXd expected = solve();
+  std::vector<Eigen::VectorXd> got(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int r = 0; r < 5; ++r) got[t] = solve();
+    });
+  for (auto& t : threads) t.join();
+  for (const auto& g : got) EXPECT_LT((g - expected).norm(), 1e-9);
 }
 
 }  // namespace
