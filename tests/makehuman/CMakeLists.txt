@@ -1,0 +1,1 @@
+manikin_add_gtest(makehuman_tests macro_weights_test.cpp body_model_test.cpp)
