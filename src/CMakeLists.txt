@@ -21,6 +21,7 @@ add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)
 add_subdirectory(makehuman)
+add_subdirectory(population)
 add_subdirectory(capi)
 
 set(MANIKIN_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/capi/manikin.map)

@@ -1,1 +1,1 @@
-manikin_add_gtest(io_tests obj_format_test.cpp target_format_test.cpp)
+manikin_add_gtest(io_tests obj_format_test.cpp target_format_test.cpp ansur_table_test.cpp)

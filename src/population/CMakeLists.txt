@@ -1,0 +1,1 @@
+target_sources(manikin_obj PRIVATE ansur_items.cpp)
