@@ -21,6 +21,7 @@ add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)
 add_subdirectory(makehuman)
+add_subdirectory(fit)
 add_subdirectory(population)
 add_subdirectory(capi)
 

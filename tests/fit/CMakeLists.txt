@@ -1,0 +1,1 @@
+manikin_add_gtest(fit_tests bounded_step_test.cpp body_fitter_test.cpp)
