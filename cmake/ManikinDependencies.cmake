@@ -36,6 +36,9 @@ endif()
 find_package(PNG QUIET)
 manikin_require(PNG_FOUND "libpng" libpng-dev)
 
+find_package(ZLIB QUIET)
+manikin_require(ZLIB_FOUND "zlib (population file compression)" zlib1g-dev)
+
 if(MANIKIN_BUILD_TESTS)
   find_package(GTest QUIET)
   manikin_require(GTest_FOUND "GoogleTest" "libgtest-dev libgmock-dev")
