@@ -1,0 +1,49 @@
+// Builds the population file: every chosen ANSUR II subject fitted (fit/body_fitter.h) and
+// appended to a .mnkp file (population_file.h). Worker threads fit; the calling thread writes
+// records and reports progress. An existing file is resumed: subjects already in it are
+// skipped.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "fit/body_fitter.h"
+
+namespace mnk::population {
+
+enum class SplitChoice { Train, Test, All };
+
+struct BuildOptions {
+  std::string shared_dir;  // holds data/ansur2 and data/makehuman-hm08
+  std::string output;      // the .mnkp path
+  SplitChoice split = SplitChoice::All;
+  std::size_t limit = 0;   // at most this many subjects of the split (0: all), in file order
+  int threads = 2;         // fitting threads, >= 1
+  bool resume = true;      // continue an existing file (false: replace it)
+  fit::FitOptions fit;
+  std::string description; // stored in the file header (e.g. the measurement settings)
+  // Called on the calling thread after each record (done of total subjects, counting the
+  // skipped ones as done); return false to stop (the file stays resumable).
+  std::function<bool(std::size_t done, std::size_t total)> progress;
+};
+
+struct BuildSummary {
+  std::size_t total = 0;    // subjects chosen
+  std::size_t skipped = 0;  // already in the file
+  std::size_t fitted = 0;   // fitted and appended by this run
+  bool cancelled = false;
+  double seconds = 0;       // wall time of the fitting and writing
+};
+
+// `measure` returns the items of ansur_items() in order, for a body in decimetres (the
+// MakeHuman frame). `model` must be the body model of fitting_modifiers() or another whose
+// modifier names go into the header. Throws what loading, fitting or writing throws.
+BuildSummary build_population(const BuildOptions& options, const makehuman::BodyModel& model,
+                              const fit::MeasureFn& measure);
+
+// The residual scales the fit uses for ansur_items(): the ISO 20685 limit of each item
+// (1 kg for weight, which has none).
+fit::FitItems ansur_fit_items();
+
+}  // namespace mnk::population
