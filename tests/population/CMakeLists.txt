@@ -1,1 +1,1 @@
-manikin_add_gtest(population_tests float_codec_test.cpp population_file_test.cpp population_builder_test.cpp)
+manikin_add_gtest(population_tests float_codec_test.cpp population_file_test.cpp population_builder_test.cpp fit_report_test.cpp)
