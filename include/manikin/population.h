@@ -1,0 +1,67 @@
+/*
+ * manikin: the population, one fitted body per ANSUR II subject.
+ *
+ * mnk_population_build fits the MakeHuman target space (../shared/data/makehuman-hm08) to the
+ * ANSUR II measurements of each chosen subject (../shared/data/ansur2) and writes a
+ * versioned, checksummed population file (.mnkp) that the model builder reads. A build can
+ * be interrupted (or cancelled through the progress callback) and resumed: subjects already
+ * in the file are skipped.
+ *
+ * Threading: the functions hold no global state; two builds must not write the same file.
+ */
+#ifndef MANIKIN_POPULATION_H
+#define MANIKIN_POPULATION_H
+
+#include "manikin/common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Which ANSUR II subjects (split.csv) to build. */
+#define MNK_SPLIT_ALL   0
+#define MNK_SPLIT_TRAIN 1
+#define MNK_SPLIT_TEST  2
+
+#define MNK_POPULATION_OPTIONS_VERSION 1
+typedef struct mnk_population_options {
+  uint32_t version;              /* MNK_POPULATION_OPTIONS_VERSION */
+  int split;                     /* MNK_SPLIT_*; default MNK_SPLIT_ALL */
+  uint32_t limit;                /* at most this many subjects of the split, in file order; 0 = all */
+  uint32_t threads;              /* fitting threads, 1..64; default 2 */
+  int resume;                    /* non-zero (default): continue an existing file; 0: replace it */
+  double density_kg_per_litre;   /* weight = volume x density; 0 = the calibrated default; else (0.5, 1.5) */
+  mnk_progress_cb progress;      /* optional; called on the calling thread after each subject
+                                    (stage "population"); non-zero return stops the build */
+  void *payload;                 /* passed to progress */
+} mnk_population_options;
+#define MNK_POPULATION_OPTIONS_INIT { MNK_POPULATION_OPTIONS_VERSION, MNK_SPLIT_ALL, 0, 2, 1, 0.0, NULL, NULL }
+MNK_API int mnk_population_options_init(mnk_population_options *opts, uint32_t version);
+
+/* The body density the build uses when options give 0, in kg per litre. */
+MNK_API double mnk_population_default_density(void);
+
+typedef struct mnk_population_summary {
+  uint64_t total;    /* subjects chosen */
+  uint64_t skipped;  /* already in the file (resume) */
+  uint64_t fitted;   /* fitted by this call */
+  double seconds;    /* wall time of fitting and writing */
+} mnk_population_summary;
+
+/* Builds or resumes `output_path` from the data under `shared_dir` (the folder holding
+ * data/ansur2 and data/makehuman-hm08). `out` may be NULL. MNK_ECANCELLED when the progress
+ * callback stopped it (the file is then resumable); MNK_EIO/MNK_EPARSE/MNK_ENOTFOUND for
+ * missing or malformed data; MNK_ECORRUPT when a file to resume is damaged. */
+MNK_API int mnk_population_build(mnk_population_summary *out, const char *shared_dir, const char *output_path,
+                                 const mnk_population_options *options);
+
+/* Verifies a population file and writes its fit report: per item and split, the mean, 95th
+ * percentile and maximum of |body - ANSUR II| beside the ISO 20685 limit, as CSV and/or
+ * Markdown (either path may be NULL). An unfinished file is reported as such. */
+MNK_API int mnk_population_report(const char *population_path, const char *csv_path, const char *markdown_path);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

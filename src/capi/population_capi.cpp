@@ -1,0 +1,71 @@
+// C API of the population build (include/manikin/population.h).
+#include "manikin/population.h"
+
+#include "capi/guard.h"
+#include "io/mesh_io.h"
+#include "makehuman/body_model.h"
+#include "population/density.h"
+#include "population/fit_report.h"
+#include "population/population_builder.h"
+#include "population/tape_measure.h"
+
+using mnk::capi::guard;
+using mnk::capi::require;
+
+int mnk_population_options_init(mnk_population_options* opts, uint32_t version) {
+  return guard(__func__, [&] {
+    require(opts, "opts");
+    mnk::capi::check_struct_version(version, MNK_POPULATION_OPTIONS_VERSION, "mnk_population_options");
+    *opts = mnk_population_options MNK_POPULATION_OPTIONS_INIT;
+    opts->version = version;
+  });
+}
+
+double mnk_population_default_density(void) { return mnk::population::kDefaultBodyDensity; }
+
+int mnk_population_build(mnk_population_summary* out, const char* shared_dir, const char* output_path,
+                         const mnk_population_options* options) {
+  return guard(__func__, [&] {
+    require(shared_dir, "shared_dir");
+    require(output_path, "output_path");
+    mnk_population_options o = MNK_POPULATION_OPTIONS_INIT;
+    if (options) {
+      mnk::capi::check_struct_version(options->version, MNK_POPULATION_OPTIONS_VERSION, "mnk_population_options");
+      o = *options;
+    }
+    if (o.split != MNK_SPLIT_ALL && o.split != MNK_SPLIT_TRAIN && o.split != MNK_SPLIT_TEST)
+      throw mnk::InvalidInputError("split " + std::to_string(o.split) + " is not an MNK_SPLIT_* value");
+    if (o.threads < 1 || o.threads > 64)
+      throw mnk::InvalidInputError("threads " + std::to_string(o.threads) + " is not in 1..64");
+    const double density = o.density_kg_per_litre == 0.0 ? mnk::population::kDefaultBodyDensity : o.density_kg_per_litre;
+
+    mnk::population::BuildOptions b;
+    b.shared_dir = shared_dir;
+    b.output = output_path;
+    b.split = o.split == MNK_SPLIT_TRAIN ? mnk::population::SplitChoice::Train
+              : o.split == MNK_SPLIT_TEST ? mnk::population::SplitChoice::Test
+                                          : mnk::population::SplitChoice::All;
+    b.limit = o.limit;
+    b.threads = static_cast<int>(o.threads);
+    b.resume = o.resume != 0;
+    b.description = "manikin population: MakeHuman hm08 targets fitted to ANSUR II with the measure module's tape; "
+                    "body density " + std::to_string(density) + " kg/L";
+    if (o.progress)
+      b.progress = [&](std::size_t done, std::size_t total) { return o.progress("population", done, total, o.payload) == 0; };
+    const mnk::population::TapeMeasure tape(b.shared_dir, density);
+    const mnk::makehuman::BodyModel model(b.shared_dir + "/data/makehuman-hm08", mnk::makehuman::fitting_modifiers());
+    const auto s = mnk::population::build_population(b, model, tape);
+    if (out) *out = mnk_population_summary{s.total, s.skipped, s.fitted, s.seconds};
+    if (s.cancelled) throw mnk::CancelledError("the progress callback stopped the build; resume it to finish");
+  });
+}
+
+int mnk_population_report(const char* population_path, const char* csv_path, const char* markdown_path) {
+  return guard(__func__, [&] {
+    require(population_path, "population_path");
+    const auto file = mnk::population::read_population(population_path, true);
+    const auto stats = mnk::population::item_error_stats(file);
+    if (csv_path) mnk::io::write_file_bytes(csv_path, mnk::population::format_fit_report_csv(stats));
+    if (markdown_path) mnk::io::write_file_bytes(markdown_path, mnk::population::format_fit_report_markdown(stats, file));
+  });
+}

@@ -1,0 +1,112 @@
+// manikin population --shared DIR -o FILE [--split train|test|all] [--limit N] [--threads N]
+//                    [--restart] [--density KG_PER_L] [--report PREFIX]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "cli_common.h"
+#include "manikin/manikin.h"
+
+namespace cli {
+namespace {
+
+struct Bar {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  uint64_t first = UINT64_MAX;  // done count at the first call (skipped subjects)
+};
+
+// A one-line progress bar on stderr with the rate and the remaining time of this run.
+int draw(const char*, uint64_t done, uint64_t total, void* payload) {
+  Bar& bar = *static_cast<Bar*>(payload);
+  if (bar.first == UINT64_MAX) bar.first = done;
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - bar.start).count();
+  const double rate = done > bar.first ? static_cast<double>(done - bar.first) / secs : 0.0;
+  const int width = 30;
+  const int filled = total ? static_cast<int>(width * done / total) : width;
+  std::string line(static_cast<std::size_t>(filled), '#');
+  line.resize(width, '.');
+  const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+  std::fprintf(stderr, "\r[%s] %llu/%llu  %.2f subjects/s  %4.0f s left ", line.c_str(),
+               static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), rate, eta);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+  return 0;
+}
+
+bool parse_uint(const std::string& s, uint32_t& out) {
+  char* end = nullptr;
+  const unsigned long v = std::strtoul(s.c_str(), &end, 10);
+  if (s.empty() || *end || v > 0xFFFFFFFFul) return false;
+  out = static_cast<uint32_t>(v);
+  return true;
+}
+
+}  // namespace
+
+int population_command(const Args& args) {
+  const std::string usage =
+      "manikin population --shared DIR -o FILE [--split train|test|all] [--limit N] [--threads N] [--restart] "
+      "[--density KG_PER_L] [--report PREFIX]";
+  std::string shared, output, report;
+  mnk_population_options o = MNK_POPULATION_OPTIONS_INIT;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string& v) {
+      if (++i == args.size()) return false;
+      v = args[i];
+      return true;
+    };
+    std::string v;
+    if (a == "--help") {
+      std::printf("usage: %s\n\nFits every chosen ANSUR II subject and writes the population file. An existing FILE\n"
+                  "is resumed (subjects already in it are skipped) unless --restart. --report PREFIX writes\n"
+                  "PREFIX.csv and PREFIX.md, the fit report of the file.\n", usage.c_str());
+      return kOk;
+    } else if (a == "--shared") {
+      if (!value(shared)) return usage_error("population", "--shared needs a folder", usage);
+    } else if (a == "-o" || a == "--output") {
+      if (!value(output)) return usage_error("population", "-o needs a file", usage);
+    } else if (a == "--report") {
+      if (!value(report)) return usage_error("population", "--report needs a path prefix", usage);
+    } else if (a == "--split") {
+      if (!value(v)) return usage_error("population", "--split needs train, test or all", usage);
+      if (v == "train") o.split = MNK_SPLIT_TRAIN;
+      else if (v == "test") o.split = MNK_SPLIT_TEST;
+      else if (v == "all") o.split = MNK_SPLIT_ALL;
+      else return usage_error("population", "--split must be train, test or all, not '" + v + "'", usage);
+    } else if (a == "--limit") {
+      if (!value(v) || !parse_uint(v, o.limit)) return usage_error("population", "--limit needs a count", usage);
+    } else if (a == "--threads") {
+      if (!value(v) || !parse_uint(v, o.threads) || o.threads == 0)
+        return usage_error("population", "--threads needs a count >= 1", usage);
+    } else if (a == "--density") {
+      char* end = nullptr;
+      if (!value(v) || (o.density_kg_per_litre = std::strtod(v.c_str(), &end), *end) || v.empty())
+        return usage_error("population", "--density needs a number (kg per litre)", usage);
+    } else if (a == "--restart") {
+      o.resume = 0;
+    } else {
+      return usage_error("population", "unexpected argument '" + a + "'", usage);
+    }
+  }
+  if (shared.empty() || output.empty()) return usage_error("population", "needs --shared and -o", usage);
+  Bar bar;
+  o.progress = draw;
+  o.payload = &bar;
+  mnk_population_summary s{};
+  if (mnk_population_build(&s, shared.c_str(), output.c_str(), &o) != MNK_OK)
+    return report_failure("cannot build " + output);
+  std::printf("%s: %llu subjects (%llu already present, %llu fitted) in %.1f s\n", output.c_str(),
+              static_cast<unsigned long long>(s.total), static_cast<unsigned long long>(s.skipped),
+              static_cast<unsigned long long>(s.fitted), s.seconds);
+  if (!report.empty()) {
+    const std::string csv = report + ".csv", md = report + ".md";
+    if (mnk_population_report(output.c_str(), csv.c_str(), md.c_str()) != MNK_OK)
+      return report_failure("cannot write the fit report " + report);
+    std::printf("fit report: %s, %s\n", csv.c_str(), md.c_str());
+  }
+  return kOk;
+}
+
+}  // namespace cli
