@@ -161,6 +161,7 @@ FitResult BodyFitter::fit(const SubjectFacts& facts, const Eigen::VectorXd& targ
   double data = 0;
   double cost = cost_of(x, f, data);
   double mu = 1e-3;
+  r.history.push_back(cost);
   for (int it = 0; it < options_.max_iterations; ++it) {
     ++r.iterations;
     const Eigen::MatrixXd JW = J.transpose() * w.asDiagonal();
@@ -184,6 +185,7 @@ FitResult BodyFitter::fit(const SubjectFacts& facts, const Eigen::VectorXd& targ
       V.swap(Vn);
       cost = cost_n;
       data = data_n;
+      r.history.push_back(cost);
       mu = std::max(mu / 3.0, 1e-7);
       if (gain < options_.tolerance) break;
     } else {

@@ -62,6 +62,7 @@ struct FitResult {
   double data_cost = 0;          // the data part of E(x)
   int iterations = 0;            // LM steps taken (accepted or not)
   int evaluations = 0;           // bodies composed and measured for this subject
+  std::vector<double> history;   // E(x) after the initialisation and after each accepted step
 };
 
 class BodyFitter {

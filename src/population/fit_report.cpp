@@ -45,11 +45,11 @@ std::string fmt(const char* f, double v) {
 std::vector<ItemErrorStats> item_error_stats(const PopulationFile& file) {
   std::vector<ItemErrorStats> out;
   const auto& items = file.header.items;
+  bool has[2] = {false, false};
+  for (const auto& r : file.records) has[static_cast<int>(r.split)] = true;
   for (const char* split : {"train", "test", "all"}) {
-    bool any = false;
-    for (const auto& r : file.records)
-      any = any || std::string(split) == "all" || io::split_name(r.split) == std::string(split);
-    if (!any) continue;
+    const bool wanted = std::string(split) == "all" ? has[0] && has[1] : has[std::string(split) == "test"];
+    if (!wanted) continue;
     for (std::size_t k = 0; k < items.size(); ++k) {
       std::vector<double> diff;
       for (const auto& r : file.records)

@@ -21,7 +21,8 @@ struct ItemErrorStats {
   double within_limit = 0;   // fraction of subjects with |body - ANSUR| <= limit (NaN without one)
 };
 
-// One row per item of the file's header and per split present (train, test), plus "all".
+// One row per item of the file's header and per split present (train, test), plus "all"
+// when both are.
 std::vector<ItemErrorStats> item_error_stats(const PopulationFile& file);
 
 // CSV with a header line; Markdown: a table per split with the ISO column and the share of
