@@ -39,7 +39,8 @@ BodyFitter::BodyFitter(const makehuman::BodyModel& model, MeasureFn measure, Fit
     throw InvalidInputError("BodyFitter: stature and weight must be two of the fitted items");
   if (!(options_.prior_weight >= 0) || options_.max_iterations < 0 || options_.init_iterations < 0 ||
       !(options_.macro_prior_sd > 0) || !(options_.local_prior_sd > 0) || !(options_.macro_fd_step > 0) ||
-      !(options_.local_fd_step > 0) || options_.macro_fd_step > 1.0 / 6.0 || options_.local_fd_step > 1.0)
+      !(options_.local_fd_step > 0) || options_.macro_fd_step > 1.0 / 6.0 || options_.local_fd_step > 1.0 ||
+      !(options_.robust_threshold >= 0))
     throw InvalidInputError("BodyFitter: an option is out of its range");
   prior_precision_.resize(static_cast<Eigen::Index>(space_.size()));
   for (Eigen::Index j = 0; j < prior_precision_.size(); ++j) {
@@ -154,8 +155,11 @@ FitResult BodyFitter::fit(const SubjectFacts& facts, const Eigen::VectorXd& targ
 
   // 2. The full fit from the anchor nearest the initialised body.
   Eigen::MatrixXd J = anchor(facts, x0[FitSpace::kHeight], x0[FitSpace::kWeight]).J;
+  const double k = options_.robust_threshold;
+  auto rho = [&](double r2) { return k > 0 && r2 > k * k ? 2 * k * std::sqrt(r2) - k * k : r2; };
   auto cost_of = [&](const Eigen::VectorXd& xx, const Eigen::VectorXd& ff, double& data) {
-    data = ((ff - target).array().square() * w.array()).sum();
+    data = 0;
+    for (Eigen::Index i = 0; i < m; ++i) data += rho((ff[i] - target[i]) * (ff[i] - target[i]) * w[i]);
     return data + ((xx - x0).array().square() * prior_precision_.array()).sum();
   };
   double data = 0;
@@ -164,7 +168,13 @@ FitResult BodyFitter::fit(const SubjectFacts& facts, const Eigen::VectorXd& targ
   r.history.push_back(cost);
   for (int it = 0; it < options_.max_iterations; ++it) {
     ++r.iterations;
-    const Eigen::MatrixXd JW = J.transpose() * w.asDiagonal();
+    // IRLS weights: Huber's rho'(r) / (2 r) times 1/s^2.
+    Eigen::VectorXd wr = w;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const double r = std::abs(f[i] - target[i]) * std::sqrt(w[i]);
+      if (k > 0 && r > k) wr[i] *= k / r;
+    }
+    const Eigen::MatrixXd JW = J.transpose() * wr.asDiagonal();
     Eigen::MatrixXd H = JW * J;
     H.diagonal() += prior_precision_;
     H.diagonal() += mu * (H.diagonal().array() + 1e-9).matrix();

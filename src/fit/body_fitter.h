@@ -3,7 +3,9 @@
 // Unknowns: x = (muscle, weight, height, proportions, local sliders) of fit_space.h; gender,
 // age and ethnic mix are the subject's. Objective (residuals in units of each item's scale,
 // e.g. its ISO 20685 limit):
-//   E(x) = sum_i ((f_i(x) - y_i) / s_i)^2 + lambda * sum_j ((x_j - x0_j) / tau_j)^2
+//   E(x) = sum_i rho((f_i(x) - y_i) / s_i) + lambda * sum_j ((x_j - x0_j) / tau_j)^2
+// with rho(r) = r^2, or Huber's rho when FitOptions::robust_threshold is set (solved by
+// iteratively reweighted Gauss-Newton steps)
 // a Tikhonov term toward the prior x0 (macro sliders from the initialisation, local sliders
 // 0), subject to the slider bounds, which an active-set step enforces (bounded_step.h).
 //
@@ -51,6 +53,10 @@ struct FitOptions {
   double macro_fd_step = 0.02;  // central-difference steps of the anchor Jacobians
   double local_fd_step = 0.05;
   double tolerance = 1e-4;      // stop when an accepted step lowers E by less than this fraction
+  // Huber threshold on the scaled residuals (0: plain least squares). Beyond it an item's
+  // residual counts linearly, so items the target space cannot reach (or that the tape takes
+  // differently from ANSUR II) do not drag every other item off to serve them.
+  double robust_threshold = 0;
 };
 
 struct FitResult {
