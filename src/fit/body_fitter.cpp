@@ -35,6 +35,8 @@ BodyFitter::BodyFitter(const makehuman::BodyModel& model, MeasureFn measure, Fit
                             std::to_string(items_.scale.size()) + " scales");
   for (Eigen::Index i = 0; i < m; ++i)
     if (!(items_.scale[i] > 0)) throw InvalidInputError("BodyFitter: scale of " + items_.ids[i] + " is not > 0");
+  if (std::isinf(items_.scale[static_cast<Eigen::Index>(items_.stature)]))
+    throw InvalidInputError("BodyFitter: stature cannot be left out of the fit");
   if (items_.stature >= items_.ids.size() || items_.weight >= items_.ids.size() || items_.stature == items_.weight)
     throw InvalidInputError("BodyFitter: stature and weight must be two of the fitted items");
   if (!(options_.prior_weight >= 0) || options_.max_iterations < 0 || options_.init_iterations < 0 ||
@@ -119,34 +121,37 @@ FitResult BodyFitter::fit(const SubjectFacts& facts, const Eigen::VectorXd& targ
   Eigen::VectorXd f = evaluate(facts, x, V);
   ++r.evaluations;
   {
-    const auto rows = std::array<Eigen::Index, 2>{static_cast<Eigen::Index>(items_.stature),
-                                                  static_cast<Eigen::Index>(items_.weight)};
-    const auto cols = std::array<Eigen::Index, 2>{FitSpace::kHeight, FitSpace::kWeight};
-    Eigen::Matrix2d J2;
-    for (int i = 0; i < 2; ++i)
-      for (int j = 0; j < 2; ++j) J2(i, j) = a0.J(rows[i], cols[j]);
+    // Rows stature (and weight), columns height (and weight) of the anchor Jacobian.
+    std::vector<Eigen::Index> rows{static_cast<Eigen::Index>(items_.stature)}, cols{FitSpace::kHeight};
+    if (w[static_cast<Eigen::Index>(items_.weight)] > 0) {
+      rows.push_back(static_cast<Eigen::Index>(items_.weight));
+      cols.push_back(FitSpace::kWeight);
+    }
+    const auto q = static_cast<Eigen::Index>(rows.size());
+    Eigen::MatrixXd Jq(q, q);
+    for (Eigen::Index i = 0; i < q; ++i)
+      for (Eigen::Index j = 0; j < q; ++j) Jq(i, j) = a0.J(rows[i], cols[j]);
     for (int it = 0; it < options_.init_iterations; ++it) {
-      Eigen::Vector2d res, wi, xi, lo, hi;
-      for (int i = 0; i < 2; ++i) {
+      Eigen::VectorXd res(q), wi(q), xi(q), lo(q), hi(q);
+      for (Eigen::Index i = 0; i < q; ++i) {
         res[i] = f[rows[i]] - target[rows[i]];
         wi[i] = w[rows[i]];
         xi[i] = x[cols[i]];
         lo[i] = space_.lower()[cols[i]];
         hi[i] = space_.upper()[cols[i]];
       }
-      Eigen::Matrix2d H = J2.transpose() * wi.asDiagonal() * J2;
+      Eigen::MatrixXd H = Jq.transpose() * wi.asDiagonal() * Jq;
       H.diagonal() += 1e-6 * (1.0 + H.diagonal().array()).matrix();
-      const Eigen::VectorXd g = J2.transpose() * wi.asDiagonal() * res;
+      const Eigen::VectorXd g = Jq.transpose() * wi.asDiagonal() * res;
       const Eigen::VectorXd d = bounded_quadratic_step(H, g, xi, lo, hi);
       if (d.norm() < 1e-7) break;
       Eigen::VectorXd xn = x;
-      for (int i = 0; i < 2; ++i) xn[cols[i]] += d[i];
+      for (Eigen::Index i = 0; i < q; ++i) xn[cols[i]] += d[i];
       const Eigen::VectorXd fn = evaluate(facts, xn, V);
       ++r.evaluations;
-      Eigen::Vector2d df(fn[rows[0]] - f[rows[0]], fn[rows[1]] - f[rows[1]]);
-      Eigen::MatrixXd J2d = J2;
-      broyden_update(J2d, d, df);
-      J2 = J2d;
+      Eigen::VectorXd df(q);
+      for (Eigen::Index i = 0; i < q; ++i) df[i] = fn[rows[i]] - f[rows[i]];
+      broyden_update(Jq, d, df);
       x = xn;
       f = fn;
     }

@@ -10,7 +10,8 @@
 // 0), subject to the slider bounds, which an active-set step enforces (bounded_step.h).
 //
 // Initialisation: from the subject's gender and age, the height and weight sliders are fitted
-// to stature and weight alone (a 2 x 2 version of the iteration below); that is x0.
+// to stature and weight alone (a 2 x 2 version of the iteration below; height to stature
+// alone when weight is left out of the fit); that is x0.
 //
 // Iteration: Levenberg-Marquardt whose Jacobian is not recomputed per subject: it is taken by
 // central differences once at a few anchor bodies (gender x age band x height band x weight
@@ -39,7 +40,8 @@ using MeasureFn = std::function<Eigen::VectorXd(const MatrixX3d& V)>;
 
 struct FitItems {
   std::vector<std::string> ids;  // m items, in the order MeasureFn returns them
-  Eigen::VectorXd scale;         // m residual scales (> 0), in the items' units
+  Eigen::VectorXd scale;         // m residual scales (> 0), in the items' units; +inf leaves
+                                 // an item out of the fit (it is still measured)
   std::size_t stature = 0;       // index of stature in ids (initialisation)
   std::size_t weight = 0;        // index of weight in ids (initialisation)
 };

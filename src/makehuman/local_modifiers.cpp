@@ -21,11 +21,12 @@ LocalModifier both_sides(const std::string& group, const std::string& part, cons
 std::vector<LocalModifier> make_fitting_modifiers() {
   std::vector<LocalModifier> m;
   // The measure-* sliders were made by MakeHuman's artists to change one tape measure each.
-  for (const char* item : {"neck-circ", "neck-height", "upperarm-circ", "upperarm-length",
-                           "lowerarm-length", "wrist-circ", "frontchest-dist", "bust-circ",
-                           "underbust-circ", "waist-circ", "napetowaist-dist", "waisttohip-dist",
-                           "shoulder-dist", "hips-circ", "upperleg-height", "thigh-circ",
-                           "lowerleg-height", "calf-circ", "knee-circ", "ankle-circ"})
+  // Left out: upperarm, wrist, calf and knee circumferences, which no fitted item constrains
+  // (free sliders would only follow Jacobian noise).
+  for (const char* item : {"neck-circ", "neck-height", "upperarm-length", "lowerarm-length",
+                           "frontchest-dist", "bust-circ", "underbust-circ", "waist-circ",
+                           "napetowaist-dist", "waisttohip-dist", "shoulder-dist", "hips-circ",
+                           "upperleg-height", "thigh-circ", "lowerleg-height", "ankle-circ"})
     m.push_back(pair("measure", std::string("measure-") + item));
   // Trunk breadth/depth and shape: chest, waist, hip girths, shoulder breadth, trunk length.
   m.push_back(pair("torso", "torso-scale-depth"));

@@ -15,7 +15,7 @@ struct LocalModifier {
   std::vector<std::string> upper;
 };
 
-// The modifiers manikin fits ANSUR II items with: the 20 measure-* sliders, plus torso, hip,
+// The modifiers manikin fits ANSUR II items with: 16 measure-* sliders, plus torso, hip,
 // stomach, buttocks, neck, head, chin, breast and the symmetric arm/leg/foot scales (the
 // set and why each is there: local_modifiers.cpp).
 const std::vector<LocalModifier>& fitting_modifiers();

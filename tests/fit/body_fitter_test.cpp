@@ -114,6 +114,32 @@ TEST(BodyFitter, TargetsOutsideTheSpaceStayInBounds) {
   EXPECT_TRUE((r.x.array() <= fitter.space().upper().array()).all());
 }
 
+TEST(BodyFitter, AnInfiniteScaleLeavesAnItemOut) {
+  const StandIn standin(6);
+  FitItems items = items_for(8);
+  items.scale[1] = std::numeric_limits<double>::infinity();  // "weight" is only measured
+  FitOptions opt;
+  opt.prior_weight = 1e-4;
+  opt.max_iterations = 20;
+  const BodyFitter fitter(model(), standin, items, opt);
+  SubjectFacts facts;
+  facts.male = true;
+  facts.age_years = 28;
+  Eigen::VectorXd truth = fitter.space().neutral();
+  truth[FitSpace::kHeight] = 0.6;
+  truth.tail(3).setConstant(0.2);
+  MatrixX3d V;
+  Eigen::VectorXd y = fitter.evaluate(facts, truth, V);
+  const double true_weight = y[1];
+  y[1] = 1e6;  // nonsense that must not matter
+  const FitResult r = fitter.fit(facts, y);
+  EXPECT_LT(std::abs(r.measured[1] - true_weight), 0.5 * true_weight);
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    if (i != 1) EXPECT_LT(std::abs(r.measured[i] - y[i]), 2.0) << "item " << i;
+  items.scale[0] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(BodyFitter(model(), standin, items), InvalidInputError);  // stature is needed
+}
+
 TEST(BodyFitter, BadSetupAndTargetsAreTypedErrors) {
   const StandIn standin(2);
   FitItems bad = items_for(4);
