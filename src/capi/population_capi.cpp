@@ -1,6 +1,9 @@
 // C API of the population build (include/manikin/population.h).
 #include "manikin/population.h"
 
+#include <filesystem>
+#include <string>
+
 #include "capi/guard.h"
 #include "io/mesh_io.h"
 #include "makehuman/body_model.h"
@@ -37,6 +40,10 @@ int mnk_population_build(mnk_population_summary* out, const char* shared_dir, co
       throw mnk::InvalidInputError("split " + std::to_string(o.split) + " is not an MNK_SPLIT_* value");
     if (o.threads < 1 || o.threads > 64)
       throw mnk::InvalidInputError("threads " + std::to_string(o.threads) + " is not in 1..64");
+    for (const char* sub : {"/data/ansur2", "/data/makehuman-hm08"})
+      if (!std::filesystem::is_directory(std::string(shared_dir) + sub))
+        throw mnk::NotFoundError(std::string(shared_dir) + sub + " is not a folder: shared_dir must hold data/ansur2 and "
+                                 "data/makehuman-hm08");
     const double density = o.density_kg_per_litre == 0.0 ? mnk::population::kDefaultBodyDensity : o.density_kg_per_litre;
 
     mnk::population::BuildOptions b;

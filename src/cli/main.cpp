@@ -9,6 +9,7 @@
 namespace cli {
 int info_command(const Args& args);
 int convert_command(const Args& args);
+int population_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -22,6 +23,7 @@ struct Command {
 const Command kCommands[] = {
     {"info", cli::info_command, "counts, bounding box, genus, watertightness and problems of a mesh file"},
     {"convert", cli::convert_command, "convert a mesh between OBJ, PLY, STL and OFF"},
+    {"population", cli::population_command, "fit a body to every ANSUR II subject and write the population file"},
 };
 
 void print_help(std::FILE* to) {

@@ -37,6 +37,13 @@ struct Job {
 
 }  // namespace
 
+fit::FitOptions default_fit_options() {
+  fit::FitOptions o;
+  o.robust_threshold = 2.0;
+  o.max_iterations = 20;
+  return o;
+}
+
 fit::FitItems ansur_fit_items() {
   fit::FitItems items;
   const auto& all = ansur_items();

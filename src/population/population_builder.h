@@ -14,6 +14,10 @@ namespace mnk::population {
 
 enum class SplitChoice { Train, Test, All };
 
+// The fit settings of the population: Huber threshold 2 (in ISO-limit units), 20 LM steps,
+// the rest FitOptions' defaults.
+fit::FitOptions default_fit_options();
+
 struct BuildOptions {
   std::string shared_dir;  // holds data/ansur2 and data/makehuman-hm08
   std::string output;      // the .mnkp path
@@ -21,7 +25,7 @@ struct BuildOptions {
   std::size_t limit = 0;   // at most this many subjects of the split (0: all), in file order
   int threads = 2;         // fitting threads, >= 1
   bool resume = true;      // continue an existing file (false: replace it)
-  fit::FitOptions fit;
+  fit::FitOptions fit = default_fit_options();
   std::string description; // stored in the file header (e.g. the measurement settings)
   // Called on the calling thread after each record (done of total subjects, counting the
   // skipped ones as done); return false to stop (the file stays resumable).
