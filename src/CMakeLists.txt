@@ -9,7 +9,7 @@ target_compile_definitions(manikin_obj PRIVATE MANIKIN_BUILDING_LIBRARY)
 target_compile_options(manikin_obj PRIVATE -g)
 target_link_libraries(manikin_obj
   PUBLIC  Eigen3::Eigen
-  PRIVATE manikin_warnings PkgConfig::ARPACK nanoflann::nanoflann PNG::PNG)
+  PRIVATE manikin_warnings PkgConfig::ARPACK nanoflann::nanoflann PNG::PNG ZLIB::ZLIB)
 if(MANIKIN_SPARSE_BACKEND STREQUAL "CHOLMOD")
   target_link_libraries(manikin_obj PUBLIC manikin_cholmod)
   target_compile_definitions(manikin_obj PUBLIC MANIKIN_WITH_CHOLMOD=1)
@@ -24,6 +24,9 @@ add_subdirectory(io)
 add_subdirectory(linalg)
 add_subdirectory(body)
 add_subdirectory(measure)
+add_subdirectory(makehuman)
+add_subdirectory(fit)
+add_subdirectory(population)
 add_subdirectory(capi)
 
 set(MANIKIN_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/capi/manikin.map)
