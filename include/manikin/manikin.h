@@ -11,6 +11,7 @@
 #include "manikin/common.h"
 #include "manikin/mesh.h"
 #include "manikin/population.h"
+#include "manikin/eval.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,6 +1,8 @@
 #include "cli_common.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 
 #include "manikin/manikin.h"
 
@@ -15,6 +17,40 @@ int report_failure(const std::string& context) {
 int usage_error(const std::string& command, const std::string& message, const std::string& usage) {
   std::fprintf(stderr, "manikin %s: %s\nusage: %s\n", command.c_str(), message.c_str(), usage.c_str());
   return kUsage;
+}
+
+bool parse_uint64(const std::string& s, uint64_t& out) {
+  if (s.empty() || s[0] < '0' || s[0] > '9') return false;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+  if (*end || errno == ERANGE) return false;
+  out = v;
+  return true;
+}
+
+bool parse_uint(const std::string& s, uint32_t& out) {
+  uint64_t v = 0;
+  if (!parse_uint64(s, v) || v > 0xFFFFFFFFull) return false;
+  out = static_cast<uint32_t>(v);
+  return true;
+}
+
+int draw_progress(const char*, uint64_t done, uint64_t total, void* payload) {
+  ProgressBar& bar = *static_cast<ProgressBar*>(payload);
+  if (bar.first == UINT64_MAX) bar.first = done;
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - bar.start).count();
+  const double rate = done > bar.first && secs > 0 ? static_cast<double>(done - bar.first) / secs : 0.0;
+  const int width = 30;
+  const int filled = total ? static_cast<int>(width * done / total) : width;
+  std::string line(static_cast<std::size_t>(filled), '#');
+  line.resize(width, '.');
+  const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+  std::fprintf(stderr, "\r[%s] %llu/%llu  %.2f %s/s  %4.0f s left ", line.c_str(), static_cast<unsigned long long>(done),
+               static_cast<unsigned long long>(total), rate, bar.unit.c_str(), eta);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+  return 0;
 }
 
 }  // namespace cli

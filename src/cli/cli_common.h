@@ -1,6 +1,8 @@
 // Shared pieces of the CLI's subcommands: error reporting and argument helpers.
 #pragma once
 
+#include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,5 +18,18 @@ int report_failure(const std::string& context);
 int usage_error(const std::string& command, const std::string& message, const std::string& usage);
 
 using Args = std::vector<std::string>;
+
+// A decimal count that fits in 32 (or 64) bits; false on anything else.
+bool parse_uint(const std::string& s, uint32_t& out);
+bool parse_uint64(const std::string& s, uint64_t& out);
+
+// A one-line progress bar on stderr with the rate and the remaining time of this run; pass
+// draw_progress as the mnk_progress_cb and the bar as its payload.
+struct ProgressBar {
+  std::string unit = "subjects";  // what is counted, for the rate
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  uint64_t first = UINT64_MAX;  // done count at the first call (work skipped on a resume)
+};
+int draw_progress(const char* stage, uint64_t done, uint64_t total, void* payload);
 
 }  // namespace cli

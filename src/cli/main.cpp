@@ -10,6 +10,7 @@ namespace cli {
 int info_command(const Args& args);
 int convert_command(const Args& args);
 int population_command(const Args& args);
+int eval_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -24,6 +25,7 @@ const Command kCommands[] = {
     {"info", cli::info_command, "counts, bounding box, genus, watertightness and problems of a mesh file"},
     {"convert", cli::convert_command, "convert a mesh between OBJ, PLY, STL and OFF"},
     {"population", cli::population_command, "fit a body to every ANSUR II subject and write the population file"},
+    {"eval", cli::eval_command, "accuracy of the baselines on the ANSUR II test split (CSV + Markdown)"},
 };
 
 void print_help(std::FILE* to) {

@@ -1,6 +1,5 @@
 // manikin population --shared DIR -o FILE [--split train|test|all] [--limit N] [--threads N]
 //                    [--restart] [--density KG_PER_L] [--report PREFIX]
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -9,40 +8,6 @@
 #include "manikin/manikin.h"
 
 namespace cli {
-namespace {
-
-struct Bar {
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  uint64_t first = UINT64_MAX;  // done count at the first call (skipped subjects)
-};
-
-// A one-line progress bar on stderr with the rate and the remaining time of this run.
-int draw(const char*, uint64_t done, uint64_t total, void* payload) {
-  Bar& bar = *static_cast<Bar*>(payload);
-  if (bar.first == UINT64_MAX) bar.first = done;
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - bar.start).count();
-  const double rate = done > bar.first ? static_cast<double>(done - bar.first) / secs : 0.0;
-  const int width = 30;
-  const int filled = total ? static_cast<int>(width * done / total) : width;
-  std::string line(static_cast<std::size_t>(filled), '#');
-  line.resize(width, '.');
-  const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
-  std::fprintf(stderr, "\r[%s] %llu/%llu  %.2f subjects/s  %4.0f s left ", line.c_str(),
-               static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), rate, eta);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-  return 0;
-}
-
-bool parse_uint(const std::string& s, uint32_t& out) {
-  char* end = nullptr;
-  const unsigned long v = std::strtoul(s.c_str(), &end, 10);
-  if (s.empty() || *end || v > 0xFFFFFFFFul) return false;
-  out = static_cast<uint32_t>(v);
-  return true;
-}
-
-}  // namespace
 
 int population_command(const Args& args) {
   const std::string usage =
@@ -91,8 +56,8 @@ int population_command(const Args& args) {
     }
   }
   if (shared.empty() || output.empty()) return usage_error("population", "needs --shared and -o", usage);
-  Bar bar;
-  o.progress = draw;
+  ProgressBar bar;
+  o.progress = draw_progress;
   o.payload = &bar;
   mnk_population_summary s{};
   if (mnk_population_build(&s, shared.c_str(), output.c_str(), &o) != MNK_OK)
