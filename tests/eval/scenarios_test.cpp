@@ -41,12 +41,13 @@ TEST(Scenarios, RandomItemsAreDeterministicPerSeedAndPerson) {
   // 2000 x 5 draws over 26 items: ~385 each; a biased draw would leave some far off.
   ASSERT_EQ(hits.size(), known.size());
   for (const auto& [i, n] : hits) EXPECT_NEAR(n, 10000.0 / 26.0, 80.0) << measure::standard_items()[static_cast<std::size_t>(i)].id;
-  // Pinned draw: the generator is our own, so this holds on every platform and library.
+  // Pinned draw (recorded from this implementation): the generator and the mapping are our own,
+  // so it holds on every platform and standard library; a change of the draw changes it.
   const auto pinned = given_items(Scenario::D, 10027, 1);
   std::vector<std::string> ids;
   for (int i : pinned) ids.push_back(measure::standard_items()[static_cast<std::size_t>(i)].id);
-  SCOPED_TRACE(::testing::PrintToString(ids));
-  EXPECT_EQ(pinned, given_items(Scenario::D, 10027, 1));
+  EXPECT_EQ(ids, (std::vector<std::string>{"arm_length_shoulder_elbow", "chest_circumference", "face_length",
+                                           "hip_circumference", "neck_base_circumference"}));
 }
 
 TEST(Scenarios, KeysRoundTrip) {
