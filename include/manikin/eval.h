@@ -32,6 +32,10 @@ extern "C" {
 #define MNK_EVAL_SCENARIO_D 0x8u
 #define MNK_EVAL_SCENARIOS_ALL 0xFu
 
+#define MNK_EVAL_GENDERS_BOTH   0
+#define MNK_EVAL_GENDERS_FEMALE 1
+#define MNK_EVAL_GENDERS_MALE   2
+
 /* Version 1. A later version will add the synthesizer as a further method (a model handle
  * member after these); callers that fill the struct with mnk_eval_options_init keep working. */
 #define MNK_EVAL_OPTIONS_VERSION 1
@@ -43,6 +47,7 @@ typedef struct mnk_eval_options {
   const char *population_path;   /* a population file (.mnkp, may be unfinished); NULL: no PCA baseline */
   const char *out_dir;           /* required: where the CSV and Markdown files go (created if missing) */
   uint32_t subjects;             /* test people, spread evenly over the split; 0 = all */
+  int genders;                   /* MNK_EVAL_GENDERS_*: which test people; default both */
   uint64_t seed;                 /* scenario (d)'s draws; default 1 */
   uint32_t scenarios;            /* MNK_EVAL_SCENARIO_* bits; default MNK_EVAL_SCENARIOS_ALL */
   uint32_t pca_rank;             /* PCA components, >= 1; default 40 (clamped to bodies - 1) */
@@ -51,7 +56,7 @@ typedef struct mnk_eval_options {
                                     non-zero return stops with MNK_ECANCELLED */
   void *payload;                 /* passed to progress */
 } mnk_eval_options;
-#define MNK_EVAL_OPTIONS_INIT { MNK_EVAL_OPTIONS_VERSION, NULL, NULL, NULL, NULL, 0, 1, MNK_EVAL_SCENARIOS_ALL, 40, 2000, NULL, NULL }
+#define MNK_EVAL_OPTIONS_INIT { MNK_EVAL_OPTIONS_VERSION, NULL, NULL, NULL, NULL, 0, MNK_EVAL_GENDERS_BOTH, 1, MNK_EVAL_SCENARIOS_ALL, 40, 2000, NULL, NULL }
 MNK_API int mnk_eval_options_init(mnk_eval_options *opts, uint32_t version);
 
 typedef struct mnk_eval_summary {

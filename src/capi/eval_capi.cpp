@@ -32,12 +32,15 @@ int mnk_eval_run(mnk_eval_summary* out, const mnk_eval_options* options) {
     if ((o.scenarios & MNK_EVAL_SCENARIOS_ALL) == 0 || (o.scenarios & ~MNK_EVAL_SCENARIOS_ALL) != 0)
       throw mnk::InvalidInputError("scenarios " + std::to_string(o.scenarios) +
                                    " must be a non-empty set of MNK_EVAL_SCENARIO_* bits");
+    if (o.genders != MNK_EVAL_GENDERS_BOTH && o.genders != MNK_EVAL_GENDERS_FEMALE && o.genders != MNK_EVAL_GENDERS_MALE)
+      throw mnk::InvalidInputError("genders " + std::to_string(o.genders) + " is not an MNK_EVAL_GENDERS_* value");
     if (o.population_path && o.pca_rank < 1) throw mnk::InvalidInputError("pca_rank must be >= 1");
 
     mnk::eval::EvalOptions e;
     e.ansur_dir = o.ansur_dir;
     e.subjects = o.subjects;
     e.seed = o.seed;
+    e.genders = static_cast<mnk::eval::Genders>(o.genders);
     e.scenarios.clear();
     for (int k = 0; k < mnk::eval::kScenarioCount; ++k)
       if (o.scenarios & (1u << k)) e.scenarios.push_back(static_cast<mnk::eval::Scenario>(k));

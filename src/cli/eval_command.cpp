@@ -1,4 +1,4 @@
-// manikin eval --ansur DIR --out DIR [--population FILE] [--shared DIR] [--subjects N] [--seed N]
+// manikin eval --ansur DIR --out DIR [--population FILE] [--shared DIR] [--subjects N] [--gender female|male|both] [--seed N]
 //              [--scenarios a,b,c,d] [--pca-rank N] [--pca-bodies N]
 #include <cstdio>
 #include <string>
@@ -29,7 +29,7 @@ bool parse_scenarios(const std::string& s, uint32_t& bits) {
 
 int eval_command(const Args& args) {
   const std::string usage =
-      "manikin eval --ansur DIR --out DIR [--population FILE] [--shared DIR] [--subjects N] [--seed N] "
+      "manikin eval --ansur DIR --out DIR [--population FILE] [--shared DIR] [--subjects N] [--gender female|male|both] [--seed N] "
       "[--scenarios a,b,c,d] [--pca-rank N] [--pca-bodies N]";
   std::string ansur, out, population, shared;
   mnk_eval_options o = MNK_EVAL_OPTIONS_INIT;
@@ -57,6 +57,12 @@ int eval_command(const Args& args) {
       if (!value(shared)) return usage_error("eval", "--shared needs a folder", usage);
     } else if (a == "--subjects") {
       if (!value(v) || !parse_uint(v, o.subjects)) return usage_error("eval", "--subjects needs a count", usage);
+    } else if (a == "--gender") {
+      if (!value(v)) return usage_error("eval", "--gender needs female, male or both", usage);
+      if (v == "female") o.genders = MNK_EVAL_GENDERS_FEMALE;
+      else if (v == "male") o.genders = MNK_EVAL_GENDERS_MALE;
+      else if (v == "both") o.genders = MNK_EVAL_GENDERS_BOTH;
+      else return usage_error("eval", "--gender must be female, male or both, not '" + v + "'", usage);
     } else if (a == "--seed") {
       if (!value(v) || !parse_uint64(v, o.seed)) return usage_error("eval", "--seed needs a non-negative integer", usage);
     } else if (a == "--scenarios") {

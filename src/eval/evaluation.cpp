@@ -77,7 +77,7 @@ EvalReport run_evaluation(const EvalOptions& options, const std::vector<Method*>
 EvalReport run_evaluation(const EvalOptions& options, const std::vector<Method*>& methods, const EvalProgress& progress) {
   const auto table = io::read_ansur(options.ansur_dir);
   const auto split = io::read_split(options.ansur_dir + "/split.csv");
-  return run_evaluation(options, methods, split_subjects(table, split, io::Split::Test, options.subjects), progress);
+  return run_evaluation(options, methods, split_subjects(table, split, io::Split::Test, options.subjects, options.genders), progress);
 }
 
 }  // namespace mnk::eval

@@ -19,6 +19,7 @@ struct EvalOptions {
   std::string ansur_dir;           // the two ANSUR II CSVs and split.csv
   std::size_t subjects = 0;        // test people, spread over the split; 0: all
   uint64_t seed = 1;               // scenario (d)'s item draws
+  Genders genders = Genders::Both; // which test people
   std::vector<Scenario> scenarios = {Scenario::A, Scenario::B, Scenario::C, Scenario::D};
 };
 

@@ -56,7 +56,9 @@ std::string format_latency_csv(const EvalReport& r) {
 std::string format_summary_markdown(const EvalReport& r) {
   std::ostringstream o;
   o << "# manikin accuracy evaluation\n\n"
-    << r.subjects << " ANSUR II test people (spread evenly over the test split), seed " << r.options.seed << ", "
+    << r.subjects << " ANSUR II test people ("
+    << (r.options.genders == Genders::Both ? "both genders" : r.options.genders == Genders::Male ? "men only" : "women only")
+    << ", spread evenly over the test split), seed " << r.options.seed << ", "
     << num(r.seconds, 1) << " s. Errors are |produced - real| in the item's unit (mm; weight kg). "
     << "*Requested* (fidelity): items the caller gave; *unrequested* (prediction): items it did not. "
     << "ISO: the ISO 20685-1 limit; *in ISO*: share of people within it (failures count as outside). "

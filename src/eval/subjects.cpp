@@ -74,13 +74,14 @@ Subject make_subject(const io::AnsurTable& table, const io::AnsurSubject& s) {
 }
 
 std::vector<Subject> split_subjects(const io::AnsurTable& table, const std::unordered_map<int64_t, io::Split>& split,
-                                    io::Split which, std::size_t limit) {
+                                    io::Split which, std::size_t limit, Genders genders) {
   std::vector<const io::AnsurSubject*> chosen;
   for (const auto& s : table.subjects) {
     const auto it = split.find(s.id);
     if (it == split.end())
       throw InvalidInputError("ANSUR II subject " + std::to_string(s.id) + " is not in the split file");
-    if (it->second == which) chosen.push_back(&s);
+    const bool gender_ok = genders == Genders::Both || (genders == Genders::Male) == s.male;
+    if (it->second == which && gender_ok) chosen.push_back(&s);
   }
   std::vector<Subject> out;
   const std::size_t n = chosen.size();

@@ -11,6 +11,8 @@
 
 namespace mnk::eval {
 
+enum class Genders { Both = 0, Female = 1, Male = 2 };
+
 struct Subject {
   int64_t id = 0;
   bool male = false;
@@ -28,9 +30,9 @@ int gender_item();
 // The subject's truth vector (population::ansur_item_values mapped onto standard_items()).
 Subject make_subject(const io::AnsurTable& table, const io::AnsurSubject& s);
 
-// The subjects of one split, in table order. limit > 0 keeps `limit` of them spread evenly over
-// the split (the table lists men first, so the first N would all be men).
+// The subjects of one split and gender choice, in table order. limit > 0 keeps `limit` of them
+// spread evenly over the choice (the table lists men first, so the first N would all be men).
 std::vector<Subject> split_subjects(const io::AnsurTable& table, const std::unordered_map<int64_t, io::Split>& split,
-                                    io::Split which, std::size_t limit = 0);
+                                    io::Split which, std::size_t limit = 0, Genders genders = Genders::Both);
 
 }  // namespace mnk::eval
