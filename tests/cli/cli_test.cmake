@@ -2,6 +2,7 @@
 #   info_body      `info --group body` on the MakeHuman base mesh: 13380 vertices, watertight, genus 0
 #   convert_chain  obj -> ply -> stl -> off -> obj keeps the body closed with 13380 vertices
 #   exit_codes     a missing or malformed file exits 1 naming it, bad usage exits 2
+#   eval_ols       `eval` with the OLS baseline on 12 test people writes its files; its usage errors
 # Inputs: -DCASE= -DMANIKIN=<tool> -DSHARED_DIR=<../shared> -DWORK=<scratch folder>
 cmake_minimum_required(VERSION 3.25)
 
@@ -73,6 +74,27 @@ elseif(CASE STREQUAL "convert_chain")
   run(0 info "${WORK}/body_be.ply")
   expect_closed_body("${out}" "info after ASCII STL -> big-endian PLY")
 
+elseif(CASE STREQUAL "eval_ols")
+  # OLS only (no population file): small, and every flag's bad value is a usage error.
+  run(0 eval --ansur "${SHARED_DIR}/data/ansur2" --out "${WORK}/ev" --subjects 12 --scenarios b,d --seed 5 --gender female)
+  expect_match("${out}" "12 test people, 1 methods" "the summary line")
+  foreach(f eval_metrics.csv eval_latency.csv eval_summary.md)
+    if(NOT EXISTS "${WORK}/ev/${f}")
+      message(FATAL_ERROR "manikin eval wrote no ${f}")
+    endif()
+  endforeach()
+  file(READ "${WORK}/ev/eval_summary.md" md)
+  expect_match("${md}" "women only" "the gender choice is reported")
+  run(2 eval --out "${WORK}/ev")
+  expect_match("${err}" "needs --ansur and --out" "missing --ansur")
+  run(2 eval --ansur "${SHARED_DIR}/data/ansur2" --out "${WORK}/ev" --scenarios a,e)
+  expect_match("${err}" "--scenarios needs" "an unknown scenario")
+  run(2 eval --ansur "${SHARED_DIR}/data/ansur2" --out "${WORK}/ev" --subjects many)
+  run(2 eval --ansur "${SHARED_DIR}/data/ansur2" --out "${WORK}/ev" --gender other)
+  run(1 eval --ansur "${WORK}/no-such-dir" --out "${WORK}/ev")
+  expect_match("${err}" "no-such-dir" "a missing ANSUR folder is named")
+  run(1 eval --ansur "${SHARED_DIR}/data/ansur2" --out "${WORK}/ev" --population "${WORK}/no-such.mnkp")
+  expect_match("${err}" "no-such.mnkp" "a missing population file is named")
 elseif(CASE STREQUAL "exit_codes")
   run(1 info "${WORK}/no-such-file.obj")
   expect_match("${err}" "no-such-file.obj" "a missing file is named")
