@@ -15,3 +15,4 @@ target_compile_definitions(manikin_bench_support PUBLIC MANIKIN_DEFAULT_SHARED_D
 manikin_add_benchmark(mesh_io_bench mesh_io_bench.cpp)
 manikin_add_benchmark(makehuman_bench makehuman_bench.cpp)
 manikin_add_benchmark(population_density_eval population_density_eval.cpp)
+manikin_add_benchmark(population_fit_eval population_fit_eval.cpp)

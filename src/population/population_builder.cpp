@@ -41,6 +41,11 @@ fit::FitOptions default_fit_options() {
   fit::FitOptions o;
   o.robust_threshold = 2.0;
   o.max_iterations = 20;
+  // Measured on 30 train subjects (bench/population_fit_eval): lambda 0.05 leaves 37% of the
+  // sliders on a bound and lets thighs swell until the tape's thigh slice takes both legs
+  // (p95 error 301 mm); lambda 1 leaves 12.8% on a bound, thigh p95 65 mm, and more items
+  // within their ISO limit on average (54% against 51%).
+  o.prior_weight = 1.0;
   return o;
 }
 

@@ -15,7 +15,7 @@ namespace mnk::population {
 enum class SplitChoice { Train, Test, All };
 
 // The fit settings of the population: Huber threshold 2 (in ISO-limit units), 20 LM steps,
-// the rest FitOptions' defaults.
+// prior weight lambda = 1, the rest FitOptions' defaults.
 fit::FitOptions default_fit_options();
 
 struct BuildOptions {
