@@ -24,8 +24,10 @@ int main(int argc, char** argv) {
   if (argc > 4) opt.max_iterations = std::atoi(argv[4]);
   const std::string shared = test::shared_dir();
   const makehuman::BodyModel model(shared + "/data/makehuman-hm08", makehuman::fitting_modifiers());
-  const population::TapeMeasure tape(shared, population::kDefaultBodyDensity);
-  const fit::BodyFitter fitter(model, tape, population::ansur_fit_items(), opt);
+  const population::TapeMeasure tape_female(shared, population::kDefaultDensityFemale);
+  const population::TapeMeasure tape_male(shared, population::kDefaultDensityMale);
+  const fit::BodyFitter fitter_female(model, tape_female, population::ansur_fit_items(), opt);
+  const fit::BodyFitter fitter_male(model, tape_male, population::ansur_fit_items(), opt);
   const auto table = io::read_ansur(shared + "/data/ansur2");
   const auto split = io::read_split(shared + "/data/ansur2/split.csv");
   std::vector<const io::AnsurSubject*> train;
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
     const auto* s = train[k * train.size() / n];
     const auto v = population::ansur_item_values(table, *s);
     const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+    const auto& fitter = s->male ? fitter_male : fitter_female;
     const auto r = fitter.fit({s->male, s->age_years, s->dod_race}, y);
     for (std::size_t i = 0; i < items.size(); ++i)
       err[i].push_back(std::abs(r.measured[static_cast<Eigen::Index>(i)] - y[static_cast<Eigen::Index>(i)]));

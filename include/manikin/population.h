@@ -30,7 +30,8 @@ typedef struct mnk_population_options {
   uint32_t limit;                /* at most this many subjects of the split, in file order; 0 = all */
   uint32_t threads;              /* fitting threads, 1..64; default 2 */
   int resume;                    /* non-zero (default): continue an existing file; 0: replace it */
-  double density_kg_per_litre;   /* weight = volume x density; 0 = the calibrated default; else (0.5, 1.5) */
+  double density_kg_per_litre;   /* weight = volume x density; 0 = the calibrated per-gender defaults;
+                                    else one density for everyone, in (0.5, 1.5) */
   mnk_progress_cb progress;      /* optional; called on the calling thread after each subject
                                     (stage "population"); non-zero return stops the build */
   void *payload;                 /* passed to progress */
@@ -38,8 +39,9 @@ typedef struct mnk_population_options {
 #define MNK_POPULATION_OPTIONS_INIT { MNK_POPULATION_OPTIONS_VERSION, MNK_SPLIT_ALL, 0, 2, 1, 0.0, NULL, NULL }
 MNK_API int mnk_population_options_init(mnk_population_options *opts, uint32_t version);
 
-/* The body density the build uses when options give 0, in kg per litre. */
-MNK_API double mnk_population_default_density(void);
+/* The body density (kg per litre) the build uses for women (male = 0) or men (male != 0) when
+ * the options give 0: calibrated on the ANSUR II train split (docs/population.md). */
+MNK_API double mnk_population_default_density(int male);
 
 typedef struct mnk_population_summary {
   uint64_t total;    /* subjects chosen */

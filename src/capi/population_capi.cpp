@@ -24,7 +24,9 @@ int mnk_population_options_init(mnk_population_options* opts, uint32_t version) 
   });
 }
 
-double mnk_population_default_density(void) { return mnk::population::kDefaultBodyDensity; }
+double mnk_population_default_density(int male) {
+  return male ? mnk::population::kDefaultDensityMale : mnk::population::kDefaultDensityFemale;
+}
 
 int mnk_population_build(mnk_population_summary* out, const char* shared_dir, const char* output_path,
                          const mnk_population_options* options) {
@@ -44,7 +46,9 @@ int mnk_population_build(mnk_population_summary* out, const char* shared_dir, co
       if (!std::filesystem::is_directory(std::string(shared_dir) + sub))
         throw mnk::NotFoundError(std::string(shared_dir) + sub + " is not a folder: shared_dir must hold data/ansur2 and "
                                  "data/makehuman-hm08");
-    const double density = o.density_kg_per_litre == 0.0 ? mnk::population::kDefaultBodyDensity : o.density_kg_per_litre;
+    const bool given = o.density_kg_per_litre != 0.0;
+    const double density_female = given ? o.density_kg_per_litre : mnk::population::kDefaultDensityFemale;
+    const double density_male = given ? o.density_kg_per_litre : mnk::population::kDefaultDensityMale;
 
     mnk::population::BuildOptions b;
     b.shared_dir = shared_dir;
@@ -56,12 +60,13 @@ int mnk_population_build(mnk_population_summary* out, const char* shared_dir, co
     b.threads = static_cast<int>(o.threads);
     b.resume = o.resume != 0;
     b.description = "manikin population: MakeHuman hm08 targets fitted to ANSUR II with the measure module's tape; "
-                    "body density " + std::to_string(density) + " kg/L";
+                    "body density " + std::to_string(density_female) + " (women), " + std::to_string(density_male) +
+                    " (men) kg/L; fit: Huber 2, lambda 1, 20 LM steps";
     if (o.progress)
       b.progress = [&](std::size_t done, std::size_t total) { return o.progress("population", done, total, o.payload) == 0; };
-    const mnk::population::TapeMeasure tape(b.shared_dir, density);
+    const mnk::population::TapeMeasure tape_female(b.shared_dir, density_female), tape_male(b.shared_dir, density_male);
     const mnk::makehuman::BodyModel model(b.shared_dir + "/data/makehuman-hm08", mnk::makehuman::fitting_modifiers());
-    const auto s = mnk::population::build_population(b, model, tape);
+    const auto s = mnk::population::build_population(b, model, tape_female, tape_male);
     if (out) *out = mnk_population_summary{s.total, s.skipped, s.fitted, s.seconds};
     if (s.cancelled) throw mnk::CancelledError("the progress callback stopped the build; resume it to finish");
   });

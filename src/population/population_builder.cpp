@@ -63,7 +63,7 @@ fit::FitItems ansur_fit_items() {
 }
 
 BuildSummary build_population(const BuildOptions& options, const makehuman::BodyModel& model,
-                              const fit::MeasureFn& measure) {
+                              const fit::MeasureFn& measure_female, const fit::MeasureFn& measure_male) {
   if (options.threads < 1) throw InvalidInputError("population build: threads must be >= 1");
   if (options.output.empty()) throw InvalidInputError("population build: no output path");
   const std::string ansur_dir = options.shared_dir + "/data/ansur2";
@@ -89,7 +89,8 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
     else todo.push_back(j);
   }
   const auto start = std::chrono::steady_clock::now();
-  const fit::BodyFitter fitter(model, measure, ansur_fit_items(), options.fit);
+  const fit::BodyFitter fitter_female(model, measure_female, ansur_fit_items(), options.fit);
+  const fit::BodyFitter fitter_male(model, measure_male, ansur_fit_items(), options.fit);
 
   std::mutex mutex;
   std::condition_variable ready;
@@ -107,7 +108,7 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
         const Eigen::VectorXd target = Eigen::Map<const Eigen::VectorXd>(target_values.data(),
                                                                           static_cast<Eigen::Index>(target_values.size()));
         fit::SubjectFacts facts{s.male, s.age_years, s.dod_race};
-        const fit::FitResult r = fitter.fit(facts, target);
+        const fit::FitResult r = (s.male ? fitter_male : fitter_female).fit(facts, target);
         PopulationRecord rec;
         rec.subject_id = s.id;
         rec.split = todo[k].split;

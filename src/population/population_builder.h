@@ -40,11 +40,11 @@ struct BuildSummary {
   double seconds = 0;       // wall time of the fitting and writing
 };
 
-// `measure` returns the items of ansur_items() in order, for a body in decimetres (the
-// MakeHuman frame). `model` must be the body model of fitting_modifiers() or another whose
-// modifier names go into the header. Throws what loading, fitting or writing throws.
+// measure_female / measure_male return the items of ansur_items() in order, for a body in
+// decimetres (the MakeHuman frame); they differ only in the density their weight uses.
+// `model`'s modifier names go into the header. Throws what loading, fitting or writing throws.
 BuildSummary build_population(const BuildOptions& options, const makehuman::BodyModel& model,
-                              const fit::MeasureFn& measure);
+                              const fit::MeasureFn& measure_female, const fit::MeasureFn& measure_male);
 
 // The residual scales the fit uses for ansur_items(): the ISO 20685 limit of each item
 // (1 kg for weight, which has none).

@@ -27,7 +27,8 @@ static void options_init_and_bad_arguments(void **state) {
   assert_int_equal(o.resume, 1);
   assert_int_equal(mnk_population_options_init(&o, 99), MNK_EVERSION);
   assert_int_equal(mnk_population_options_init(NULL, 1), MNK_EINVAL);
-  assert_true(mnk_population_default_density() > 0.9 && mnk_population_default_density() < 1.3);
+  assert_true(mnk_population_default_density(0) > 0.9 && mnk_population_default_density(0) < 1.3);
+  assert_true(mnk_population_default_density(1) > mnk_population_default_density(0));
   assert_int_equal(mnk_population_build(&s, NULL, "/tmp/x.mnkp", NULL), MNK_EINVAL);
   assert_int_equal(mnk_population_build(&s, shared_dir(), NULL, NULL), MNK_EINVAL);
   mnk_population_options_init(&o, MNK_POPULATION_OPTIONS_VERSION);

@@ -35,8 +35,9 @@ std::vector<const io::AnsurSubject*> twenty_train_subjects(const io::AnsurTable&
 TEST(Fit20, PerItemErrorsStayWithinTheRecordedBounds) {
   const std::string shared = test::shared_dir();
   const makehuman::BodyModel model(shared + "/data/makehuman-hm08", makehuman::fitting_modifiers());
-  const TapeMeasure tape(shared, kDefaultBodyDensity);
-  const fit::BodyFitter fitter(model, tape, ansur_fit_items(), default_fit_options());
+  const TapeMeasure tape_female(shared, kDefaultDensityFemale), tape_male(shared, kDefaultDensityMale);
+  const fit::BodyFitter fitter_female(model, tape_female, ansur_fit_items(), default_fit_options());
+  const fit::BodyFitter fitter_male(model, tape_male, ansur_fit_items(), default_fit_options());
   const auto table = io::read_ansur(shared + "/data/ansur2");
   const auto split = io::read_split(shared + "/data/ansur2/split.csv");
   const auto& items = ansur_items();
@@ -45,7 +46,7 @@ TEST(Fit20, PerItemErrorsStayWithinTheRecordedBounds) {
   for (const auto* s : subjects) {
     const auto v = ansur_item_values(table, *s);
     const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-    const auto r = fitter.fit({s->male, s->age_years, s->dod_race}, y);
+    const auto r = (s->male ? fitter_male : fitter_female).fit({s->male, s->age_years, s->dod_race}, y);
     for (std::size_t i = 0; i < items.size(); ++i) {
       const double e = std::abs(r.measured[static_cast<Eigen::Index>(i)] - y[static_cast<Eigen::Index>(i)]);
       mean[i] += e / static_cast<double>(subjects.size());

@@ -52,14 +52,14 @@ TEST(PopulationBuilder, BuildsResumesAndStops) {
     EXPECT_EQ(total, 3u);
     return ++calls < 3;  // stop after the second record
   };
-  BuildSummary s = build_population(o, model(), standin);
+  BuildSummary s = build_population(o, model(), standin, standin);
   EXPECT_TRUE(s.cancelled);
   EXPECT_EQ(s.fitted, 2u);
   EXPECT_THROW(read_population(f.path), CorruptError);  // unfinished
   EXPECT_EQ(read_population(f.path, true).records.size(), 2u);
 
   o.progress = nullptr;
-  s = build_population(o, model(), standin);
+  s = build_population(o, model(), standin, standin);
   EXPECT_FALSE(s.cancelled);
   EXPECT_EQ(s.skipped, 2u);
   EXPECT_EQ(s.fitted, 1u);
@@ -102,7 +102,7 @@ TEST(PopulationBuilder, MeasurementFailureNamesTheSubject) {
   o.threads = 1;
   auto failing = [](const MatrixX3d&) -> Eigen::VectorXd { throw SolverError("the tape lost its way"); };
   try {
-    build_population(o, model(), failing);
+    build_population(o, model(), failing, failing);
     FAIL() << "no error";
   } catch (const Error& e) {  // the subject is added to the message, the code kept
     EXPECT_EQ(e.code(), MNK_ESOLVER);
@@ -110,7 +110,7 @@ TEST(PopulationBuilder, MeasurementFailureNamesTheSubject) {
     EXPECT_NE(std::string(e.what()).find("the tape lost its way"), std::string::npos) << e.what();
   }
   o.shared_dir = "/nonexistent";
-  EXPECT_THROW(build_population(o, model(), standin), IoError);
+  EXPECT_THROW(build_population(o, model(), standin, standin), IoError);
 }
 
 }  // namespace
