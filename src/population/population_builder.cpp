@@ -41,6 +41,11 @@ fit::FitOptions default_fit_options() {
   fit::FitOptions o;
   o.robust_threshold = 2.0;
   o.max_iterations = 20;
+  // Measured on 30 train subjects (bench/population_fit_eval): lambda 0.05 leaves 37% of the
+  // sliders on a bound and lets thighs swell until the tape's thigh slice takes both legs
+  // (p95 error 301 mm); lambda 1 leaves 12.8% on a bound, thigh p95 65 mm, and more items
+  // within their ISO limit on average (54% against 51%).
+  o.prior_weight = 1.0;
   return o;
 }
 
@@ -58,7 +63,7 @@ fit::FitItems ansur_fit_items() {
 }
 
 BuildSummary build_population(const BuildOptions& options, const makehuman::BodyModel& model,
-                              const fit::MeasureFn& measure) {
+                              const fit::MeasureFn& measure_female, const fit::MeasureFn& measure_male) {
   if (options.threads < 1) throw InvalidInputError("population build: threads must be >= 1");
   if (options.output.empty()) throw InvalidInputError("population build: no output path");
   const std::string ansur_dir = options.shared_dir + "/data/ansur2";
@@ -84,7 +89,8 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
     else todo.push_back(j);
   }
   const auto start = std::chrono::steady_clock::now();
-  const fit::BodyFitter fitter(model, measure, ansur_fit_items(), options.fit);
+  const fit::BodyFitter fitter_female(model, measure_female, ansur_fit_items(), options.fit);
+  const fit::BodyFitter fitter_male(model, measure_male, ansur_fit_items(), options.fit);
 
   std::mutex mutex;
   std::condition_variable ready;
@@ -102,7 +108,7 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
         const Eigen::VectorXd target = Eigen::Map<const Eigen::VectorXd>(target_values.data(),
                                                                           static_cast<Eigen::Index>(target_values.size()));
         fit::SubjectFacts facts{s.male, s.age_years, s.dod_race};
-        const fit::FitResult r = fitter.fit(facts, target);
+        const fit::FitResult r = (s.male ? fitter_male : fitter_female).fit(facts, target);
         PopulationRecord rec;
         rec.subject_id = s.id;
         rec.split = todo[k].split;
