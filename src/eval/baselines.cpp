@@ -6,6 +6,11 @@
 
 namespace mnk::eval {
 
+std::shared_ptr<const measure::Tape> make_tape(const body::Template& tmpl, double density_kg_per_litre) {
+  return std::make_shared<const measure::Tape>(tmpl.mesh.F, tmpl.mesh.V.rows(), tmpl.landmarks, measure::standard_items(),
+                                               measure::DensityModel{density_kg_per_litre});
+}
+
 std::vector<std::unique_ptr<Method>> make_baselines(const BaselineSetup& setup) {
   const auto table = io::read_ansur(setup.ansur_dir);
   const auto split = io::read_split(setup.ansur_dir + "/split.csv");
@@ -13,11 +18,11 @@ std::vector<std::unique_ptr<Method>> make_baselines(const BaselineSetup& setup) 
   out.push_back(std::make_unique<OlsBaseline>(split_subjects(table, split, io::Split::Train)));
   if (!setup.population_path.empty()) {
     const auto tmpl = body::load_template(setup.shared_dir);
-    const double density = setup.body_density > 0 ? setup.body_density : population::kDefaultBodyDensity;
-    auto tape = std::make_shared<const measure::Tape>(tmpl.mesh.F, tmpl.mesh.V.rows(), tmpl.landmarks,
-                                                      measure::standard_items(), measure::DensityModel{density});
+    const bool given = setup.body_density > 0;
     const auto bodies = load_training_bodies(setup.population_path, tmpl, table, setup.pca_max_bodies);
-    out.push_back(std::make_unique<PcaBaseline>(bodies, std::move(tape), setup.pca));
+    out.push_back(std::make_unique<PcaBaseline>(
+        bodies, make_tape(tmpl, given ? setup.body_density : population::kDefaultDensityFemale),
+        make_tape(tmpl, given ? setup.body_density : population::kDefaultDensityMale), setup.pca));
   }
   return out;
 }

@@ -17,8 +17,11 @@ struct BaselineSetup {
   std::string population_path;    // empty: no PCA baseline
   std::size_t pca_max_bodies = 2000;  // train bodies the PCA uses at most, spread over the file
   PcaOptions pca;
-  double body_density = 0;        // kg/L for the tape's weight; 0: the population's calibrated density
+  double body_density = 0;        // kg/L for the tape's weight; 0: the population's calibrated densities per gender
 };
+
+// The standard items' tape on the template, weight = volume x the density.
+std::shared_ptr<const measure::Tape> make_tape(const body::Template& tmpl, double density_kg_per_litre);
 
 // OLS first, then PCA when a population file is given. Throws what reading the files throws.
 std::vector<std::unique_ptr<Method>> make_baselines(const BaselineSetup& setup);

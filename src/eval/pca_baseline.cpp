@@ -76,10 +76,11 @@ ShapeModel fit_shape_model(const std::vector<TrainingBody>& bodies, int rank) {
   return m;
 }
 
-PcaBaseline::PcaBaseline(const std::vector<TrainingBody>& bodies, std::shared_ptr<const measure::Tape> tape,
-                         PcaOptions options)
-    : model_(fit_shape_model(bodies, options.rank)), tape_(std::move(tape)), options_(options) {
-  if (!tape_) throw InvalidInputError("the PCA baseline needs a tape");
+PcaBaseline::PcaBaseline(const std::vector<TrainingBody>& bodies, std::shared_ptr<const measure::Tape> female_tape,
+                         std::shared_ptr<const measure::Tape> male_tape, PcaOptions options)
+    : model_(fit_shape_model(bodies, options.rank)), tape_{std::move(female_tape), std::move(male_tape)},
+      options_(options) {
+  if (!tape_[0] || !tape_[1]) throw InvalidInputError("the PCA baseline needs a tape for each gender");
   people_.reserve(bodies.size());
   for (const auto& b : bodies) people_.push_back(b.person);
 }
@@ -121,7 +122,7 @@ Prediction PcaBaseline::predict(bool male, const std::vector<int>& given_items, 
   const MatrixX3d V = model_.decode(map.apply(x));
   Prediction p;
   p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  p.values = measure_standard_items(*tape_, V);
+  p.values = measure_standard_items(*tape_[male], V);
   return p;
 }
 

@@ -55,9 +55,10 @@ struct PcaOptions {
 
 class PcaBaseline : public Method {
  public:
-  // tape: built for the template topology with the items to measure; shared, not copied.
-  PcaBaseline(const std::vector<TrainingBody>& bodies, std::shared_ptr<const measure::Tape> tape,
-              PcaOptions options = {});
+  // Tapes built for the template topology, one per gender (their weight densities differ);
+  // shared, not copied.
+  PcaBaseline(const std::vector<TrainingBody>& bodies, std::shared_ptr<const measure::Tape> female_tape,
+              std::shared_ptr<const measure::Tape> male_tape, PcaOptions options = {});
   std::string name() const override { return "pca" + std::to_string(model_.basis.cols()); }
   std::string description() const override;
   Prediction predict(bool male, const std::vector<int>& given_items, const Eigen::VectorXd& given_values) override;
@@ -68,7 +69,7 @@ class PcaBaseline : public Method {
 
   ShapeModel model_;
   std::vector<Subject> people_;  // the training bodies' people, row order of model_.scores
-  std::shared_ptr<const measure::Tape> tape_;
+  std::shared_ptr<const measure::Tape> tape_[2];  // [male]
   PcaOptions options_;
   std::map<std::vector<int>, AffineMap> cache_;
 };

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "body/template.h"
+#include "eval/baselines.h"
 #include "eval/evaluation.h"
 #include "eval/ols_baseline.h"
 #include "eval/pca_baseline.h"
@@ -29,7 +30,7 @@ namespace {
 struct Fixture {
   io::AnsurTable table;
   std::unordered_map<int64_t, io::Split> split;
-  std::shared_ptr<const measure::Tape> tape;
+  std::shared_ptr<const measure::Tape> tape[2];  // [male]
   std::vector<TrainingBody> bodies;
   std::vector<Subject> train;
   double fit_seconds = 0;
@@ -43,13 +44,15 @@ const Fixture& fixture() {
     x.split = io::read_split(shared + "/data/ansur2/split.csv");
     x.train = split_subjects(x.table, x.split, io::Split::Train);
     const auto tmpl = body::load_template(shared);
-    x.tape = std::make_shared<const measure::Tape>(tmpl.mesh.F, tmpl.mesh.V.rows(), tmpl.landmarks,
-                                                   measure::standard_items(),
-                                                   measure::DensityModel{population::kDefaultBodyDensity});
+    x.tape[0] = make_tape(tmpl, population::kDefaultDensityFemale);
+    x.tape[1] = make_tape(tmpl, population::kDefaultDensityMale);
     const auto t0 = std::chrono::steady_clock::now();
     const makehuman::BodyModel model(shared + "/data/makehuman-hm08", makehuman::fitting_modifiers());
-    const population::TapeMeasure measure(shared, population::kDefaultBodyDensity);
-    const fit::BodyFitter fitter(model, measure, population::ansur_fit_items(), population::default_fit_options());
+    const population::TapeMeasure measure_female(shared, population::kDefaultDensityFemale);
+    const population::TapeMeasure measure_male(shared, population::kDefaultDensityMale);
+    const fit::BodyFitter fitter_female(model, measure_female, population::ansur_fit_items(),
+                                        population::default_fit_options());
+    const fit::BodyFitter fitter_male(model, measure_male, population::ansur_fit_items(), population::default_fit_options());
     std::vector<const io::AnsurSubject*> chosen;
     for (const bool male : {false, true}) {
       std::vector<const io::AnsurSubject*> g;
@@ -62,7 +65,7 @@ const Fixture& fixture() {
       for (std::size_t i = first; i < chosen.size(); i += 2) {
         const auto* s = chosen[i];
         const auto v = population::ansur_item_values(x.table, *s);
-        const auto r = fitter.fit({s->male, s->age_years, s->dod_race},
+        const auto r = (s->male ? fitter_male : fitter_female).fit({s->male, s->age_years, s->dod_race},
                                   Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
         x.bodies[i] = {make_subject(x.table, *s), body::to_body_frame(r.V, tmpl)};
       }
@@ -89,7 +92,7 @@ TEST(CiRun, FiftyTestPeopleBothBaselinesWellUnderAMinute) {
   std::printf("fixture: 30 train bodies fitted in %.1f s\n", f.fit_seconds);
   const auto t0 = std::chrono::steady_clock::now();
   OlsBaseline ols(f.train);
-  PcaBaseline pca(f.bodies, f.tape, PcaOptions{});
+  PcaBaseline pca(f.bodies, f.tape[0], f.tape[1], PcaOptions{});
   EXPECT_EQ(pca.name(), "pca29");  // rank clamped to bodies - 1
   EvalOptions o;
   o.seed = 1;
