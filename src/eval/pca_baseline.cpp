@@ -1,6 +1,7 @@
 #include "eval/pca_baseline.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -86,12 +87,13 @@ PcaBaseline::PcaBaseline(const std::vector<TrainingBody>& bodies, std::shared_pt
 }
 
 std::string PcaBaseline::description() const {
-  char buf[320];
+  const auto men = static_cast<std::size_t>(std::count_if(people_.begin(), people_.end(), [](const Subject& s) { return s.male; }));
+  char buf[360];
   std::snprintf(buf, sizeof buf,
-                "PCA of %zu train bodies, %d components (%.2f%% of the vertex variance), ridge regression "
+                "PCA of %zu train bodies (%zu women, %zu men), %d components (%.2f%% of the vertex variance), ridge regression "
                 "(lambda %.3g on standardised inputs) from [male, given items] to the coefficients; body measured "
                 "with the tape",
-                people_.size(), static_cast<int>(model_.basis.cols()), 100.0 * model_.explained, options_.ridge_lambda);
+                people_.size(), people_.size() - men, men, static_cast<int>(model_.basis.cols()), 100.0 * model_.explained, options_.ridge_lambda);
   return buf;
 }
 
