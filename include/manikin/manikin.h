@@ -16,6 +16,8 @@
 #include "manikin/manifold.h"
 #include "manikin/reparam.h"
 #include "manikin/iic.h"
+#include "manikin/population.h"
+#include "manikin/eval.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -13,6 +13,8 @@ int template_command(const Args& args);
 int measure_command(const Args& args);
 int render_command(const Args& args);
 int model_info_command(const Args& args);
+int population_command(const Args& args);
+int eval_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -30,6 +32,8 @@ const Command kCommands[] = {
     {"measure", cli::measure_command, "measure the 29 body-size items of a body (table or --json)"},
     {"render", cli::render_command, "render a body to PNG, front or side, optionally with landmarks"},
     {"model-info", cli::model_info_command, "verify a model file; list its format version, sections and provenance"},
+    {"population", cli::population_command, "fit a body to every ANSUR II subject and write the population file"},
+    {"eval", cli::eval_command, "accuracy of the baselines on the ANSUR II test split (CSV + Markdown)"},
 };
 
 void print_help(std::FILE* to) {
