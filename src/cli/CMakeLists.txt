@@ -12,7 +12,6 @@ add_executable(manikin_cli
   render_command.cpp
   template_command.cpp
 )
-add_executable(manikin_cli main.cpp cli_common.cpp info_command.cpp convert_command.cpp population_command.cpp eval_command.cpp)
 set_target_properties(manikin_cli PROPERTIES OUTPUT_NAME manikin)
 target_link_libraries(manikin_cli PRIVATE manikin manikin_warnings)
 target_compile_definitions(manikin_cli PRIVATE MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")
