@@ -10,6 +10,12 @@
 #include "manikin/version.h"
 #include "manikin/common.h"
 #include "manikin/mesh.h"
+#include "manikin/measure.h"
+#include "manikin/render.h"
+#include "manikin/model.h"
+#include "manikin/manifold.h"
+#include "manikin/reparam.h"
+#include "manikin/iic.h"
 #include "manikin/population.h"
 
 #ifdef __cplusplus

@@ -99,9 +99,16 @@ std::vector<SliceLoop> slice_loops(const MatrixX3d& V, const Topology& topo, con
     }
     loops.push_back(std::move(loop));
   };
-  if (candidates.empty())
-    for (Eigen::Index f = 0; f < F.rows(); ++f) visit(static_cast<int32_t>(f));
-  else
+  if (candidates.empty()) {
+    // Whole mesh: one side test per vertex, then only faces with corners on both sides.
+    std::vector<char> side(static_cast<std::size_t>(V.rows()));
+    for (Eigen::Index v = 0; v < V.rows(); ++v) side[v] = positive_side(p, V.row(v).transpose());
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+      const char s0 = side[F(f, 0)];
+      if (s0 == side[F(f, 1)] && s0 == side[F(f, 2)]) continue;
+      visit(static_cast<int32_t>(f));
+    }
+  } else
     for (int32_t f : candidates) visit(f);
   return loops;
 }
@@ -130,11 +137,23 @@ double planar_distance(const SliceLoop& loop, const Plane& p, const Eigen::Vecto
   return inside && loop.closed ? 0.0 : best;
 }
 
-double hull_perimeter(const SliceLoop& loop, const Plane& p) {
+double hull_perimeter(const SliceLoop& loop, const Plane& p, int side) {
   const Eigen::Vector3d u = p.u(), w = p.w();
   std::vector<Eigen::Vector2d> pts;
   pts.reserve(loop.points.size());
-  for (const auto& x : loop.points) pts.emplace_back(u.dot(x), w.dot(x));
+  auto add = [&](const Eigen::Vector3d& x) { pts.emplace_back(u.dot(x), w.dot(x)); };
+  const std::size_t n = loop.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& a = loop.points[i];
+    if (side == 0) {
+      add(a);
+      continue;
+    }
+    const Eigen::Vector3d& b = loop.points[(i + 1) % n];
+    const double sa = side * a.x(), sb = side * b.x();
+    if (sa >= 0) add(a);
+    if ((sa >= 0) != (sb >= 0)) add(a + (sa / (sa - sb)) * (b - a));  // crossing of x = 0
+  }
   return convex_hull_perimeter(std::move(pts));
 }
 

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "body/landmark_rules.h"
-#include "core/error.h"
 #include "body/landmark_table.h"
+#include "core/error.h"
 #include "support/test_data.h"
 
 namespace {
