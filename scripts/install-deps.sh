@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git ca-certificates
-  libeigen3-dev libsuitesparse-dev libarpack2-dev libnanoflann-dev libpng-dev
+  libeigen3-dev libsuitesparse-dev libarpack2-dev libnanoflann-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcmocka-dev abigail-tools
   clang
 )
