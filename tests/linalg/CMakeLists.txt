@@ -1,1 +1,1 @@
-manikin_add_gtest(linalg_tests sparse_cholesky_test.cpp symmetric_eigs_test.cpp)
+manikin_add_gtest(linalg_tests sparse_cholesky_test.cpp sparse_ldlt_test.cpp symmetric_eigs_test.cpp)
