@@ -13,3 +13,4 @@ target_include_directories(manikin_bench_support PUBLIC ${PROJECT_SOURCE_DIR}/sr
 target_compile_definitions(manikin_bench_support PUBLIC MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")
 
 manikin_add_benchmark(mesh_io_bench mesh_io_bench.cpp)
+manikin_add_benchmark(spectrum_bench spectrum_bench.cpp ${PROJECT_SOURCE_DIR}/tests/spectrum/spectrum_fixtures.cpp)

@@ -20,6 +20,7 @@ add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)
+add_subdirectory(spectrum)
 add_subdirectory(capi)
 
 set(MANIKIN_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/capi/manikin.map)

@@ -10,6 +10,7 @@
 #include "manikin/version.h"
 #include "manikin/common.h"
 #include "manikin/mesh.h"
+#include "manikin/spectrum.h"
 
 #ifdef __cplusplus
 extern "C" {
