@@ -33,12 +33,12 @@ typedef struct mnk_spectrum_options {
   uint32_t k;          /* descriptor length, 1 <= k <= n_vertices - 3; default 500 */
   int raw;             /* 0 (default): the k values of Lambda; 1: the k + 2 eigenvalues
                           lambda_1 ... lambda_{k+2} themselves, unnormalized */
-  uint32_t slice_size; /* eigenvalues per spectrum slice, >= 4, default 40; 0 asks for one
+  uint32_t slice_size; /* eigenvalues per spectrum slice, >= 4, default 32; 0 asks for one
                           shift-invert run for all values (a slow reference solve) */
   double tol;          /* Lanczos residual tolerance in [0, 1e-3]; eigenvalues come out about
                           tol^2 accurate; default 1e-9; 0 = machine precision */
 } mnk_spectrum_options;
-#define MNK_SPECTRUM_OPTIONS_INIT { MNK_SPECTRUM_OPTIONS_VERSION, MNK_SPECTRUM_MDS, 500, 0, 40, 1e-9 }
+#define MNK_SPECTRUM_OPTIONS_INIT { MNK_SPECTRUM_OPTIONS_VERSION, MNK_SPECTRUM_MDS, 500, 0, 32, 1e-9 }
 MNK_API int mnk_spectrum_options_init(mnk_spectrum_options *opts, uint32_t version);
 
 /* The spectrum of `mesh` into buffer (capacity and *needed in doubles: k values, or k + 2 with

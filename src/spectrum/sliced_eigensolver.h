@@ -18,7 +18,7 @@ namespace mnk::spectrum {
 
 struct SliceOptions {
   bool slicing = true;      // false: one shift below zero asking for all `count` values at once
-  int slice_size = 40;      // eigenvalues aimed at per slice (slicing only), >= 4
+  int slice_size = 32;      // eigenvalues aimed at per slice (slicing only), >= 4
   bool want_vectors = false;
   bool verify = true;       // final inertia count at the top of the computed range
   // ARPACK's residual tolerance (relative). Ritz values are accurate to about tol^2 / (relative

@@ -18,7 +18,7 @@ struct SpectrumOptions {
   int k = 500;                // descriptor length (the thesis' 500); needs k + 2 < #V
   bool want_vectors = false;  // eigenvectors (spectral reconstruction, thesis Fig. 5.7)
   bool slicing = true;        // false: one shift-invert run for all k + 2 values (slow baseline)
-  int slice_size = 40;        // eigenvalues per slice, >= 4
+  int slice_size = 32;        // eigenvalues per slice, >= 4 (24-40 measured best on the body)
   bool verify = true;         // inertia check that no eigenvalue below lambda_{k+2} was missed
   double tol = 1e-9;          // ARPACK residual tolerance (see SliceOptions::tol); 0 = machine precision
 };
@@ -36,13 +36,15 @@ struct Spectrum {
 // fails.
 Spectrum compute_spectrum(const TriMesh& mesh, const SpectrumOptions& options = {});
 
-// Spectra of many bodies of one topology (a model build computes thousands): the symbolic
-// analysis is made once, and with warm_start each body starts from the previous body's shifts
-// and eigenvectors. Not thread-safe; use one batch per thread.
+// Spectra of many bodies of one topology (a model build computes thousands): the topology and
+// the symbolic analysis are made once. With warm_start each body starts from the previous
+// body's shifts and, per slice, the sum of its eigenvectors; measured on MakeHuman bodies this
+// saves ~3% of the solves but costs more in computing the vectors, hence off by default.
+// Not thread-safe; use one batch per thread.
 class SpectrumBatch {
  public:
   SpectrumBatch(const MatrixX3i& faces, Eigen::Index n_vertices, const SpectrumOptions& options = {},
-                bool warm_start = true);
+                bool warm_start = false);
   ~SpectrumBatch();
   SpectrumBatch(SpectrumBatch&&) noexcept;
   SpectrumBatch& operator=(SpectrumBatch&&) noexcept;

@@ -130,4 +130,17 @@ TriMesh makehuman_body_with(const std::vector<std::pair<std::string, double>>& t
   return extract_label(full, "body");
 }
 
+std::vector<TriMesh> makehuman_sample_bodies(int count) {
+  std::vector<TriMesh> bodies;
+  for (int i = 0; i < count; ++i) {
+    const double a = 0.5 + 0.5 * std::sin(1.3 * i), b = 0.5 + 0.5 * std::cos(0.7 * i + 1.0);
+    const double c = std::fmod(0.37 * i, 1.0);
+    bodies.push_back(makehuman_body_with(
+        {{"macrodetails/universal-female-young-averagemuscle-averageweight.target", a},
+         {"macrodetails/universal-male-young-maxmuscle-maxweight.target", b},
+         {"torso/torso-scale-horiz-incr.target", c}}));
+  }
+  return bodies;
+}
+
 }  // namespace mnk::test

@@ -31,4 +31,8 @@ TriMesh makehuman_body();
 // "torso/torso-scale-horiz-incr.target"); same topology as makehuman_body().
 TriMesh makehuman_body_with(const std::vector<std::pair<std::string, double>>& targets);
 
+// `count` distinct adult bodies on the base topology, composed deterministically from three
+// MakeHuman macro and torso targets with weights in [0, 1] (not statistically sampled).
+std::vector<TriMesh> makehuman_sample_bodies(int count);
+
 }  // namespace mnk::test
