@@ -14,3 +14,4 @@ target_compile_definitions(manikin_bench_support PUBLIC MANIKIN_DEFAULT_SHARED_D
 
 manikin_add_benchmark(mesh_io_bench mesh_io_bench.cpp)
 manikin_add_benchmark(spectrum_bench spectrum_bench.cpp ${PROJECT_SOURCE_DIR}/tests/spectrum/spectrum_fixtures.cpp)
+manikin_add_benchmark(spectrum_proportionality_eval spectrum_proportionality_eval.cpp ${PROJECT_SOURCE_DIR}/tests/spectrum/proportionality.cpp ${PROJECT_SOURCE_DIR}/tests/spectrum/spectrum_fixtures.cpp)
