@@ -5,6 +5,8 @@ target_include_directories(manikin_obj
   PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(manikin_obj PRIVATE MANIKIN_BUILDING_LIBRARY)
+# Debug info lets the ABI guard (abidw/abidiff) see the public types; it costs no run time.
+target_compile_options(manikin_obj PRIVATE -g)
 target_link_libraries(manikin_obj
   PUBLIC  Eigen3::Eigen
   PRIVATE manikin_warnings PkgConfig::ARPACK nanoflann::nanoflann PNG::PNG)
@@ -21,6 +23,8 @@ add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)
 add_subdirectory(spectrum)
+add_subdirectory(body)
+add_subdirectory(measure)
 add_subdirectory(capi)
 
 set(MANIKIN_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/capi/manikin.map)
