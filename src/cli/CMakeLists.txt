@@ -1,6 +1,6 @@
 # The `manikin` command-line tool. It uses the public C API only (no src/ includes), and links
 # the shared library as a CAD host would.
-add_executable(manikin_cli main.cpp cli_common.cpp info_command.cpp convert_command.cpp)
+add_executable(manikin_cli main.cpp cli_common.cpp info_command.cpp convert_command.cpp spectrum_command.cpp)
 set_target_properties(manikin_cli PROPERTIES OUTPUT_NAME manikin)
 target_link_libraries(manikin_cli PRIVATE manikin manikin_warnings)
 target_include_directories(manikin_cli PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)

@@ -9,6 +9,7 @@
 namespace cli {
 int info_command(const Args& args);
 int convert_command(const Args& args);
+int spectrum_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -22,6 +23,7 @@ struct Command {
 const Command kCommands[] = {
     {"info", cli::info_command, "counts, bounding box, genus, watertightness and problems of a mesh file"},
     {"convert", cli::convert_command, "convert a mesh between OBJ, PLY, STL and OFF"},
+    {"spectrum", cli::spectrum_command, "the MDS or Laplace-Beltrami shape spectrum of a mesh"},
 };
 
 void print_help(std::FILE* to) {

@@ -55,14 +55,21 @@ Spectrum compute_spectrum(const TriMesh& mesh, const SpectrumOptions& options) {
   return finish(options.kind, solver.smallest(pencil, options.k + 2, slice_options(options)));
 }
 
+namespace {
+linalg::SparseMatrix connected_pattern(const Topology& topology) {
+  require_connected(topology);
+  return pencil_pattern(topology);
+}
+}  // namespace
+
 struct SpectrumBatch::State {
   Topology topology;
   SpectrumOptions options;
   bool warm_start;
-  SlicedEigensolver solver;
+  SlicedEigensolver solver;  // analyses the topology's pattern once for all bodies
   SlicePlan plan;
   State(const MatrixX3i& F, Eigen::Index n, const SpectrumOptions& o, bool warm)
-      : topology(F, n), options(o), warm_start(warm), solver((require_connected(topology), pencil_pattern(topology))) {}
+      : topology(F, n), options(o), warm_start(warm), solver(connected_pattern(topology)) {}
 };
 
 SpectrumBatch::SpectrumBatch(const MatrixX3i& faces, Eigen::Index n_vertices, const SpectrumOptions& options,

@@ -13,3 +13,4 @@ find_package(Threads REQUIRED)
 
 manikin_add_cmocka(capi_conventions_test conventions_test.c)
 manikin_add_cmocka(capi_mesh_test mesh_test.c)
+manikin_add_cmocka(capi_spectrum_test spectrum_test.c)

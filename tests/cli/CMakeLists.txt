@@ -1,5 +1,5 @@
 # The `manikin` tool end to end (tests/cli/cli_test.cmake): one CTest per case.
-foreach(case info_body convert_chain exit_codes)
+foreach(case info_body convert_chain exit_codes spectrum_body)
   add_test(NAME cli_${case}
     COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli>
             -DSHARED_DIR=${MANIKIN_SHARED_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${case}

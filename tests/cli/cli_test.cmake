@@ -2,6 +2,7 @@
 #   info_body      `info --group body` on the MakeHuman base mesh: 13380 vertices, watertight, genus 0
 #   convert_chain  obj -> ply -> stl -> off -> obj keeps the body closed with 13380 vertices
 #   exit_codes     a missing or malformed file exits 1 naming it, bad usage exits 2
+#   spectrum_body  `spectrum --group body --k 10`: 10 increasing values >= 1; --raw starts at 0
 # Inputs: -DCASE= -DMANIKIN=<tool> -DSHARED_DIR=<../shared> -DWORK=<scratch folder>
 cmake_minimum_required(VERSION 3.25)
 
@@ -38,7 +39,7 @@ function(expect_closed_body text what)
   expect_match("${text}" "problems +none\n" "${what}")
 endfunction()
 
-if(CASE STREQUAL "info_body" OR CASE STREQUAL "convert_chain")
+if(CASE STREQUAL "info_body" OR CASE STREQUAL "convert_chain" OR CASE STREQUAL "spectrum_body")
   if(NOT EXISTS "${base_obj}")
     message("manikin-cli-test-skipped: no MakeHuman base mesh at ${base_obj}")
     return()
@@ -72,6 +73,28 @@ elseif(CASE STREQUAL "convert_chain")
   run(0 convert "${WORK}/body_ascii.stl" "${WORK}/body_be.ply" --big-endian)
   run(0 info "${WORK}/body_be.ply")
   expect_closed_body("${out}" "info after ASCII STL -> big-endian PLY")
+
+elseif(CASE STREQUAL "spectrum_body")
+  run(0 spectrum "${base_obj}" --group body --k 10)
+  string(STRIP "${out}" out)
+  string(REPLACE "\n" ";" values "${out}")
+  list(LENGTH values n)
+  if(NOT n EQUAL 10)
+    message(FATAL_ERROR "spectrum --k 10 printed ${n} values:\n${out}")
+  endif()
+  set(previous 1)
+  foreach(v ${values})
+    if(v LESS previous)
+      message(FATAL_ERROR "spectrum values are not increasing from 1:\n${out}")
+    endif()
+    set(previous ${v})
+  endforeach()
+  run(0 spectrum "${base_obj}" --group body --k 3 --kind lb --raw)
+  expect_match("${out}" "^-?[0-9.e+-]+\n[0-9.e+-]+\n[0-9.e+-]+\n[0-9.e+-]+\n[0-9.e+-]+\n$" "spectrum --raw --k 3 prints 5 values")
+  run(2 spectrum "${base_obj}" --kind cubic)
+  expect_match("${err}" "--kind must be mds or lb" "an unknown spectrum kind")
+  run(1 spectrum "${base_obj}" --group body --k 20000)
+  expect_match("${err}" "13380 vertices" "k beyond the vertex count")
 
 elseif(CASE STREQUAL "exit_codes")
   run(1 info "${WORK}/no-such-file.obj")
