@@ -1,1 +1,12 @@
-target_sources(manikin_obj PRIVATE error_capi.cpp mesh_capi.cpp spectrum_capi.cpp)
+# One C API file per capability.
+target_sources(manikin_obj PRIVATE
+  error_capi.cpp
+  iic_capi.cpp
+  manifold_capi.cpp
+  measure_capi.cpp
+  mesh_capi.cpp
+  model_capi.cpp
+  render_capi.cpp
+  reparam_capi.cpp
+  spectrum_capi.cpp
+)

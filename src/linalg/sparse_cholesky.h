@@ -6,10 +6,62 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
+#include <vector>
 
 namespace mnk::linalg {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+// Scratch memory for SparseCholesky::solve_in_place(B, workspace). One factorization may be
+// solved against from several threads at once when each thread brings its own workspace; a
+// reused workspace also saves the allocations of a solve.
+class SolveWorkspace {
+ public:
+  SolveWorkspace();
+  ~SolveWorkspace();
+  SolveWorkspace(SolveWorkspace&&) noexcept;
+  SolveWorkspace& operator=(SolveWorkspace&&) noexcept;
+
+ private:
+  friend class SparseCholesky;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// A factorization P A P^T = L D L^T copied out of a SparseCholesky into plain arrays, solved
+// against row-major right-hand sides: one pass over L serves all k columns with contiguous
+// k-wide row updates, which beats k column solves when k is around 4 to 16. Immutable, so solves
+// may run from several threads at once.
+class LdltRowSolver {
+ public:
+  LdltRowSolver() = default;
+  // X = A^{-1} B in place for n by k row-major B.
+  void solve_in_place(Eigen::Ref<RowMatrixXd> B) const;
+  // X = A^{-1} B into X (n by k, resized; must not alias B); `scratch` is reused between calls.
+  void solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& scratch) const;
+  // The same in the factor's own row order: row j of B is row permutation()[j] of the system.
+  // Callers that keep their vectors in that order save two permuting copies per solve.
+  void solve_permuted_in_place(Eigen::Ref<RowMatrixXd> B) const;
+  // X = A^{-1} B in the factor's order, into X (resized; must not alias B): no copy of B.
+  void solve_permuted(const RowMatrixXd& B, RowMatrixXd& X) const;
+  const std::vector<int>& permutation() const { return perm_; }
+  Eigen::Index rows() const { return n_; }
+
+ private:
+  friend class SparseCholesky;
+  void build_rows();
+  void sweep(double* y, const double* src, Eigen::Index k) const;  // fills the by-row copy from the by-column one
+
+  Eigen::Index n_ = 0;
+  std::vector<int> perm_;  // row j of the permuted system is row perm_[j] of A
+  // Strictly lower part of the unit L by column (for L^T x = z) and by row (for L z = y), so
+  // that both sweeps gather into registers instead of scattering.
+  std::vector<int> colptr_, rowind_, rowptr_, colind_;
+  std::vector<double> values_, rvalues_;
+  Eigen::VectorXd d_;
+};
 
 class SparseCholesky {
  public:
@@ -31,9 +83,17 @@ class SparseCholesky {
   // X = A^{-1} B for n by k B.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const;
+  // The same, thread-safe for distinct workspaces (the plain forms share one scratch area
+  // inside this object and must not run concurrently).
+  void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, SolveWorkspace& workspace) const;
+
+  // The current numeric factor as an LdltRowSolver (a copy; this object is unchanged).
+  LdltRowSolver row_solver() const;
 
   Eigen::Index rows() const;
   bool factorized() const;
+  // Nonzeros of the Cholesky factor predicted by analyze(); -1 if the backend does not say.
+  double analyzed_factor_nonzeros() const;
   static const char* backend_name();
 
  private:

@@ -10,8 +10,12 @@ namespace mnk::measure {
 
 namespace {
 
-PointRef P(std::string a) { return PointRef{{std::move(a)}}; }
-Bound B(std::string a, double offset = 0) { return Bound{P(std::move(a)), offset}; }
+PointRef P(std::string a) {
+  return PointRef{{std::move(a)}};
+}
+Bound B(std::string a, double offset = 0) {
+  return Bound{P(std::move(a)), offset};
+}
 
 Definition height(std::string p) {
   Definition d;
@@ -53,6 +57,23 @@ Definition searched_girth(std::string anchor, Search s, Bound lo, Bound hi) {
   return d;
 }
 
+// The girth's loop must not swallow an arm: neither arm's chain of joint centres (shoulder,
+// elbow, wrist) nor its hand (wrist to finger tip) may pass through it.
+Definition without_arms(Definition d) {
+  for (const char* s : {"l", "r"}) {
+    const std::string j = std::string("joint_") + s + "_";
+    d.excluded_segments.emplace_back(P(j + "shoulder"), P(j + "elbow"));
+    d.excluded_segments.emplace_back(P(j + "elbow"), P(j + "hand"));
+    d.excluded_segments.emplace_back(P(j + "hand"), P(std::string("dactylion_") + s));
+  }
+  return d;
+}
+
+Definition left_half(Definition d) {
+  d.clip_side = 1;
+  return d;
+}
+
 Definition kind_only(Kind k) {
   Definition d;
   d.kind = k;
@@ -63,28 +84,48 @@ Definition kind_only(Kind k) {
 
 double iso_limit_mm(IsoClass c) {
   switch (c) {
-    case IsoClass::Height: case IsoClass::SmallGirth: case IsoClass::Breadth: return 4;
-    case IsoClass::SegmentLength: case IsoClass::Depth: return 5;
-    case IsoClass::LargeGirth: return 9;
-    case IsoClass::Foot: case IsoClass::Head: return 2;
-    case IsoClass::Hand: return 1;
-    case IsoClass::None: return 0;
+    case IsoClass::Height:
+    case IsoClass::SmallGirth:
+    case IsoClass::Breadth:
+      return 4;
+    case IsoClass::SegmentLength:
+    case IsoClass::Depth:
+      return 5;
+    case IsoClass::LargeGirth:
+      return 9;
+    case IsoClass::Foot:
+    case IsoClass::Head:
+      return 2;
+    case IsoClass::Hand:
+      return 1;
+    case IsoClass::None:
+      return 0;
   }
   return 0;
 }
 
 const char* iso_class_name(IsoClass c) {
   switch (c) {
-    case IsoClass::Height: return "height";
-    case IsoClass::SmallGirth: return "small girth";
-    case IsoClass::Breadth: return "breadth";
-    case IsoClass::SegmentLength: return "segment length";
-    case IsoClass::Depth: return "body depth";
-    case IsoClass::LargeGirth: return "large girth";
-    case IsoClass::Foot: return "foot";
-    case IsoClass::Head: return "head";
-    case IsoClass::Hand: return "hand";
-    case IsoClass::None: return "-";
+    case IsoClass::Height:
+      return "height";
+    case IsoClass::SmallGirth:
+      return "small girth";
+    case IsoClass::Breadth:
+      return "breadth";
+    case IsoClass::SegmentLength:
+      return "segment length";
+    case IsoClass::Depth:
+      return "body depth";
+    case IsoClass::LargeGirth:
+      return "large girth";
+    case IsoClass::Foot:
+      return "foot";
+    case IsoClass::Head:
+      return "head";
+    case IsoClass::Hand:
+      return "hand";
+    case IsoClass::None:
+      return "-";
   }
   return "-";
 }
@@ -92,22 +133,21 @@ const char* iso_class_name(IsoClass c) {
 const std::vector<ItemDef>& standard_items() {
   static const std::vector<ItemDef> items = [] {
     std::vector<ItemDef> v;
-    auto add = [&](std::string id, std::string name, std::string unit, std::string ansur, IsoClass c,
-                   Definition d, std::string how) {
-      v.push_back(ItemDef{std::move(id), std::move(name), std::move(unit), std::move(ansur), c, std::move(d),
-                          std::move(how)});
+    auto add = [&](std::string id, std::string name, std::string unit, std::string ansur, IsoClass c, Definition d,
+                   std::string how) {
+      v.push_back(
+          ItemDef{std::move(id), std::move(name), std::move(unit), std::move(ansur), c, std::move(d), std::move(how)});
     };
     using I = IsoClass;
     add("gender", "gender", "-", "Gender", I::None, kind_only(Kind::Conditioning), "model input, not measured");
     add("age", "age", "years", "Age", I::None, kind_only(Kind::Conditioning), "model input, not measured");
     add("ankle_circumference", "ankle circumference", "mm", "anklecircumference", I::SmallGirth,
-        searched_girth("malleolus_lat_l", Search::Min, B("malleolus_lat_l", 15), B("malleolus_lat_l", 150)),
+        left_half(searched_girth("malleolus_lat_l", Search::Min, B("malleolus_lat_l", 15), B("malleolus_lat_l", 150))),
         "minimum horizontal hull girth of the left leg from 15 to 150 mm above the lateral malleolus");
     add("spine_to_shoulder", "spine-to-shoulder", "mm", "derived: sleevelengthspinewrist - sleeveoutseam",
         I::SegmentLength, path({"cervicale", "acromion_l"}), "surface path cervicale -> acromion");
-    add("spine_to_elbow", "spine-to-elbow", "mm", "derived: spine_to_shoulder + shoulderelbowlength",
-        I::SegmentLength, path({"cervicale", "acromion_l", "olecranon_l"}),
-        "surface path cervicale -> acromion -> olecranon");
+    add("spine_to_elbow", "spine-to-elbow", "mm", "derived: spine_to_shoulder + shoulderelbowlength", I::SegmentLength,
+        path({"cervicale", "acromion_l", "olecranon_l"}), "surface path cervicale -> acromion -> olecranon");
     add("arm_length_spine_wrist", "arm length, spine to wrist", "mm", "sleevelengthspinewrist", I::SegmentLength,
         path({"cervicale", "acromion_l", "olecranon_l", "wrist_ulnar_l"}),
         "surface path cervicale -> acromion -> olecranon -> ulnar styloid");
@@ -129,14 +169,20 @@ const std::vector<ItemDef>& standard_items() {
           "maximum x extent of the face within 15 mm of tragion height, in front of the ears");
     }
     add("chest_circumference", "chest circumference", "mm", "chestcircumference", I::LargeGirth,
-        horizontal_girth("bust_point_l"), "horizontal hull girth of the torso at bust point height");
-    add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, horizontal_girth("axilla_l", -10),
-        "horizontal hull girth of the torso 10 mm below the armpit apex (axilla)");
+        without_arms(horizontal_girth("bust_point_l")), "horizontal hull girth of the torso at bust point height");
+    {
+      Definition d =
+          without_arms(searched_girth("bust_point_l", Search::HighestSeparate, B("bust_point_l"), B("acromion_l")));
+      d.plane_offset = -5;
+      add("chest_girth_at_scye", "chest girth at scye", "mm", "", I::LargeGirth, d,
+          "horizontal hull girth of the torso 5 mm below the highest plane (between bust point and acromion) "
+          "where the arms are separate loops: the armpit level of this body");
+    }
     add("crotch_height", "crotch height", "mm", "crotchheight", I::Height, height("crotch"), "floor to crotch");
     add("face_length", "face length", "mm", "mentonsellionlength", I::Head, distance("menton", "sellion"),
         "straight distance menton - sellion");
-    add("foot_length", "foot length", "mm", "footlength", I::Foot, distance("heel_l", "toe_tip_l", Projection::Horizontal),
-        "heel to toe tip, projected on the floor");
+    add("foot_length", "foot length", "mm", "footlength", I::Foot,
+        distance("heel_l", "toe_tip_l", Projection::Horizontal), "heel to toe tip, projected on the floor");
     {
       Definition d;
       d.kind = Kind::Breadth;
@@ -157,7 +203,7 @@ const std::vector<ItemDef>& standard_items() {
     add("head_length", "head length", "mm", "headlength", I::Head, distance("glabella", "opisthocranion"),
         "straight distance glabella - opisthocranion");
     add("hip_circumference", "hip circumference, maximum", "mm", "buttockcircumference", I::LargeGirth,
-        searched_girth("buttock_point", Search::Max, B("buttock_point", -40), B("buttock_point", 40)),
+        without_arms(searched_girth("buttock_point", Search::Max, B("buttock_point", -40), B("buttock_point", 40))),
         "maximum horizontal hull girth within 40 mm of the buttocks' maximum protrusion");
     add("knee_height", "knee height", "mm", "kneeheightmidpatella", I::Height, height("knee_l"),
         "floor to mid-patella");
@@ -175,8 +221,9 @@ const std::vector<ItemDef>& standard_items() {
     }
     add("stature", "stature", "mm", "stature", I::Height, height("top_of_head"), "floor to the top of the head");
     add("thigh_circumference", "thigh circumference", "mm", "thighcircumference", I::LargeGirth,
-        searched_girth("trochanterion_l", Search::Max, B("crotch", -60), B("crotch", -10)),
-        "maximum horizontal hull girth of the left thigh from 60 to 10 mm below the crotch");
+        left_half(searched_girth("trochanterion_l", Search::Max, B("crotch", -60), B("crotch", -10))),
+        "maximum horizontal hull girth of the left thigh from 60 to 10 mm below the crotch (clipped at the "
+        "midline if the thighs touch)");
     {
       Definition d;
       d.kind = Kind::Reach;
@@ -197,7 +244,7 @@ const std::vector<ItemDef>& standard_items() {
     add("weight", "weight", "kg", "weightkg / 10", I::None, kind_only(Kind::Weight),
         "enclosed volume x density model (density.h)");
     add("waist_circumference", "waist circumference", "mm", "waistcircumference", I::LargeGirth,
-        horizontal_girth("omphalion"), "horizontal hull girth at omphalion height");
+        without_arms(horizontal_girth("omphalion")), "horizontal hull girth at omphalion height");
     return v;
   }();
   return items;

@@ -14,16 +14,28 @@ namespace mnk::measure {
 
 const char* item_status_name(ItemStatus s) {
   switch (s) {
-    case ItemStatus::Ok: return "ok";
-    case ItemStatus::NotMeasured: return "not measured";
-    case ItemStatus::OpenMesh: return "open mesh";
-    case ItemStatus::PlaneMisses: return "plane misses the body";
-    case ItemStatus::SeveralLoops: return "several loops";
-    case ItemStatus::LoopOpen: return "loop not closed";
-    case ItemStatus::DegenerateLandmark: return "degenerate landmark";
-    case ItemStatus::PathNotFound: return "no surface path";
-    case ItemStatus::EmptyRegion: return "empty region";
-    case ItemStatus::InvalidBody: return "invalid body";
+    case ItemStatus::Ok:
+      return "ok";
+    case ItemStatus::NotMeasured:
+      return "not measured";
+    case ItemStatus::OpenMesh:
+      return "open mesh";
+    case ItemStatus::PlaneMisses:
+      return "plane misses the body";
+    case ItemStatus::SeveralLoops:
+      return "several loops";
+    case ItemStatus::LoopOpen:
+      return "loop not closed";
+    case ItemStatus::DegenerateLandmark:
+      return "degenerate landmark";
+    case ItemStatus::PathNotFound:
+      return "no surface path";
+    case ItemStatus::EmptyRegion:
+      return "empty region";
+    case ItemStatus::InvalidBody:
+      return "invalid body";
+    case ItemStatus::LoopOutsideRegion:
+      return "loop outside its region";
   }
   return "unknown";
 }
@@ -37,6 +49,8 @@ struct ResolvedItem {
   std::vector<Ref> points;
   Ref lo[3], hi[3];  // region bounds (empty: unbounded)
   Ref range_lo, range_hi;
+  Ref loop_lo[3], loop_hi[3];  // girth loop region bounds
+  std::vector<std::pair<Ref, Ref>> excluded;
   std::vector<int> surface_landmarks;  // every surface landmark the item depends on
 };
 
@@ -46,6 +60,7 @@ constexpr double kMaxAnchorDistance = 60.0;
 constexpr double kLoopSeparation = 2.0;
 constexpr double kDegenerateArea = 1e-9;  // mm^2
 constexpr double kBucket = 10.0;          // mm, height buckets of the horizontal-slice index
+constexpr double kMaxBuckets = 4096;
 
 ItemResult fail(ItemStatus s, std::string msg) {
   ItemResult r;
@@ -77,8 +92,11 @@ struct detail::TapeImpl {
     closed = topo.boundary_edge_count() == 0;
     for (const auto& l : landmarks.all()) {
       for (const auto& [v, w] : l.weights)
-        if (v >= nv) throw TopologyError("landmark " + l.id + " uses vertex " + std::to_string(v) + " of " + std::to_string(nv));
-      if (l.face >= F.rows()) throw TopologyError("landmark " + l.id + " lies on face " + std::to_string(l.face) + " of " + std::to_string(F.rows()));
+        if (v >= nv)
+          throw TopologyError("landmark " + l.id + " uses vertex " + std::to_string(v) + " of " + std::to_string(nv));
+      if (l.face >= F.rows())
+        throw TopologyError("landmark " + l.id + " lies on face " + std::to_string(l.face) + " of " +
+                            std::to_string(F.rows()));
       landmark_faces.push_back(l.face >= 0 ? face_neighbourhood(topo, l.face) : std::vector<int32_t>{});
     }
     for (const auto& item : items) resolved.push_back(resolve(item));
@@ -103,7 +121,10 @@ struct detail::TapeImpl {
     for (int a = 0; a < 3; ++a) {
       if (!d.region.lo[a].point.landmarks.empty()) r.lo[a] = ref(d.region.lo[a].point, item.id, r);
       if (!d.region.hi[a].point.landmarks.empty()) r.hi[a] = ref(d.region.hi[a].point, item.id, r);
+      if (!d.loop_region.lo[a].point.landmarks.empty()) r.loop_lo[a] = ref(d.loop_region.lo[a].point, item.id, r);
+      if (!d.loop_region.hi[a].point.landmarks.empty()) r.loop_hi[a] = ref(d.loop_region.hi[a].point, item.id, r);
     }
+    for (const auto& [s0, s1] : d.excluded_segments) r.excluded.emplace_back(ref(s0, item.id, r), ref(s1, item.id, r));
     if (!d.range_lo.point.landmarks.empty()) r.range_lo = ref(d.range_lo.point, item.id, r);
     if (!d.range_hi.point.landmarks.empty()) r.range_hi = ref(d.range_hi.point, item.id, r);
     auto need = [&](std::size_t n, const char* what) {
@@ -111,8 +132,12 @@ struct detail::TapeImpl {
         throw InvalidInputError("item " + item.id + ": " + what + " needs " + std::to_string(n) + " points");
     };
     switch (d.kind) {
-      case Kind::Height: need(1, "a height"); break;
-      case Kind::Distance: need(2, "a distance"); break;
+      case Kind::Height:
+        need(1, "a height");
+        break;
+      case Kind::Distance:
+        need(2, "a distance");
+        break;
       case Kind::Girth:
         need(d.plane == PlaneKind::Horizontal ? 1 : d.plane == PlaneKind::ThroughPoints ? 4 : 3, "a girth");
         if (d.search != Search::None && (d.plane != PlaneKind::Horizontal || r.range_lo.empty() || r.range_hi.empty()))
@@ -124,8 +149,11 @@ struct detail::TapeImpl {
           if (p.size() != 1 || landmarks[p[0]].face < 0)
             throw InvalidInputError("item " + item.id + ": surface path waypoints must be single surface landmarks");
         break;
-      case Kind::Reach: need(4, "a reach"); break;
-      default: break;
+      case Kind::Reach:
+        need(4, "a reach");
+        break;
+      default:
+        break;
     }
     std::sort(r.surface_landmarks.begin(), r.surface_landmarks.end());
     r.surface_landmarks.erase(std::unique(r.surface_landmarks.begin(), r.surface_landmarks.end()),
@@ -143,7 +171,7 @@ struct Body {
   MatrixX3d L;  // landmark positions
   double floor = 0;
   std::vector<std::vector<int32_t>> buckets;  // horizontal-slice index, built on first use
-  double bucket_y0 = 0;
+  double bucket_y0 = 0, bucket_h = kBucket;
   SliceScratch scratch;
 
   Body(const MatrixX3d& V_, const detail::TapeImpl& t_) : V(V_), t(t_) {
@@ -161,21 +189,26 @@ struct Body {
   const std::vector<int32_t>& faces_at_height(double y) {
     const auto& F = t.topo.faces();
     if (buckets.empty()) {
+      // kBucket mm buckets, at most kMaxBuckets of them (a body with a stray far vertex must
+      // not allocate without bound).
       bucket_y0 = floor;
-      const auto n = static_cast<std::size_t>((V.col(1).maxCoeff() - floor) / kBucket) + 1;
+      const double range = V.col(1).maxCoeff() - floor;
+      const auto n = static_cast<std::size_t>(std::min(kMaxBuckets, std::floor(range / kBucket) + 1));
+      bucket_h = std::max(kBucket, range / static_cast<double>(n) * (1 + 1e-12));
       buckets.resize(n);
       for (Eigen::Index f = 0; f < F.rows(); ++f) {
         double lo = INFINITY, hi = -INFINITY;
         for (int k = 0; k < 3; ++k) lo = std::min(lo, V(F(f, k), 1)), hi = std::max(hi, V(F(f, k), 1));
-        const auto b0 = static_cast<std::size_t>((lo - bucket_y0) / kBucket);
-        const auto b1 = std::min(n - 1, static_cast<std::size_t>((hi - bucket_y0) / kBucket));
+        const auto b0 = std::min(n - 1, static_cast<std::size_t>((lo - bucket_y0) / bucket_h));
+        const auto b1 = std::min(n - 1, static_cast<std::size_t>((hi - bucket_y0) / bucket_h));
         for (std::size_t b = b0; b <= b1; ++b) buckets[b].push_back(static_cast<int32_t>(f));
       }
     }
     static const std::vector<int32_t> none{-1};
     if (y < bucket_y0) return none;
-    const auto b = static_cast<std::size_t>((y - bucket_y0) / kBucket);
-    return b < buckets.size() ? buckets[b] : none;
+    const auto b = static_cast<std::size_t>((y - bucket_y0) / bucket_h);
+    // An empty bucket (a gap between parts of the body) means no face crosses y.
+    return b < buckets.size() && !buckets[b].empty() ? buckets[b] : none;
   }
 
   Eigen::Vector3d normal_near(int landmark) const {
@@ -189,10 +222,26 @@ struct Body {
   }
 };
 
-ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal) {
+// Bounds of a region on this body: lo/hi per axis (infinite when unbounded).
+void region_bounds(const Body& b, const Region& reg, const Ref* lo_ref, const Ref* hi_ref, double lo[3], double hi[3]) {
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = lo_ref[a].empty() ? -INFINITY : b.at(lo_ref[a])[a] + reg.lo[a].offset;
+    hi[a] = hi_ref[a].empty() ? INFINITY : b.at(hi_ref[a])[a] + reg.hi[a].offset;
+  }
+}
+
+struct GirthSpec {
+  double lo[3], hi[3];  // loop region
+  int clip_side;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> excluded;  // on this body
+  std::vector<std::string> excluded_names;
+};
+
+ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal, const GirthSpec& g) {
   static const std::vector<int32_t> all;
   const std::vector<int32_t>& cand = horizontal ? b.faces_at_height(p.c) : all;
-  if (!cand.empty() && cand[0] < 0) return fail(ItemStatus::PlaneMisses, "the plane lies outside the body's height range");
+  if (!cand.empty() && cand[0] < 0)
+    return fail(ItemStatus::PlaneMisses, "no face of the body crosses the plane's height");
   const auto loops = slice_loops(b.V, b.t.topo, p, cand, b.scratch);
   if (loops.empty()) return fail(ItemStatus::PlaneMisses, "the plane does not cut the body");
   std::size_t best = 0;
@@ -202,22 +251,50 @@ ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, b
     if (d[i] < d[best]) best = i;
   }
   if (d[best] > kMaxAnchorDistance)
-    return fail(ItemStatus::PlaneMisses, "the nearest slice loop is " + std::to_string(d[best]) + " mm from the anchor");
+    return fail(ItemStatus::PlaneMisses,
+                "the nearest slice loop is " + std::to_string(d[best]) + " mm from the anchor");
   for (std::size_t i = 0; i < loops.size(); ++i)
     if (i != best && d[i] <= d[best] + kLoopSeparation)
       return fail(ItemStatus::SeveralLoops, std::to_string(loops.size()) + " slice loops, two of them within " +
                                                 std::to_string(kLoopSeparation) + " mm of the anchor");
   if (!loops[best].closed) return fail(ItemStatus::LoopOpen, "the slice loop runs into the mesh boundary");
-  return ok(hull_perimeter(loops[best], p));
+  for (const auto& q : loops[best].points)
+    for (int a = 0; a < 3; ++a)
+      if (q[a] < g.lo[a] || q[a] > g.hi[a])
+        return fail(ItemStatus::LoopOutsideRegion, std::string("the slice loop reaches ") + "xyz"[a] + " = " +
+                                                       std::to_string(q[a]) + " mm, outside its region [" +
+                                                       std::to_string(g.lo[a]) + ", " + std::to_string(g.hi[a]) +
+                                                       "]: parts of the body merged");
+  for (std::size_t i = 0; i < g.excluded.size(); ++i) {
+    const auto& [s0, s1] = g.excluded[i];
+    const double d0 = p.distance(s0), d1 = p.distance(s1);
+    if ((d0 >= 0) == (d1 >= 0)) continue;
+    const Eigen::Vector3d x = s0 + (d0 / (d0 - d1)) * (s1 - s0);
+    if (planar_distance(loops[best], p, x) == 0.0)
+      return fail(ItemStatus::LoopOutsideRegion,
+                  "the segment " + g.excluded_names[i] + " passes through the slice loop: parts of the body merged");
+  }
+  const double len = hull_perimeter(loops[best], p, g.clip_side);
+  if (!(len > 0))
+    return fail(ItemStatus::PlaneMisses, "the slice loop lies entirely on the other side of the mid-sagittal plane");
+  return ok(len);
 }
 
 ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
   const Definition& d = item.def;
   const Eigen::Vector3d anchor = b.at(r.points[0]);
+  GirthSpec gs;
+  region_bounds(b, d.loop_region, r.loop_lo, r.loop_hi, gs.lo, gs.hi);
+  gs.clip_side = d.clip_side;
+  for (std::size_t i = 0; i < r.excluded.size(); ++i) {
+    gs.excluded.emplace_back(b.at(r.excluded[i].first), b.at(r.excluded[i].second));
+    gs.excluded_names.push_back(b.t.landmarks[r.excluded[i].first[0]].id + " - " +
+                                b.t.landmarks[r.excluded[i].second[0]].id);
+  }
   Plane p;
   if (d.plane == PlaneKind::Horizontal) {
     p.n = Eigen::Vector3d::UnitY();
-    p.c = anchor.y() + d.plane_offset;
+    p.c = anchor.y() + (d.search == Search::None ? d.plane_offset : 0.0);
   } else {
     std::vector<Eigen::Vector3d> pts;
     for (std::size_t i = 1; i < r.points.size(); ++i) pts.push_back(b.at(r.points[i]));
@@ -246,16 +323,37 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
     for (const auto& q : pts) c += q;
     p.c = p.n.dot(c / static_cast<double>(pts.size())) + d.plane_offset;
   }
-  if (d.search == Search::None) return slice_girth(b, p, anchor, d.plane == PlaneKind::Horizontal);
+  if (d.search == Search::None) return slice_girth(b, p, anchor, d.plane == PlaneKind::Horizontal, gs);
 
-  // Max or min over horizontal planes in [lo, hi]: a scan, then golden-section refinement.
   const double lo = b.at(r.range_lo).y() + d.range_lo.offset, hi = b.at(r.range_hi).y() + d.range_hi.offset;
   if (!(hi > lo)) return fail(ItemStatus::DegenerateLandmark, "the search range of " + item.id + " is empty");
+  if (d.search == Search::HighestSeparate) {
+    // Bisection for the highest plane whose loop is Ok (assumed Ok below it, merged above it),
+    // then the girth plane_offset from there.
+    auto at_height = [&](double y) {
+      Plane q = p;
+      q.c = y;
+      return slice_girth(b, q, anchor, true, gs);
+    };
+    const ItemResult bottom = at_height(lo);
+    if (bottom.status != ItemStatus::Ok) return bottom;
+    double ok_y = lo, bad_y = hi;
+    if (at_height(hi).status == ItemStatus::Ok) {
+      ok_y = hi;
+    } else {
+      for (int it = 0; it < 24; ++it) {
+        const double m = 0.5 * (ok_y + bad_y);
+        (at_height(m).status == ItemStatus::Ok ? ok_y : bad_y) = m;
+      }
+    }
+    return at_height(ok_y + d.plane_offset);
+  }
+  // Max or min over horizontal planes in [lo, hi]: a scan, then golden-section refinement.
   const double sign = d.search == Search::Max ? 1.0 : -1.0;
   auto eval = [&](double y, ItemResult& out) {
     Plane q = p;
     q.c = y;
-    out = slice_girth(b, q, anchor, true);
+    out = slice_girth(b, q, anchor, true, gs);
     return out.status == ItemStatus::Ok ? sign * out.value : -INFINITY;
   };
   constexpr int kScan = 17;
@@ -292,10 +390,7 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
 
 ItemResult breadth_like(Body& b, const ItemDef& item, const ResolvedItem& r, int axis, double& lo_out, double& hi_out) {
   double lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = r.lo[a].empty() ? -INFINITY : b.at(r.lo[a])[a] + item.def.region.lo[a].offset;
-    hi[a] = r.hi[a].empty() ? INFINITY : b.at(r.hi[a])[a] + item.def.region.hi[a].offset;
-  }
+  region_bounds(b, item.def.region, r.lo, r.hi, lo, hi);
   double mn = INFINITY, mx = -INFINITY;
   for (Eigen::Index v = 0; v < b.V.rows(); ++v) {
     const double x = b.V(v, 0), y = b.V(v, 1), z = b.V(v, 2);
@@ -317,7 +412,8 @@ ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r) {
     const int ia = r.points[s][0], ib = r.points[(s + 1) % n][0];
     const SurfaceAnchor a{b.L.row(ia).transpose(), b.t.landmark_faces[ia]};
     const SurfaceAnchor c{b.L.row(ib).transpose(), b.t.landmark_faces[ib]};
-    const PathResult pr = shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized());
+    const PathResult pr =
+        shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized());
     if (!pr.ok) {
       const bool boundary = pr.why.find("boundary") != std::string::npos;
       return fail(boundary ? ItemStatus::LoopOpen : ItemStatus::PathNotFound,
@@ -372,7 +468,8 @@ ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r) {
       double lo, hi;
       ItemResult wall = breadth_like(b, item, r, 2, lo, hi);
       if (wall.status != ItemStatus::Ok) return wall;
-      const Eigen::Vector3d s = b.at(r.points[0]), e = b.at(r.points[1]), w = b.at(r.points[2]), tip = b.at(r.points[3]);
+      const Eigen::Vector3d s = b.at(r.points[0]), e = b.at(r.points[1]), w = b.at(r.points[2]),
+                            tip = b.at(r.points[3]);
       return ok((s.z() - lo) + (e - s).norm() + (w - e).norm() + (tip - w).norm());
     }
   }
@@ -392,8 +489,12 @@ Tape::~Tape() = default;
 Tape::Tape(Tape&&) noexcept = default;
 Tape& Tape::operator=(Tape&&) noexcept = default;
 
-const std::vector<ItemDef>& Tape::items() const { return impl_->items; }
-const LandmarkSet& Tape::landmarks() const { return impl_->landmarks; }
+const std::vector<ItemDef>& Tape::items() const {
+  return impl_->items;
+}
+const LandmarkSet& Tape::landmarks() const {
+  return impl_->landmarks;
+}
 
 int Tape::find_item(std::string_view id) const {
   for (std::size_t i = 0; i < impl_->items.size(); ++i)

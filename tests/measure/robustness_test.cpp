@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "core/error.h"
 #include "measure/shapes.h"
 #include "measure/tape.h"
+#include "body/template.h"
 #include "support/test_data.h"
 
 namespace {
@@ -83,6 +85,18 @@ TEST(Robustness, SeveralLoopsEquallyNearTheAnchor) {
   EXPECT_TRUE(std::isnan(r.results[0].value));
 }
 
+TEST(Robustness, LoopLeavingItsRegionIsReported) {
+  // A torso girth whose loop reaches past its x bounds (as when an arm merges with the torso).
+  const auto m = mnk::test::elliptic_cylinder(100, 100, 64, 10, 200, true);
+  LandmarkSet L({landmark_near(m, "a", {100, 100, 0}), landmark_near(m, "side", {50, 100, 86.6})});
+  ItemDef it = girth_item("g", "a");
+  it.def.loop_region.hi[0] = Bound{PointRef{{"side"}}, 0.0};
+  const Tape tape(m.F, m.V.rows(), L, {it});
+  const auto r = tape.measure(m.V);
+  EXPECT_EQ(r.results[0].status, ItemStatus::LoopOutsideRegion) << r.results[0].message;
+  EXPECT_NE(r.results[0].message.find("merged"), std::string::npos);
+}
+
 TEST(Robustness, LandmarkOnADegenerateFace) {
   const auto m = mnk::test::elliptic_cylinder(100, 100, 64, 10, 200, true);
   const Tape tape(m.F, m.V.rows(), LandmarkSet({landmark_near(m, "a", {100, 100, 0})}), {girth_item("g", "a")});
@@ -129,6 +143,16 @@ TEST(Robustness, SurfacePathIntoTheBoundaryOrAcrossAGap) {
   EXPECT_EQ(r.results[0].status, ItemStatus::PathNotFound) << r.results[0].message;
 }
 
+TEST(Robustness, AStrayFarVertexCostsNoUnboundedMemory) {
+  // The horizontal-slice index has a bounded number of buckets whatever the body's height.
+  auto m = mnk::test::elliptic_cylinder(100, 100, 64, 10, 200, true);
+  const Tape tape(m.F, m.V.rows(), LandmarkSet({landmark_near(m, "a", {100, 100, 0})}), {girth_item("g", "a")});
+  m.V(m.V.rows() - 1, 1) = 1e15;  // the top cap's centre
+  const auto r = tape.measure(m.V);
+  EXPECT_EQ(r.results[0].status, ItemStatus::Ok) << r.results[0].message;
+  EXPECT_NEAR(r.results[0].value, 2 * M_PI * 100, 1.0);
+}
+
 TEST(Robustness, WrongSizedOrNonFiniteBody) {
   const auto m = mnk::test::elliptic_cylinder(100, 100, 64, 10, 200, true);
   const Tape tape(m.F, m.V.rows(), LandmarkSet{}, {kind_item("volume", Kind::Volume)});
@@ -149,6 +173,23 @@ TEST(Robustness, DefinitionsAreCheckedAgainstTheLandmarks) {
   bad.def.points = {PointRef{{"a"}}};
   EXPECT_THROW(Tape(m.F, m.V.rows(), LandmarkSet({landmark_near(m, "a", {100, 100, 0})}), {bad}), mnk::InvalidInputError);
   EXPECT_THROW(Tape(m.F, m.V.rows(), LandmarkSet{}, {}, DensityModel{-1}), mnk::InvalidInputError);
+}
+
+TEST(Robustness, ConcurrentMeasurementsAreIdenticalAndDeterministic) {
+  const auto t = mnk::body::load_template(mnk::test::shared_dir());
+  const Tape tape(t.mesh.F, t.mesh.V.rows(), t.landmarks);
+  MeasureResult a, b;
+  std::thread ta([&] { a = tape.measure(t.mesh.V); });
+  std::thread tb([&] { b = tape.measure(t.mesh.V); });
+  ta.join();
+  tb.join();
+  const MeasureResult c = tape.measure(t.mesh.V);
+  for (std::size_t k = 0; k < a.results.size(); ++k) {
+    EXPECT_EQ(a.results[k].status, b.results[k].status);
+    if (a.results[k].status != ItemStatus::Ok) continue;
+    EXPECT_EQ(a.results[k].value, b.results[k].value) << tape.items()[k].id;  // bitwise
+    EXPECT_EQ(a.results[k].value, c.results[k].value) << tape.items()[k].id;
+  }
 }
 
 }  // namespace
