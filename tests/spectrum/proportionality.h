@@ -1,9 +1,9 @@
 // Linear proportionality of a spectrum (thesis Fig. 5.3-5.4): along an interpolation C_t of two
 // bodies A and B, the error |Lambda(C_t) - ((1 - t) Lambda_A + t Lambda_B)| / |Lambda(C_t)|.
 //
-// STAND-IN: the thesis interpolates with IIC (ch. 4). Until src/iic lands, the in-betweens are
-// LINEAR VERTEX BLENDS (1 - t) V_A + t V_B of bodies composed by adding MakeHuman targets to the
-// base mesh, so the numbers are not the thesis' experiment.
+// Two interpolations: IIC (thesis ch. 4, as in the thesis: blend the intrinsic coordinates of A
+// and B, decode) and, for comparison, the LINEAR VERTEX BLEND (1 - t) V_A + t V_B. The bodies
+// are composed by adding MakeHuman targets to the base mesh.
 #pragma once
 
 #include <string>
@@ -19,6 +19,14 @@ struct ProportionalityError {
   double mean = 0, sd = 0;  // over the interior t values
   std::vector<double> per_t;
 };
+
+// The in-betweens C_t, #V by 3 each, for every t.
+std::vector<MatrixX3d> vertex_blend_inbetweens(const TriMesh& a, const TriMesh& b, const std::vector<double>& ts);
+std::vector<MatrixX3d> iic_inbetweens(const TriMesh& a, const TriMesh& b, const std::vector<double>& ts);
+
+// Error statistics of `kind` over given in-betweens (one per t).
+ProportionalityError proportionality(spectrum::Kind kind, const TriMesh& a, const TriMesh& b, int k,
+                                     const std::vector<double>& ts, const std::vector<MatrixX3d>& inbetweens);
 
 ProportionalityError vertex_blend_proportionality(spectrum::Kind kind, const TriMesh& a, const TriMesh& b, int k,
                                                   const std::vector<double>& ts);
