@@ -19,7 +19,7 @@ TEST(SpectrumProportionality, MdsIsMoreLinearThanLaplaceBeltramiAlongVertexBlend
     const TriMesh a = test::makehuman_body_with(ta), b = test::makehuman_body_with(tb);
     const auto mds = test::vertex_blend_proportionality(Kind::MDS, a, b, k, ts);
     const auto lb = test::vertex_blend_proportionality(Kind::LaplaceBeltrami, a, b, k, ts);
-    std::printf("[ report ] pair %d, linear vertex blend (stand-in for IIC), k = %d, t = 1/4, 1/2, 3/4: "
+    std::printf("[ report ] pair %d, linear vertex blend, k = %d, t = 1/4, 1/2, 3/4: "
                 "MDS %.3f%% +- %.3f%%, LB %.3f%% +- %.3f%%\n", ++p, k, 100 * mds.mean, 100 * mds.sd,
                 100 * lb.mean, 100 * lb.sd);
     EXPECT_LT(mds.mean, lb.mean) << "pair " << p;
