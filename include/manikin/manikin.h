@@ -18,6 +18,7 @@
 #include "manikin/iic.h"
 #include "manikin/population.h"
 #include "manikin/eval.h"
+#include "manikin/spectrum.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -10,4 +10,5 @@ target_sources(manikin_obj PRIVATE
   population_capi.cpp
   render_capi.cpp
   reparam_capi.cpp
+  spectrum_capi.cpp
 )

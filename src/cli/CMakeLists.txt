@@ -10,6 +10,7 @@ add_executable(manikin_cli
   model_info_command.cpp
   population_command.cpp
   render_command.cpp
+  spectrum_command.cpp
   template_command.cpp
 )
 set_target_properties(manikin_cli PROPERTIES OUTPUT_NAME manikin)

@@ -15,6 +15,7 @@ int render_command(const Args& args);
 int model_info_command(const Args& args);
 int population_command(const Args& args);
 int eval_command(const Args& args);
+int spectrum_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -34,6 +35,7 @@ const Command kCommands[] = {
     {"model-info", cli::model_info_command, "verify a model file; list its format version, sections and provenance"},
     {"population", cli::population_command, "fit a body to every ANSUR II subject and write the population file"},
     {"eval", cli::eval_command, "accuracy of the baselines on the ANSUR II test split (CSV + Markdown)"},
+    {"spectrum", cli::spectrum_command, "the MDS or Laplace-Beltrami shape spectrum of a mesh"},
 };
 
 void print_help(std::FILE* to) {
