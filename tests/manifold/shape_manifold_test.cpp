@@ -1,6 +1,10 @@
 #include "manifold/shape_manifold.h"
 
+#include "linalg/sparse_cholesky.h"
+
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include <Eigen/SVD>
 #include <limits>
@@ -208,7 +212,11 @@ TEST(ShapeManifold, LanczosAndShiftInvertAgree) {
   o.eigensolver = Eigensolver::Lanczos;
   const ShapeManifold l = ShapeManifold::learn(X, o);
   o.eigensolver = Eigensolver::Auto;
-  EXPECT_EQ(ShapeManifold::learn(X, o).eigensolver_used(), Eigensolver::Lanczos);
+  // Auto reads the predicted fill of the factor; only CHOLMOD's analysis predicts a dense one here
+  // (the Eigen backend's analysis reports a different count, and Auto keeps shift-invert).
+  if (std::string(linalg::SparseCholesky::backend_name()) == "CHOLMOD") {
+    EXPECT_EQ(ShapeManifold::learn(X, o).eigensolver_used(), Eigensolver::Lanczos);
+  }
   EXPECT_EQ(ShapeManifold::learn(test::swiss_roll(800, 0.05, 2014).X, options(8, 2)).eigensolver_used(),
             Eigensolver::ShiftInvert);
   EXPECT_LT((a.eigenvalues() - l.eigenvalues()).norm(), 1e-8 * a.eigenvalues().norm());
