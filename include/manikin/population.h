@@ -46,7 +46,8 @@ MNK_API double mnk_population_default_density(int male);
 typedef struct mnk_population_summary {
   uint64_t total;    /* subjects chosen */
   uint64_t skipped;  /* already in the file (resume) */
-  uint64_t fitted;   /* fitted by this call */
+  uint64_t fitted;   /* fitted by this call; total - skipped - fitted subjects could not be
+                        fitted and are listed in `output_path`.failed.csv (id, reason) */
   double seconds;    /* wall time of fitting and writing */
 } mnk_population_summary;
 

@@ -68,6 +68,20 @@ int mnk_population_build(mnk_population_summary* out, const char* shared_dir, co
     const mnk::makehuman::BodyModel model(b.shared_dir + "/data/makehuman-hm08", mnk::makehuman::fitting_modifiers());
     const auto s = mnk::population::build_population(b, model, tape_female, tape_male);
     if (out) *out = mnk_population_summary{s.total, s.skipped, s.fitted, s.seconds};
+    // Subjects left out (total - skipped - fitted) are listed beside the output.
+    const std::string failed_path = std::string(output_path) + ".failed.csv";
+    if (!s.failures.empty()) {
+      std::string csv = "subject_id,message\n";
+      for (const auto& f : s.failures) {
+        std::string m = f.message;
+        for (char& c : m)
+          if (c == '"' || c == '\n') c = '\'';
+        csv += std::to_string(f.subject_id) + ",\"" + m + "\"\n";
+      }
+      mnk::io::write_file_bytes(failed_path, csv);
+    } else {
+      std::filesystem::remove(failed_path);
+    }
     if (s.cancelled) throw mnk::CancelledError("the progress callback stopped the build; resume it to finish");
   });
 }

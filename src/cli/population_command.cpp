@@ -65,6 +65,9 @@ int population_command(const Args& args) {
   std::printf("%s: %llu subjects (%llu already present, %llu fitted) in %.1f s\n", output.c_str(),
               static_cast<unsigned long long>(s.total), static_cast<unsigned long long>(s.skipped),
               static_cast<unsigned long long>(s.fitted), s.seconds);
+  if (s.skipped + s.fitted < s.total)
+    std::printf("%llu subjects could not be fitted and were left out: see %s.failed.csv\n",
+                static_cast<unsigned long long>(s.total - s.skipped - s.fitted), output.c_str());
   if (!report.empty()) {
     const std::string csv = report + ".csv", md = report + ".md";
     if (mnk_population_report(output.c_str(), csv.c_str(), md.c_str()) != MNK_OK)

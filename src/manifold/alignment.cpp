@@ -1,5 +1,7 @@
 #include "manifold/alignment.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <string>
 
@@ -110,6 +112,21 @@ AlignmentSpectrum solve_shift_invert(const SparseMatrix& shifted, int m, linalg:
   return to_spectrum(linalg::eigs_shift_invert(N, -delta, op, linalg::LinearOp(), o), Eigensolver::ShiftInvert);
 }
 
+// All eigenpairs of P K P + c (I - P) at once (same deflation of the constants as Lanczos).
+AlignmentSpectrum solve_dense(const SparseMatrix& K, int m) {
+  const int N = static_cast<int>(K.rows());
+  const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(N, N) - Eigen::MatrixXd::Constant(N, N, 1.0 / N);
+  const double c = (K.cwiseAbs() * Eigen::VectorXd::Ones(N)).maxCoeff();
+  const Eigen::MatrixXd D = P * Eigen::MatrixXd(K) * P + c * (Eigen::MatrixXd::Identity(N, N) - P);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(D);
+  if (eig.info() != Eigen::Success) throw SolverError("dense eigendecomposition of A A^T failed");
+  AlignmentSpectrum out;
+  out.values = eig.eigenvalues().head(m);
+  out.vectors = eig.eigenvectors().leftCols(m);
+  out.used = Eigensolver::Dense;
+  return out;
+}
+
 }  // namespace
 
 AlignmentSpectrum alignment_spectrum(const SparseMatrix& K, int m, Eigensolver solver) {
@@ -119,6 +136,7 @@ AlignmentSpectrum alignment_spectrum(const SparseMatrix& K, int m, Eigensolver s
   const double mean_diag = K.diagonal().sum() / N;
   if (!(mean_diag > 0.0)) throw SolverError("the alignment matrix A A^T is zero: every neighbourhood is flat in m dimensions");
   if (solver == Eigensolver::Lanczos) return solve_lanczos(K, m, 3000);
+  if (solver == Eigensolver::Dense || (solver == Eigensolver::Auto && N <= kDenseLimit)) return solve_dense(K, m);
   const double delta = 1e-10 * mean_diag;
   SparseMatrix shifted = K;
   for (int i = 0; i < N; ++i) shifted.coeffRef(i, i) += delta;

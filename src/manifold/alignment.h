@@ -24,8 +24,11 @@ linalg::SparseMatrix alignment_M(const std::vector<LocalSpace>& spaces);
 //    fills in (high-dimensional shape spaces: k = 30, m = 10 fills it almost completely).
 //  Auto: ShiftInvert unless the analysed factor is more than kDenseFactorFraction dense, then
 //    Lanczos, falling back to ShiftInvert if Lanczos does not converge within its budget.
-enum class Eigensolver { Auto = 0, ShiftInvert = 1, Lanczos = 2 };
+// Dense: a full symmetric eigendecomposition, which Auto uses for small N (<= kDenseLimit),
+// where ARPACK's Lanczos basis would be nearly as large as the problem.
+enum class Eigensolver { Auto = 0, ShiftInvert = 1, Lanczos = 2, Dense = 3 };
 constexpr double kDenseFactorFraction = 0.2;
+constexpr int kDenseLimit = 400;
 
 struct AlignmentSpectrum {
   Eigen::VectorXd values;  // the m eigenvalues lambda_2 .. lambda_{m+1} of A A^T, ascending

@@ -24,7 +24,8 @@ void check_options(Eigen::Index N, Eigen::Index n, const ManifoldOptions& o) {
   if (o.m < 0 || (o.m > 0 && o.m > o.k - 2))
     throw InvalidInputError("m = " + std::to_string(o.m) + " must lie in [1, k - 2 = " + std::to_string(o.k - 2) +
                             "] (0 = estimate): a local space of k samples has k - 1 directions and needs one spare");
-  if (o.eigensolver != Eigensolver::Auto && o.eigensolver != Eigensolver::ShiftInvert && o.eigensolver != Eigensolver::Lanczos)
+  if (o.eigensolver != Eigensolver::Auto && o.eigensolver != Eigensolver::ShiftInvert && o.eigensolver != Eigensolver::Lanczos &&
+      o.eigensolver != Eigensolver::Dense)
     throw InvalidInputError("unknown eigensolver " + std::to_string(static_cast<int>(o.eigensolver)));
   if (o.centering != Centering::Sample && o.centering != Centering::Mean)
     throw InvalidInputError("unknown centering " + std::to_string(static_cast<int>(o.centering)));
@@ -165,7 +166,13 @@ int ShapeManifold::local_space_of(const Eigen::Ref<const Eigen::VectorXd>& s) co
 }
 
 LocalWeights ShapeManifold::weights(const Eigen::Ref<const Eigen::VectorXd>& s) const {
-  const int i = local_space_of(s);
+  return weights_in(local_space_of(s), s);
+}
+
+LocalWeights ShapeManifold::weights_in(int i, const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  check_parameter(s);
+  if (i < 0 || i >= S_.rows())
+    throw InvalidInputError("local space " + std::to_string(i) + " outside [0, " + std::to_string(S_.rows()) + ")");
   check_invertible(i);
   const Eigen::Index m = S_.cols(), k = neighbors_.cols();
   const Eigen::VectorXd g = block(G_, i, m) * (s - reference_parameter(i));
@@ -177,7 +184,34 @@ LocalWeights ShapeManifold::weights(const Eigen::Ref<const Eigen::VectorXd>& s) 
   return w;
 }
 
+ShapeManifold::State ShapeManifold::state() const {
+  return State{S_, neighbors_, centering_, G_, P_condition_, eigenvalues_};
+}
+
+ShapeManifold ShapeManifold::from_state(State st) {
+  const Eigen::Index n = st.S.rows(), m = st.S.cols(), k = st.neighbors.cols();
+  if (n < 2 || m < 1 || st.neighbors.rows() != n || k < 2 || st.G.rows() != k || st.G.cols() != m * n ||
+      static_cast<Eigen::Index>(st.P_condition.size()) != n || st.eigenvalues.size() != m)
+    throw InvalidInputError("manifold state has inconsistent shapes");
+  if ((st.neighbors.array() < 0).any() || (st.neighbors.array() >= n).any())
+    throw InvalidInputError("manifold state has a neighbour index out of range");
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (st.neighbors(i, 0) != i) throw InvalidInputError("manifold state: local space " + std::to_string(i) + " does not start with its sample");
+  if (!st.S.allFinite() || !st.G.allFinite()) throw InvalidInputError("manifold state has non-finite values");
+  ShapeManifold sm;
+  sm.S_ = std::move(st.S);
+  sm.neighbors_ = std::move(st.neighbors);
+  sm.centering_ = st.centering;
+  sm.r_ = reference_weights(st.centering, static_cast<int>(k));
+  sm.G_ = std::move(st.G);
+  sm.P_condition_ = std::move(st.P_condition);
+  sm.eigenvalues_ = std::move(st.eigenvalues);
+  sm.parameter_index_ = PointIndex(sm.S_);
+  return sm;
+}
+
 Eigen::VectorXd ShapeManifold::reconstruct(const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  if (X_.rows() == 0) throw InvalidInputError("this manifold was restored without its descriptors: it gives weights, not descriptors");
   if (F_.size() == 0) {
     const LocalWeights w = weights(s);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(X_.cols());
@@ -190,6 +224,7 @@ Eigen::VectorXd ShapeManifold::reconstruct(const Eigen::Ref<const Eigen::VectorX
 }
 
 Eigen::VectorXd ShapeManifold::project(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  if (X_.rows() == 0) throw InvalidInputError("this manifold was restored without its descriptors: it gives weights, not descriptors");
   require_finite(RowMatrix(x.transpose()), "descriptor");
   const int i = nearest_sample(X_, x);
   const Eigen::Index m = S_.cols();

@@ -52,10 +52,27 @@ class ShapeManifold {
   const Eigen::VectorXd& eigenvalues() const { return eigenvalues_; }  // lambda_2..lambda_{m+1}
   Eigensolver eigensolver_used() const { return eigensolver_used_; }
 
+  // What local_space_of() and weights() need, for storing a learned manifold in a model file.
+  struct State {
+    RowMatrix S;                       // N by m parameters
+    IndexMatrix neighbors;             // N by k
+    Centering centering = Centering::Sample;
+    Eigen::MatrixXd G;                 // k by (m N): block i = T_i^+ P_i^{-1}
+    std::vector<double> P_condition;   // N
+    Eigen::VectorXd eigenvalues;       // lambda_2..lambda_{m+1}
+  };
+  State state() const;
+  // A manifold restored from a State: weights() and local_space_of() work; samples(),
+  // reconstruct() and project(), which need the descriptors, throw InvalidInputError.
+  // InvalidInputError when the State's shapes disagree.
+  static ShapeManifold from_state(State state);
+
   // The local space Algorithm 6.2 uses for s: the sample with the nearest parameter.
   int local_space_of(const Eigen::Ref<const Eigen::VectorXd>& s) const;
   // Weights w with f(s) = sum_j w_j x_{N_i(j)} (from x = x_i + X_i T_i^+ P_i^{-1} (s - s_i)).
   LocalWeights weights(const Eigen::Ref<const Eigen::VectorXd>& s) const;
+  // The same weights in a given local space i (the synthesis picks i by body sizes).
+  LocalWeights weights_in(int i, const Eigen::Ref<const Eigen::VectorXd>& s) const;
   // x = f(s) = x_i + F_i (s - s_i), F_i = X_i T_i^+ (S_i T_i^+)^{-1} (Algorithm 6.2). Exact at
   // the samples for Centering::Sample. SolverError when P_i = S_i T_i^+ is singular.
   Eigen::VectorXd reconstruct(const Eigen::Ref<const Eigen::VectorXd>& s) const;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "population/population_builder.h"
 
 #include <atomic>
@@ -71,11 +72,14 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
   const auto split = io::read_split(ansur_dir + "/split.csv");
 
   std::vector<Job> chosen;
+  std::size_t per_gender[2] = {0, 0};
   for (const auto& s : table.subjects) {
     const auto it = split.find(s.id);
     if (it == split.end()) continue;  // not in a split: not part of the population
     if (options.split == SplitChoice::Train && it->second != io::Split::Train) continue;
     if (options.split == SplitChoice::Test && it->second != io::Split::Test) continue;
+    if (options.limit_per_gender && per_gender[s.male ? 1 : 0] == options.limit_per_gender) continue;
+    ++per_gender[s.male ? 1 : 0];
     chosen.push_back({&s, it->second});
     if (options.limit && chosen.size() == options.limit) break;
   }
@@ -126,10 +130,15 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
         std::lock_guard<std::mutex> lock(mutex);
         done.push_back(std::move(rec));
       } catch (const Error& e) {
+        // One subject whose body cannot be measured or fitted must not cost the whole build:
+        // it is left out and reported. Out of memory and internal errors still stop it.
         std::lock_guard<std::mutex> lock(mutex);
-        if (!failure)
-          failure = std::make_exception_ptr(Error(e.code(), "subject " + std::to_string(todo[k].subject->id) + ": " + e.what()));
-        stop = true;
+        if (e.code() == MNK_ENOMEM || e.code() == MNK_EINTERNAL) {
+          if (!failure) failure = std::make_exception_ptr(Error(e.code(), "subject " + std::to_string(todo[k].subject->id) + ": " + e.what()));
+          stop = true;
+        } else {
+          summary.failures.push_back({todo[k].subject->id, e.what()});
+        }
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -172,7 +181,9 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
   for (auto& t : pool) t.join();
   if (write_failure) std::rethrow_exception(write_failure);
   if (failure) std::rethrow_exception(failure);
-  if (!summary.cancelled && summary.skipped + summary.fitted == summary.total) writer.finish();
+  std::sort(summary.failures.begin(), summary.failures.end(),
+            [](const FitFailure& a, const FitFailure& b) { return a.subject_id < b.subject_id; });
+  if (!summary.cancelled && summary.skipped + summary.fitted + summary.failures.size() == summary.total) writer.finish();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "fit/body_fitter.h"
 
@@ -23,6 +24,7 @@ struct BuildOptions {
   std::string output;      // the .mnkp path
   SplitChoice split = SplitChoice::All;
   std::size_t limit = 0;   // at most this many subjects of the split (0: all), in file order
+  std::size_t limit_per_gender = 0;  // and at most this many of each gender (0: no such limit)
   int threads = 2;         // fitting threads, >= 1
   bool resume = true;      // continue an existing file (false: replace it)
   fit::FitOptions fit = default_fit_options();
@@ -32,10 +34,18 @@ struct BuildOptions {
   std::function<bool(std::size_t done, std::size_t total)> progress;
 };
 
+// A subject that could not be fitted (its body could not be measured, or the fit failed):
+// it is left out of the file and reported; the build goes on.
+struct FitFailure {
+  int64_t subject_id = 0;
+  std::string message;
+};
+
 struct BuildSummary {
   std::size_t total = 0;    // subjects chosen
   std::size_t skipped = 0;  // already in the file
   std::size_t fitted = 0;   // fitted and appended by this run
+  std::vector<FitFailure> failures;  // left out by this run, in subject order
   bool cancelled = false;
   double seconds = 0;       // wall time of the fitting and writing
 };

@@ -94,6 +94,28 @@ PiecewiseRbf PiecewiseRbf::fit(RbfProblem problem, RbfKernel kernel, double sigm
   return f;
 }
 
+PiecewiseRbf PiecewiseRbf::from_state(State st) {
+  const RbfProblem& p = st.problem;
+  const Eigen::Index n = p.Z.rows(), k = p.neighbors.cols(), m = p.S.cols();
+  if (n < 2 || p.S.rows() != n || p.neighbors.rows() != n || st.W.rows() != k || st.W.cols() != m * n ||
+      p.standardizer.mean.size() != p.Z.cols() || p.standardizer.sd.size() != p.Z.cols())
+    throw InvalidInputError("RBF map state has inconsistent shapes");
+  if (!p.Z.allFinite() || !p.S.allFinite() || !st.W.allFinite() || !(st.sigma > 0) ||
+      !(p.standardizer.sd.array() > 0).all())
+    throw InvalidInputError("RBF map state has non-finite or non-positive values");
+  if ((p.neighbors.array() < 0).any() || (p.neighbors.array() >= n).any())
+    throw InvalidInputError("RBF map state has a neighbour index out of range");
+  PiecewiseRbf f;
+  f.kernel_ = st.kernel;
+  f.sigma_ = st.sigma;
+  f.W_ = std::move(st.W);
+  f.max_condition_ = st.max_condition;
+  f.mean_loocv_ = st.mean_loocv;
+  f.index_ = manifold::PointIndex(st.problem.Z);
+  f.problem_ = std::move(st.problem);
+  return f;
+}
+
 Eigen::RowVectorXd PiecewiseRbf::standardize(const Eigen::Ref<const Eigen::VectorXd>& u) const {
   const Eigen::Index p = problem_.Z.cols();
   if (u.size() != p)

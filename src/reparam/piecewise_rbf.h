@@ -52,6 +52,18 @@ class PiecewiseRbf {
   static PiecewiseRbf fit(RbfProblem problem, RbfKernel kernel, double sigma,
                           double condition_limit = kDefaultConditionLimit);
 
+  // Everything evaluate() needs, for storing a fitted map in a model file.
+  struct State {
+    RbfProblem problem;
+    RbfKernel kernel = RbfKernel::Gaussian;
+    double sigma = 1.0;
+    Eigen::MatrixXd W;  // k by (m N)
+    double max_condition = 0.0, mean_loocv = 0.0;
+  };
+  State state() const { return State{problem_, kernel_, sigma_, W_, max_condition_, mean_loocv_}; }
+  // InvalidInputError when the shapes disagree or a value is not finite.
+  static PiecewiseRbf from_state(State state);
+
   // s = psi_i(u) for u of p raw (unstandardized) body sizes; `local_space` receives i if non-NULL.
   Eigen::VectorXd evaluate(const Eigen::Ref<const Eigen::VectorXd>& u, int* local_space = nullptr) const;
 

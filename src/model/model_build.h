@@ -1,0 +1,39 @@
+// Building a shape model from a set of bodies in template topology (the population file of
+// fitted ANSUR II subjects is the first such set): per gender and from the train split only,
+// the MDS descriptor of every body, manifold learning, the piecewise RBF map from standardized
+// body sizes to shape parameters with kernel and sigma chosen by leave-one-out, and the
+// statistics of partial-input completion. Deterministic: the same input and options give the
+// same model, whatever the thread count.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "body/template.h"
+#include "model/shape_model.h"
+#include "population/density.h"
+#include "population/population_file.h"
+
+namespace mnk::model {
+
+struct BuildOptions {
+  int spectrum_k = 100;          // MDS descriptor length (thesis: 500; see docs/model-format.md)
+  int neighbors = 12;            // samples per local space (manifold k)
+  int dimension = 0;             // manifold parameters m; 0 = intrinsic-dimension estimate
+  double explained_variance = 0.95;
+  double basis_tolerance_mm = 0.05;  // sample code accuracy (SampleBasis)
+  int max_samples_per_gender = 0;    // 0 = every train subject; else the first N by subject id
+  int threads = 2;
+  double sigma_min = 1e-2, sigma_max = 1e5;  // RBF sigma sweep, in standard deviations
+  int sigma_per_decade = 5;
+  // Body density of each gender's weight item (kg/L; population/density.h calibrated them).
+  double density_female = population::kDefaultDensityFemale, density_male = population::kDefaultDensityMale;
+};
+
+// Called with a stage name and progress; return false to cancel (CancelledError).
+using BuildProgress = std::function<bool(const std::string& stage, std::size_t done, std::size_t total)>;
+
+ShapeModel build_shape_model(const population::PopulationFile& population, const body::Template& tmpl,
+                             const BuildOptions& options, const BuildProgress& progress = {});
+
+}  // namespace mnk::model

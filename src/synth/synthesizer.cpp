@@ -1,0 +1,236 @@
+#include "synth/synthesizer.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "core/error.h"
+#include "iic/blend.h"
+#include "iic/encode.h"
+#include "synth/convex_weights.h"
+#include "io/text_scan.h"
+
+namespace mnk::synth {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The rigid motion (rotation + translation, no scale) that best maps P onto Q (Kabsch).
+MatrixX3d align_rigidly(const MatrixX3d& P, const MatrixX3d& Q) {
+  const Eigen::RowVector3d cp = P.colwise().mean(), cq = Q.colwise().mean();
+  const Eigen::Matrix3d H = (P.rowwise() - cp).transpose() * (Q.rowwise() - cq);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
+  const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
+  MatrixX3d out = ((P.rowwise() - cp) * R.transpose()).rowwise() + cq;
+  return out;
+}
+
+// The accuracy scale of a size item: its ISO 20685 limit (mm), 1 kg for weight, 1 year for age.
+double item_tolerance(const model::ShapeModel& m, const std::string& id) {
+  for (const auto& item : m.items)
+    if (item.id == id) {
+      const double limit = measure::iso_limit_mm(item.iso_class);
+      return limit > 0 ? limit : 1.0;
+    }
+  return 1.0;
+}
+
+}  // namespace
+
+Synthesizer::Synthesizer(std::shared_ptr<const model::ShapeModel> model)
+    : model_(std::move(model)),
+      topology_(std::make_shared<const iic::IicTopology>(model_->faces, model_->samples.vertex_count())),
+      decoder_(topology_) {}
+
+Synthesizer::~Synthesizer() = default;
+
+Synthesizer::Checked Synthesizer::check(const Request& request) const {
+  const model::ShapeModel& m = *model_;
+  const model::GenderModel& gm = m.gender(request.gender);
+  if (!(request.extrapolation >= 0 && request.extrapolation <= 0.5))
+    throw InvalidInputError("extrapolation must be in [0, 0.5] (a fraction of the population range)");
+  if (request.refine_iterations < 0 || request.refine_iterations > 10)
+    throw InvalidInputError("refine_iterations must be in [0, 10]");
+  if (!(request.refine_tolerance > 0 && request.refine_tolerance <= 1))
+    throw InvalidInputError("refine_tolerance must be in (0, 1] (a fraction of each item's ISO 20685 limit)");
+  Checked in;
+  std::set<int> seen;
+  for (const auto& [id, value] : request.items) {
+    if (id == "gender")
+      throw InvalidInputError("'gender' is not a body size: give it as the request's gender");
+    const int k = m.size_index(id);
+    if (k < 0) throw NotFoundError("unknown body-size item '" + id + "' (see the model's item list)");
+    if (!seen.insert(k).second) throw InvalidInputError("item '" + id + "' is given twice");
+    if (!std::isfinite(value)) throw InvalidInputError("item '" + id + "' has a non-finite value");
+    const double lo = gm.size_min[k], hi = gm.size_max[k], slack = request.extrapolation * (hi - lo);
+    if (value < lo - slack || value > hi + slack)
+      throw RangeError(id + " = " + io::format_double(value) + " is outside the range of the model's " +
+                       model::gender_name(request.gender) + " population [" + io::format_double(lo) + ", " +
+                       io::format_double(hi) + "]" +
+                       (slack > 0 ? " widened by " + io::format_double(slack) : std::string()) +
+                       "; allow extrapolation to go beyond it");
+    in.given.push_back(k);
+  }
+  in.values.resize(static_cast<Eigen::Index>(in.given.size()));
+  for (std::size_t j = 0; j < in.given.size(); ++j) in.values[static_cast<Eigen::Index>(j)] = request.items[j].second;
+  return in;
+}
+
+int Synthesizer::choose_local_space(const model::GenderModel& gm, const Checked& in) const {
+  // The sample nearest to the request in standardized body sizes, over the given items only
+  // (all items at their completed means when nothing is given).
+  const auto& st = gm.map.problem().standardizer;
+  std::vector<int> items = in.given;
+  Eigen::VectorXd values = in.values;
+  if (items.empty()) {
+    values = gm.completion->mean();
+    for (Eigen::Index k = 0; k < values.size(); ++k) items.push_back(static_cast<int>(k));
+  }
+  int best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (Eigen::Index s = 0; s < gm.sizes.rows(); ++s) {
+    double d = 0;
+    for (std::size_t j = 0; j < items.size(); ++j) {
+      const int k = items[j];
+      const double z = (gm.sizes(s, k) - values[static_cast<Eigen::Index>(j)]) / st.sd[k];
+      d += z * z;
+    }
+    if (d < best_d) best_d = d, best = static_cast<int>(s);
+  }
+  return best;
+}
+
+MatrixX3d Synthesizer::blend_and_decode(const model::GenderModel& gm, const std::vector<int>& members,
+                                        const Eigen::VectorXd& weights) {
+  const Topology& topo = topology_->topology();
+  std::vector<iic::Coordinates> coords(members.size());
+  std::vector<const iic::Coordinates*> ptrs;
+  std::vector<double> w(members.size());
+  MatrixX3d linear = MatrixX3d::Zero(model_->samples.vertex_count(), 3);
+  for (std::size_t j = 0; j < members.size(); ++j) {
+    const MatrixX3d V = model_->samples.body(gm.samples[static_cast<std::size_t>(members[j])]);
+    coords[j] = iic::encode(topo, V);
+    ptrs.push_back(&coords[j]);
+    w[j] = weights[static_cast<Eigen::Index>(j)];
+    linear += w[j] * V;
+  }
+  const iic::Coordinates blended = iic::blend(ptrs, w);
+  // The decode is defined up to a rigid motion: put it where the linear blend of the same
+  // bodies stands, then its soles on the floor.
+  MatrixX3d V = align_rigidly(decoder_.decode(blended), linear);
+  V.col(1).array() -= V.col(1).minCoeff();
+  return V;
+}
+
+Result Synthesizer::synthesize(const Request& request) {
+  const model::ShapeModel& m = *model_;
+  const model::GenderModel& gm = m.gender(request.gender);
+  const Checked in = check(request);
+
+  Result out;
+  out.gender = request.gender;
+  out.local_space = choose_local_space(gm, in);
+  if (request.completion == Completion::ConditionalGaussian) {
+    out.sizes = gm.completion->complete(in.given, in.values);
+  } else {
+    const auto row = gm.manifold.neighbors().row(out.local_space);
+    out.sizes = Eigen::VectorXd::Zero(gm.sizes.cols());
+    for (Eigen::Index j = 0; j < row.size(); ++j) out.sizes += gm.sizes.row(row[j]).transpose();
+    out.sizes /= static_cast<double>(row.size());
+    for (std::size_t j = 0; j < in.given.size(); ++j) out.sizes[in.given[j]] = in.values[static_cast<Eigen::Index>(j)];
+  }
+  out.parameter = gm.map.evaluate_in(out.local_space, out.sizes);
+  const manifold::LocalWeights lw = gm.manifold.weights_in(out.local_space, out.parameter);
+  out.samples = lw.indices;
+  out.weights = project_to_simplex(lw.weights);
+  out.weights_projected = (lw.weights.array() < 0).any();
+  out.V = blend_and_decode(gm, out.samples, out.weights);
+
+  // Tape item of every size item (age has none): size item k >= 1 is prior row k - 1.
+  std::vector<int> tape_items;
+  for (std::size_t k = 1; k < m.size_items.size(); ++k) tape_items.push_back(gm.tape->find_item(m.size_items[k]));
+  std::vector<bool> given(m.size_items.size(), false);
+  for (int k : in.given) given[static_cast<std::size_t>(k)] = true;
+  const Eigen::VectorXd cond_sd = gm.completion->conditional_sd(in.given);
+
+  // Refinement: the minimum-Mahalanobis change of the body's sample code (the gender's code
+  // covariance) that moves the requested items onto their values (variance (0.1 tolerance)^2)
+  // and the unrequested ones toward their completed values (variance: their conditional
+  // variance given the request). Unrequested items thus move as the population's correlations
+  // with the requested ones imply, and no further than their own spread allows.
+  for (int it = 0; it < request.refine_iterations; ++it) {
+    const measure::MeasureResult mr = gm.tape->measure(out.V, tape_items);
+    std::vector<Eigen::Index> active;
+    std::vector<double> residual, variance;
+    bool done = true;
+    for (std::size_t q = 0; q < tape_items.size(); ++q) {
+      const std::size_t k = q + 1;
+      const auto& res = mr.results[q];
+      if (res.status != measure::ItemStatus::Ok) {
+        if (given[k]) throw SolverError("refinement cannot measure " + m.size_items[k] + ": " + res.message);
+        continue;
+      }
+      const double tol = item_tolerance(m, m.size_items[k]) * request.refine_tolerance;
+      const double r = out.sizes[static_cast<Eigen::Index>(k)] - res.value;
+      if (given[k] && std::abs(r) > tol) done = false;
+      const double sd = given[k] ? 0.1 * tol : cond_sd[static_cast<Eigen::Index>(k)];
+      if (!(sd > 0)) continue;
+      active.push_back(static_cast<Eigen::Index>(q));
+      residual.push_back(r);
+      variance.push_back(sd * sd);
+    }
+    if (done && it > 0) break;
+    const auto na = static_cast<Eigen::Index>(active.size());
+    if (na == 0) break;
+    Eigen::MatrixXd A(na, na);
+    Eigen::MatrixXd LJt(gm.refine.LJt.rows(), na);
+    Eigen::VectorXd r(na);
+    for (Eigen::Index a = 0; a < na; ++a) {
+      LJt.col(a) = gm.refine.LJt.col(active[static_cast<std::size_t>(a)]);
+      r[a] = residual[static_cast<std::size_t>(a)];
+      for (Eigen::Index b = 0; b < na; ++b) A(a, b) = gm.refine.JLJt(active[static_cast<std::size_t>(a)], active[static_cast<std::size_t>(b)]);
+      A(a, a) += variance[static_cast<std::size_t>(a)];
+    }
+    const Eigen::VectorXf delta = (LJt * A.ldlt().solve(r)).cast<float>();
+    const Eigen::VectorXf change = model_->samples.basis.transpose() * delta;  // 3 #V: x0 y0 z0 x1 ...
+    out.V += Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(change.data(), out.V.rows(), 3)
+                 .cast<double>();
+    out.V.col(1).array() -= out.V.col(1).minCoeff();
+    out.refine_iterations = it + 1;
+  }
+
+  // Every item measured on the result.
+  const measure::MeasureResult all = gm.tape->measure(out.V);
+  for (std::size_t t = 0; t < m.items.size(); ++t) {
+    ItemOutcome o;
+    o.id = m.items[t].id;
+    o.requested_value = kNaN;
+    o.target = kNaN;
+    const int k = m.size_index(o.id);
+    if (k >= 0) o.target = out.sizes[k];
+    for (std::size_t j = 0; j < in.given.size(); ++j)
+      if (in.given[j] == k) o.requested = true, o.requested_value = in.values[static_cast<Eigen::Index>(j)];
+    const auto& res = all.results[t];
+    o.achieved = res.value;
+    o.status = res.status;
+    o.message = res.message;
+    out.items.push_back(std::move(o));
+  }
+  return out;
+}
+
+MatrixX3d Synthesizer::linear_blend(const Result& result) const {
+  const model::GenderModel& gm = model_->gender(result.gender);
+  MatrixX3d V = MatrixX3d::Zero(model_->samples.vertex_count(), 3);
+  for (std::size_t j = 0; j < result.samples.size(); ++j)
+    V += result.weights[static_cast<Eigen::Index>(j)] *
+         model_->samples.body(gm.samples[static_cast<std::size_t>(result.samples[j])]);
+  V.col(1).array() -= V.col(1).minCoeff();
+  return V;
+}
+
+}  // namespace mnk::synth

@@ -1,0 +1,95 @@
+// A body from body sizes (thesis ch. 8): the given items choose a local space of the shape
+// manifold, the missing items are completed, the local RBF map gives the shape parameter, the
+// manifold's local weights blend the local space's sample bodies in IIC (the most isometric
+// interpolation), and the blend is decoded into vertex positions. An optional refinement then
+// moves the requested items onto their values (the conditional-Gaussian code change of
+// model/refinement_prior.h).
+//
+// Thread-safety: a Synthesizer keeps decoder state and is used by one thread at a time; any
+// number of synthesizers may share one ShapeModel.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "iic/decode.h"
+#include "measure/tape.h"
+#include "model/shape_model.h"
+
+namespace mnk::synth {
+
+enum class Completion {
+  ConditionalGaussian = 0,  // conditional mean of the gender's body sizes given the inputs
+  LocalAverage = 1,         // the thesis: the mean over the chosen local space
+};
+
+struct Request {
+  model::Gender gender = model::Gender::Female;
+  std::vector<std::pair<std::string, double>> items;  // size item ids and values (mm, kg, years)
+  Completion completion = Completion::ConditionalGaussian;
+  // Requested values may lie this fraction of the population range beyond its ends; 0 refuses
+  // anything outside [min, max] of the model's samples of that gender.
+  double extrapolation = 0.0;
+  int refine_iterations = 3;      // 0: the plain thesis pipeline
+  // Stop refining when every requested item is within this fraction of its ISO 20685 limit
+  // (1 kg for weight).
+  double refine_tolerance = 0.2;
+};
+
+struct ItemOutcome {
+  std::string id;
+  bool requested = false;
+  double requested_value = 0;  // NaN when not requested
+  double target = 0;           // requested or completed value the body aimed at (NaN for gender)
+  double achieved = 0;         // measured on the body (NaN when the tape could not take it)
+  measure::ItemStatus status = measure::ItemStatus::NotMeasured;
+  std::string message;
+};
+
+struct Result {
+  model::Gender gender = model::Gender::Female;
+  MatrixX3d V;                          // #V by 3, mm, Y up, floor at y = 0, facing +Z
+  std::vector<ItemOutcome> items;       // every item of the model's item table, in its order
+  int local_space = -1;                 // the chosen sample (index within the gender)
+  std::vector<int> samples;             // local space members (indices within the gender)
+  Eigen::VectorXd weights;              // their blend weights (>= 0, sum 1)
+  bool weights_projected = false;       // the manifold's weights extrapolated and were projected
+  Eigen::VectorXd parameter;            // shape parameter s
+  Eigen::VectorXd sizes;                // completed body sizes (model size item order)
+  int refine_iterations = 0;
+};
+
+class Synthesizer {
+ public:
+  explicit Synthesizer(std::shared_ptr<const model::ShapeModel> model);
+  ~Synthesizer();
+
+  // InvalidInputError for an unknown, duplicated or non-finite item (naming it) or for gender
+  // among the items; RangeError naming the item and the allowed range when a value is outside.
+  Result synthesize(const Request& request);
+
+  // The linear vertex blend of the same local space with the same weights: the baseline the
+  // thesis improves on (used by benchmarks and the evaluation).
+  MatrixX3d linear_blend(const Result& result) const;
+
+  const model::ShapeModel& model() const { return *model_; }
+
+ private:
+  struct Checked {
+    std::vector<int> given;    // size item indices
+    Eigen::VectorXd values;
+  };
+  Checked check(const Request& request) const;
+  int choose_local_space(const model::GenderModel& gm, const Checked& in) const;
+  MatrixX3d blend_and_decode(const model::GenderModel& gm, const std::vector<int>& members,
+                             const Eigen::VectorXd& weights);
+
+  std::shared_ptr<const model::ShapeModel> model_;
+  std::shared_ptr<const iic::IicTopology> topology_;
+  iic::Decoder decoder_;
+};
+
+}  // namespace mnk::synth

@@ -1,0 +1,63 @@
+#include "model/sample_basis.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/error.h"
+#include "support/test_data.h"
+
+namespace mnk::model {
+namespace {
+
+// Bodies made from a sphere by 6 random smooth deformations: an exactly 6-dimensional family.
+RowMatrixXf family(int n) {
+  const TriMesh s = test::icosphere(3, 100.0);
+  std::mt19937_64 rng(11);
+  auto unit = [&] { return (static_cast<double>(rng() >> 11) + 0.5) / 9007199254740992.0 * 2 - 1; };
+  RowMatrixXf X(n, s.V.rows() * 3);
+  for (int j = 0; j < n; ++j) {
+    double c[6];
+    for (double& x : c) x = 20 * unit();
+    for (Eigen::Index v = 0; v < s.V.rows(); ++v) {
+      const Eigen::Vector3d p = s.V.row(v);
+      const Eigen::Vector3d q = p + Eigen::Vector3d(c[0] + c[3] * p.y() / 100, c[1] + c[4] * p.z() / 100,
+                                                    c[2] + c[5] * p.x() * p.x() / 1e4);
+      X.row(j).segment<3>(3 * v) = q.cast<float>().transpose();
+    }
+  }
+  return X;
+}
+
+TEST(SampleBasis, FindsTheRankOfALowDimensionalFamilyAndMeetsTolerance) {
+  const RowMatrixXf X = family(60);
+  const SampleBasis b = build_sample_basis(X, {0.01, 50});
+  EXPECT_LE(b.rank(), 8);  // 6 directions (+ float rounding)
+  EXPECT_GE(b.rank(), 6);
+  EXPECT_LE(b.max_error_mm, 0.01);
+  for (int j : {0, 17, 59}) {
+    const MatrixX3d V = b.body(j);
+    for (Eigen::Index v = 0; v < V.rows(); v += 97)
+      EXPECT_NEAR(V(v, 1), X(j, 3 * v + 1), 0.01);
+  }
+  const RowMatrixXf BBt = b.basis * b.basis.transpose();
+  EXPECT_LT((BBt - RowMatrixXf::Identity(b.rank(), b.rank())).norm(), 1e-4);
+}
+
+TEST(SampleBasis, MaxRankCapsAndReportsTheErrorReached) {
+  const SampleBasis b = build_sample_basis(family(40), {1e-6, 3});
+  EXPECT_EQ(b.rank(), 3);
+  EXPECT_GT(b.max_error_mm, 1e-6);
+}
+
+TEST(SampleBasis, RejectsBadInput) {
+  EXPECT_THROW(build_sample_basis(RowMatrixXf::Zero(1, 9)), InvalidInputError);
+  EXPECT_THROW(build_sample_basis(RowMatrixXf::Zero(3, 8)), InvalidInputError);
+  RowMatrixXf X = family(5);
+  X(2, 7) = NAN;
+  EXPECT_THROW(build_sample_basis(X), InvalidInputError);
+  EXPECT_THROW(SampleBasis{}.body(0), InvalidInputError);
+}
+
+}  // namespace
+}  // namespace mnk::model
