@@ -36,9 +36,9 @@ extern "C" {
 #define MNK_EVAL_GENDERS_FEMALE 1
 #define MNK_EVAL_GENDERS_MALE   2
 
-/* Version 1. A later version will add the synthesizer as a further method (a model handle
- * member after these); callers that fill the struct with mnk_eval_options_init keep working. */
-#define MNK_EVAL_OPTIONS_VERSION 1
+/* Version 2 appended model_path and synth_ablations (the synthesizer as a further method);
+ * a version-1 struct is still accepted and evaluates the baselines only. */
+#define MNK_EVAL_OPTIONS_VERSION 2
 typedef struct mnk_eval_options {
   uint32_t version;              /* MNK_EVAL_OPTIONS_VERSION */
   const char *ansur_dir;         /* required: the two ANSUR II CSVs and split.csv */
@@ -55,8 +55,14 @@ typedef struct mnk_eval_options {
   mnk_progress_cb progress;      /* optional; stage "eval", after each person of each scenario;
                                     non-zero return stops with MNK_ECANCELLED */
   void *payload;                 /* passed to progress */
+  /* Version 2: */
+  const char *model_path;        /* a shape model file (manikin build): evaluates the synthesis
+                                    ("manikin"); NULL: baselines only */
+  int synth_ablations;           /* non-zero: also "manikin-local" (the thesis' local-average
+                                    completion), "manikin-raw" (no refinement) and "linear-blend"
+                                    (vertex blend of the same samples, for latency) */
 } mnk_eval_options;
-#define MNK_EVAL_OPTIONS_INIT { MNK_EVAL_OPTIONS_VERSION, NULL, NULL, NULL, NULL, 0, MNK_EVAL_GENDERS_BOTH, 1, MNK_EVAL_SCENARIOS_ALL, 40, 2000, NULL, NULL }
+#define MNK_EVAL_OPTIONS_INIT { MNK_EVAL_OPTIONS_VERSION, NULL, NULL, NULL, NULL, 0, MNK_EVAL_GENDERS_BOTH, 1, MNK_EVAL_SCENARIOS_ALL, 40, 2000, NULL, NULL, NULL, 0 }
 MNK_API int mnk_eval_options_init(mnk_eval_options *opts, uint32_t version);
 
 typedef struct mnk_eval_summary {

@@ -2,12 +2,17 @@
 #include "manikin/eval.h"
 
 #include <chrono>
+#include <cstddef>
+#include <cstring>
 #include <string>
 
 #include "capi/guard.h"
 #include "eval/baselines.h"
 #include "eval/evaluation.h"
 #include "eval/report.h"
+#include "eval/synth_method.h"
+#include "model/model_file.h"
+#include "model/model_store.h"
 
 using mnk::capi::guard;
 using mnk::capi::require;
@@ -16,8 +21,10 @@ int mnk_eval_options_init(mnk_eval_options* opts, uint32_t version) {
   return guard(__func__, [&] {
     require(opts, "opts");
     mnk::capi::check_struct_version(version, MNK_EVAL_OPTIONS_VERSION, "mnk_eval_options");
-    *opts = mnk_eval_options MNK_EVAL_OPTIONS_INIT;
-    opts->version = version;
+    mnk_eval_options init = MNK_EVAL_OPTIONS_INIT;
+    init.version = version;
+    // A version-1 struct is shorter: write only its fields.
+    std::memcpy(opts, &init, version >= 2 ? sizeof init : offsetof(mnk_eval_options, model_path));
   });
 }
 
@@ -26,7 +33,10 @@ int mnk_eval_run(mnk_eval_summary* out, const mnk_eval_options* options) {
     require(options, "options");
     mnk::capi::check_struct_version(options->version, MNK_EVAL_OPTIONS_VERSION, "mnk_eval_options");
     const auto t0 = std::chrono::steady_clock::now();
-    const mnk_eval_options& o = *options;
+    // A version-1 caller's struct ends before model_path: copy only what it has.
+    mnk_eval_options o = MNK_EVAL_OPTIONS_INIT;
+    if (options->version >= 2) o = *options;
+    else std::memcpy(&o, options, offsetof(mnk_eval_options, model_path));
     require(o.ansur_dir, "options->ansur_dir");
     require(o.out_dir, "options->out_dir");
     if ((o.scenarios & MNK_EVAL_SCENARIOS_ALL) == 0 || (o.scenarios & ~MNK_EVAL_SCENARIOS_ALL) != 0)
@@ -51,7 +61,13 @@ int mnk_eval_run(mnk_eval_summary* out, const mnk_eval_options* options) {
     if (o.population_path) b.population_path = o.population_path;
     b.pca.rank = static_cast<int>(o.pca_rank);
     b.pca_max_bodies = o.pca_max_bodies;
-    const auto owned = mnk::eval::make_baselines(b);
+    auto owned = mnk::eval::make_baselines(b);
+    if (o.model_path) {
+      const auto model = mnk::model::load_shape_model(mnk::model::ModelFile::open(o.model_path));
+      std::vector<mnk::eval::SynthVariant> variants = mnk::eval::synth_ablation_variants();
+      if (!o.synth_ablations) variants.resize(1);
+      for (auto& v : variants) owned.push_back(std::make_unique<mnk::eval::SynthMethod>(model, v));
+    }
     std::vector<mnk::eval::Method*> methods;
     for (const auto& m : owned) methods.push_back(m.get());
 

@@ -30,8 +30,8 @@ bool parse_scenarios(const std::string& s, uint32_t& bits) {
 int eval_command(const Args& args) {
   const std::string usage =
       "manikin eval --ansur DIR --out DIR [--population FILE] [--shared DIR] [--subjects N] [--gender female|male|both] [--seed N] "
-      "[--scenarios a,b,c,d] [--pca-rank N] [--pca-bodies N]";
-  std::string ansur, out, population, shared;
+      "[--scenarios a,b,c,d] [--pca-rank N] [--pca-bodies N] [--model FILE [--ablations]]";
+  std::string ansur, out, population, shared, model;
   mnk_eval_options o = MNK_EVAL_OPTIONS_INIT;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -45,7 +45,9 @@ int eval_command(const Args& args) {
       std::printf("usage: %s\n\nEvaluates the baselines on the ANSUR II test split: scenarios (a) all 27 items, (b) gender +\n"
                   "stature + weight, (c) + age, chest, waist, hip, (d) 5 items drawn per person from --seed. Writes\n"
                   "eval_metrics.csv, eval_latency.csv and eval_summary.md into --out. Without --population only\n"
-                  "the OLS baseline runs. --shared defaults to DIR/../.. of --ansur.\n", usage.c_str());
+                  "the OLS baseline runs. --shared defaults to DIR/../.. of --ansur. --model adds the synthesis of that\n"
+                  "model file (\"manikin\"); --ablations adds its local-average completion, unrefined and linear-blend\n"
+                  "variants.\n", usage.c_str());
       return kOk;
     } else if (a == "--ansur") {
       if (!value(ansur)) return usage_error("eval", "--ansur needs a folder", usage);
@@ -71,6 +73,10 @@ int eval_command(const Args& args) {
     } else if (a == "--pca-rank") {
       if (!value(v) || !parse_uint(v, o.pca_rank) || o.pca_rank == 0)
         return usage_error("eval", "--pca-rank needs a count >= 1", usage);
+    } else if (a == "--model") {
+      if (!value(model)) return usage_error("eval", "--model needs a file", usage);
+    } else if (a == "--ablations") {
+      o.synth_ablations = 1;
     } else if (a == "--pca-bodies") {
       if (!value(v) || !parse_uint(v, o.pca_max_bodies)) return usage_error("eval", "--pca-bodies needs a count", usage);
     } else {
@@ -82,6 +88,8 @@ int eval_command(const Args& args) {
   o.out_dir = out.c_str();
   if (!population.empty()) o.population_path = population.c_str();
   if (!shared.empty()) o.shared_dir = shared.c_str();
+  if (!model.empty()) o.model_path = model.c_str();
+  if (o.synth_ablations && model.empty()) return usage_error("eval", "--ablations needs --model", usage);
   ProgressBar bar;
   bar.unit = "people";
   o.progress = draw_progress;

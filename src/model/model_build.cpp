@@ -126,8 +126,13 @@ ShapeModel build_shape_model(const population::PopulationFile& population, const
     if (r.split == io::Split::Train) chosen[r.male ? 1 : 0].push_back(&r);
   for (auto& list : chosen) {
     std::sort(list.begin(), list.end(), [](auto* a, auto* b) { return a->subject_id < b->subject_id; });
-    if (options.max_samples_per_gender > 0 && list.size() > static_cast<std::size_t>(options.max_samples_per_gender))
-      list.resize(static_cast<std::size_t>(options.max_samples_per_gender));
+    if (options.max_samples_per_gender > 0 && list.size() > static_cast<std::size_t>(options.max_samples_per_gender)) {
+      // Spread evenly over the id order rather than the first N (ids follow the survey's sites).
+      const std::size_t want = static_cast<std::size_t>(options.max_samples_per_gender), have = list.size();
+      std::vector<const population::PopulationRecord*> spread(want);
+      for (std::size_t j = 0; j < want; ++j) spread[j] = list[j * have / want];
+      list = std::move(spread);
+    }
     if (list.size() < static_cast<std::size_t>(options.neighbors) + 2)
       throw InvalidInputError("a gender has " + std::to_string(list.size()) + " train bodies; the model needs at least " +
                               std::to_string(options.neighbors + 2) + " (neighbors + 2)");

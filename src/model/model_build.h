@@ -22,7 +22,7 @@ struct BuildOptions {
   int dimension = 0;             // manifold parameters m; 0 = intrinsic-dimension estimate
   double explained_variance = 0.95;
   double basis_tolerance_mm = 0.05;  // sample code accuracy (SampleBasis)
-  int max_samples_per_gender = 0;    // 0 = every train subject; else the first N by subject id
+  int max_samples_per_gender = 0;    // 0 = every train subject; else N spread evenly over the ids
   int threads = 2;
   double sigma_min = 1e-2, sigma_max = 1e5;  // RBF sigma sweep, in standard deviations
   int sigma_per_decade = 5;

@@ -44,6 +44,46 @@ void code_errors(const RowMatrixXf& centred, const RowMatrixXf& basis, const Row
 
 }  // namespace
 
+namespace {
+
+// The leading `count` eigenpairs (descending) of the symmetric positive semi-definite Gram
+// matrix G. Small N: a dense solve. Large N (where a full dense eigendecomposition takes tens
+// of minutes): subspace iteration from a fixed pseudo-random start, so the result is the same
+// on every run; shape spaces have fast-decaying spectra, and the caller checks the code's
+// actual error anyway.
+void leading_eigenpairs(const Eigen::MatrixXd& G, Eigen::Index count, Eigen::VectorXd& lambda, Eigen::MatrixXd& U) {
+  const Eigen::Index n = G.rows();
+  if (n <= 600 || count >= n / 2) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(G);
+    if (eig.info() != Eigen::Success) throw SolverError("the sample Gram matrix could not be diagonalized");
+    lambda = eig.eigenvalues().reverse().head(count);
+    U = eig.eigenvectors().rowwise().reverse().leftCols(count);
+    return;
+  }
+  const Eigen::Index l = std::min(n, count + 16);
+  Eigen::MatrixXd Q(n, l);
+  uint64_t state = 0x9E3779B97F4A7C15ull;  // splitmix64
+  for (Eigen::Index j = 0; j < l; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+      Q(i, j) = static_cast<double>(z >> 11) / 9007199254740992.0 - 0.5;
+    }
+  auto orthonormal = [&](const Eigen::MatrixXd& Y) {
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Y);
+    return Eigen::MatrixXd(qr.householderQ() * Eigen::MatrixXd::Identity(n, l));
+  };
+  for (int it = 0; it < 4; ++it) Q = orthonormal(G * Q);
+  const Eigen::MatrixXd T = Q.transpose() * G * Q;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(T);
+  if (eig.info() != Eigen::Success) throw SolverError("the sample Gram matrix could not be diagonalized");
+  lambda = eig.eigenvalues().reverse().head(count);
+  U = Q * eig.eigenvectors().rowwise().reverse().leftCols(count);
+}
+
+}  // namespace
+
 SampleBasis build_sample_basis(const RowMatrixXf& samples, const SampleBasisOptions& options) {
   const Eigen::Index n = samples.rows(), dim = samples.cols();
   if (n < 2) throw InvalidInputError("a sample basis needs at least 2 bodies, got " + std::to_string(n));
@@ -57,16 +97,16 @@ SampleBasis build_sample_basis(const RowMatrixXf& samples, const SampleBasisOpti
   const RowMatrixXf centred = samples.rowwise() - out.mean.cast<float>().transpose();
   // Principal directions from the N by N Gram matrix (N is far smaller than 3 #V).
   const Eigen::MatrixXd gram = (centred * centred.transpose()).cast<double>();
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
-  if (eig.info() != Eigen::Success) throw SolverError("the sample Gram matrix could not be diagonalized");
-  const Eigen::VectorXd lambda = eig.eigenvalues().reverse();
-  const Eigen::MatrixXd U = eig.eigenvectors().rowwise().reverse();
+  Eigen::VectorXd lambda;
+  Eigen::MatrixXd U;
+  leading_eigenpairs(gram, std::min<Eigen::Index>(n, options.max_rank), lambda, U);
   const double floor = std::max(lambda[0], 0.0) * 1e-14;
   Eigen::Index available = 0;
-  while (available < n && lambda[available] > floor) ++available;
-  const Eigen::Index limit = std::min<Eigen::Index>(available, options.max_rank);
+  while (available < lambda.size() && lambda[available] > floor) ++available;
+  const Eigen::Index limit = std::max<Eigen::Index>(1, available);
 
-  // Grow the rank until every sample is within tolerance.
+  // Grow the rank geometrically until every sample is within tolerance (each try costs a few
+  // N x 3#V x r products, so few tries matter more than the smallest possible rank).
   Eigen::Index r = std::min<Eigen::Index>(limit, 8);
   for (;;) {
     const Eigen::MatrixXd Ur = U.leftCols(r);
@@ -78,10 +118,10 @@ SampleBasis build_sample_basis(const RowMatrixXf& samples, const SampleBasisOpti
     B = qr.householderQ() * Eigen::MatrixXd::Identity(dim, r);
     B.transposeInPlace();
     out.basis = B.cast<float>();
-    out.coefficients = (centred.cast<double>() * B.transpose()).cast<float>();
+    out.coefficients = centred * out.basis.transpose();
     code_errors(centred, out.basis, out.coefficients, out.max_error_mm, out.rms_error_mm);
     if (out.max_error_mm <= options.tolerance_mm || r >= limit) break;
-    r = std::min(limit, std::max(r + 4, r * 5 / 4));
+    r = std::min(limit, std::max(r + 4, r * 3 / 2));
   }
   return out;
 }

@@ -105,19 +105,27 @@ int Synthesizer::choose_local_space(const model::GenderModel& gm, const Checked&
 }
 
 MatrixX3d Synthesizer::blend_and_decode(const model::GenderModel& gm, const std::vector<int>& members,
-                                        const Eigen::VectorXd& weights) {
+                                        const Eigen::VectorXd& weights, Blend blend) {
   const Topology& topo = topology_->topology();
-  std::vector<iic::Coordinates> coords(members.size());
-  std::vector<const iic::Coordinates*> ptrs;
-  std::vector<double> w(members.size());
+  // Members of zero weight (the simplex projection leaves several) take no part.
+  std::vector<iic::Coordinates> coords;
+  coords.reserve(members.size());
+  std::vector<double> w;
   MatrixX3d linear = MatrixX3d::Zero(model_->samples.vertex_count(), 3);
   for (std::size_t j = 0; j < members.size(); ++j) {
+    const double wj = weights[static_cast<Eigen::Index>(j)];
+    if (wj == 0.0) continue;
     const MatrixX3d V = model_->samples.body(gm.samples[static_cast<std::size_t>(members[j])]);
-    coords[j] = iic::encode(topo, V);
-    ptrs.push_back(&coords[j]);
-    w[j] = weights[static_cast<Eigen::Index>(j)];
-    linear += w[j] * V;
+    linear += wj * V;
+    w.push_back(wj);
+    if (blend == Blend::Iic) coords.push_back(iic::encode(topo, V));
   }
+  if (blend == Blend::Linear) {
+    linear.col(1).array() -= linear.col(1).minCoeff();
+    return linear;
+  }
+  std::vector<const iic::Coordinates*> ptrs;
+  for (const auto& c : coords) ptrs.push_back(&c);
   const iic::Coordinates blended = iic::blend(ptrs, w);
   // The decode is defined up to a rigid motion: put it where the linear blend of the same
   // bodies stands, then its soles on the floor.
@@ -148,7 +156,7 @@ Result Synthesizer::synthesize(const Request& request) {
   out.samples = lw.indices;
   out.weights = project_to_simplex(lw.weights);
   out.weights_projected = (lw.weights.array() < 0).any();
-  out.V = blend_and_decode(gm, out.samples, out.weights);
+  out.V = blend_and_decode(gm, out.samples, out.weights, request.blend);
 
   // Tape item of every size item (age has none): size item k >= 1 is prior row k - 1.
   std::vector<int> tape_items;
@@ -162,18 +170,30 @@ Result Synthesizer::synthesize(const Request& request) {
   // and the unrequested ones toward their completed values (variance: their conditional
   // variance given the request). Unrequested items thus move as the population's correlations
   // with the requested ones imply, and no further than their own spread allows.
+  // Each step is at most kMaxStep population standard deviations long (Mahalanobis), so a
+  // request far from the local space is approached gradually; a step after which the tape
+  // cannot take a requested item any more is undone and ends the refinement.
+  constexpr double kMaxStep = 3.0;
+  MatrixX3d before_step;
   for (int it = 0; it < request.refine_iterations; ++it) {
     const measure::MeasureResult mr = gm.tape->measure(out.V, tape_items);
+    bool lost = false;
+    for (std::size_t q = 0; q < tape_items.size(); ++q)
+      if (given[q + 1] && mr.results[q].status != measure::ItemStatus::Ok) lost = true;
+    if (lost) {
+      if (it > 0) {
+        out.V = before_step;
+        out.refine_iterations = it - 1;
+      }
+      break;  // the final measurement reports what the tape cannot take
+    }
     std::vector<Eigen::Index> active;
     std::vector<double> residual, variance;
     bool done = true;
     for (std::size_t q = 0; q < tape_items.size(); ++q) {
       const std::size_t k = q + 1;
       const auto& res = mr.results[q];
-      if (res.status != measure::ItemStatus::Ok) {
-        if (given[k]) throw SolverError("refinement cannot measure " + m.size_items[k] + ": " + res.message);
-        continue;
-      }
+      if (res.status != measure::ItemStatus::Ok) continue;
       const double tol = item_tolerance(m, m.size_items[k]) * request.refine_tolerance;
       const double r = out.sizes[static_cast<Eigen::Index>(k)] - res.value;
       if (given[k] && std::abs(r) > tol) done = false;
@@ -186,16 +206,22 @@ Result Synthesizer::synthesize(const Request& request) {
     if (done && it > 0) break;
     const auto na = static_cast<Eigen::Index>(active.size());
     if (na == 0) break;
-    Eigen::MatrixXd A(na, na);
-    Eigen::MatrixXd LJt(gm.refine.LJt.rows(), na);
+    Eigen::MatrixXd JLJt(na, na), LJt(gm.refine.LJt.rows(), na);
     Eigen::VectorXd r(na);
     for (Eigen::Index a = 0; a < na; ++a) {
-      LJt.col(a) = gm.refine.LJt.col(active[static_cast<std::size_t>(a)]);
+      const Eigen::Index qa = active[static_cast<std::size_t>(a)];
+      LJt.col(a) = gm.refine.LJt.col(qa);
       r[a] = residual[static_cast<std::size_t>(a)];
-      for (Eigen::Index b = 0; b < na; ++b) A(a, b) = gm.refine.JLJt(active[static_cast<std::size_t>(a)], active[static_cast<std::size_t>(b)]);
-      A(a, a) += variance[static_cast<std::size_t>(a)];
+      for (Eigen::Index b = 0; b < na; ++b) JLJt(a, b) = gm.refine.JLJt(qa, active[static_cast<std::size_t>(b)]);
     }
-    const Eigen::VectorXf delta = (LJt * A.ldlt().solve(r)).cast<float>();
+    Eigen::MatrixXd A = JLJt;
+    for (Eigen::Index a = 0; a < na; ++a) A(a, a) += variance[static_cast<std::size_t>(a)];
+    Eigen::VectorXd y = A.ldlt().solve(r);
+    // |delta|^2 in the code covariance's metric: y^T (J L J^T) y.
+    const double length = std::sqrt(std::max(0.0, y.dot(JLJt * y)));
+    if (length > kMaxStep) y *= kMaxStep / length;
+    const Eigen::VectorXf delta = (LJt * y).cast<float>();
+    before_step = out.V;
     const Eigen::VectorXf change = model_->samples.basis.transpose() * delta;  // 3 #V: x0 y0 z0 x1 ...
     out.V += Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(change.data(), out.V.rows(), 3)
                  .cast<double>();

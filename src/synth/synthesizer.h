@@ -26,10 +26,16 @@ enum class Completion {
   LocalAverage = 1,         // the thesis: the mean over the chosen local space
 };
 
+enum class Blend {
+  Iic = 0,     // the thesis: blend the members' IIC and decode (the most isometric interpolation)
+  Linear = 1,  // blend vertex positions (the baseline the thesis improves on; fast)
+};
+
 struct Request {
   model::Gender gender = model::Gender::Female;
   std::vector<std::pair<std::string, double>> items;  // size item ids and values (mm, kg, years)
   Completion completion = Completion::ConditionalGaussian;
+  Blend blend = Blend::Iic;
   // Requested values may lie this fraction of the population range beyond its ends; 0 refuses
   // anything outside [min, max] of the model's samples of that gender.
   double extrapolation = 0.0;
@@ -85,7 +91,7 @@ class Synthesizer {
   Checked check(const Request& request) const;
   int choose_local_space(const model::GenderModel& gm, const Checked& in) const;
   MatrixX3d blend_and_decode(const model::GenderModel& gm, const std::vector<int>& members,
-                             const Eigen::VectorXd& weights);
+                             const Eigen::VectorXd& weights, Blend blend);
 
   std::shared_ptr<const model::ShapeModel> model_;
   std::shared_ptr<const iic::IicTopology> topology_;
