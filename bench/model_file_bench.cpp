@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "io/mesh_io.h"
+#include "resident_memory.h"
 #include "manikin/manikin.h"
 #include "model/model_file.h"
 #include "model/model_sections.h"
@@ -75,13 +76,7 @@ const std::string& model_path() {
   return path;
 }
 
-double vm_rss_mb() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // reported in kB
-  return -1.0;
-}
+using mnk::bench::vm_rss_mb;
 
 void report(benchmark::State& state, double rss_before, double rss_open) {
   state.counters["file_MiB"] = static_cast<double>(std::filesystem::file_size(model_path())) / (1024.0 * 1024.0);

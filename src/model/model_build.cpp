@@ -1,9 +1,12 @@
 #include "model/model_build.h"
 
+#include "model/input_digest.h"
 #include "model/refinement_prior.h"
+#include "model/xxhash64.h"
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -67,7 +70,9 @@ struct Sample {
   int failed_item = -1;
 };
 
-std::string options_text(const BuildOptions& o) {
+}  // namespace
+
+std::string build_options_text(const BuildOptions& o) {
   std::ostringstream s;
   s << "spectrum_k=" << o.spectrum_k << " neighbors=" << o.neighbors << " dimension=" << o.dimension
     << " explained_variance=" << io::format_double(o.explained_variance)
@@ -77,6 +82,8 @@ std::string options_text(const BuildOptions& o) {
     << " density=" << io::format_double(o.density_female) << "/" << io::format_double(o.density_male);
   return s.str();
 }
+
+namespace {
 
 void check_options(const BuildOptions& o) {
   if (o.spectrum_k < 2) throw InvalidInputError("spectrum_k must be >= 2");
@@ -191,6 +198,14 @@ ShapeModel build_shape_model(const population::PopulationFile& population, const
   RowMatrixXf flat(static_cast<Eigen::Index>(samples.size()), 3 * nv);
   for (std::size_t i = 0; i < samples.size(); ++i)
     flat.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Eigen::RowVectorXd>(samples[i].V.data(), 3 * nv).cast<float>();
+  char digest_hex[17];
+  {
+    std::string ids;
+    for (const auto& smp : samples) ids.append(reinterpret_cast<const char*>(&smp.record->subject_id), sizeof(int64_t));
+    const std::uint64_t h = xxh64(flat.data(), static_cast<std::size_t>(flat.size()) * sizeof(float), xxh64(ids.data(), ids.size()));
+    std::snprintf(digest_hex, sizeof digest_hex, "%016llx", static_cast<unsigned long long>(h));
+  }
+  const std::string population_digest = digest_hex;
   if (progress && !progress("sample code", 0, 1)) throw CancelledError("model build cancelled");
   model.samples = build_sample_basis(flat, {options.basis_tolerance_mm, 400});
   flat.resize(0, 0);
@@ -265,7 +280,10 @@ ShapeModel build_shape_model(const population::PopulationFile& population, const
     model.provenance.emplace_back(p + "rbf_mean_loocv", io::format_double(best.mean_loocv));
     offset += static_cast<std::size_t>(n);
   }
-  model.provenance.emplace_back("build.options", options_text(options));
+  model.provenance.emplace_back("build.options", build_options_text(options));
+  model.provenance.emplace_back("build.revision", std::to_string(kBuilderRevision));
+  model.provenance.emplace_back("inputs.population_xxh64", population_digest);
+  if (!options.shared_dir.empty()) model.provenance.emplace_back("inputs.shared_digest", shared_inputs_digest(options.shared_dir));
   model.provenance.emplace_back("samples.basis_rank", std::to_string(model.samples.rank()));
   model.provenance.emplace_back("samples.basis_max_error_mm", io::format_double(model.samples.max_error_mm));
   model.provenance.emplace_back("population.description", header.description);

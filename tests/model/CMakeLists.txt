@@ -16,3 +16,8 @@ set_tests_properties(cli_model_info PROPERTIES FIXTURES_REQUIRED model_file
 
 # The model build and the synthesis on a small model fitted from ../shared (about a minute).
 manikin_add_gtest(shape_model_tests shape_model_test.cpp small_model_fixture.cpp)
+
+# The committed default model matches the current code and ../shared (format, revision,
+# options, data fingerprint).
+manikin_add_gtest(default_model_tests default_model_test.cpp)
+target_compile_definitions(default_model_tests PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

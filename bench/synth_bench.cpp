@@ -1,0 +1,85 @@
+// Latency of a body from measurements on a model file (MANIKIN_MODEL, default the committed
+// models/default.mnk), one thread: the thesis pipeline with IIC blend and refinement, against
+// the in-run baseline of the linear vertex blend of the same local space. Also the cost of
+// opening the model (all checksums, shape-model load) and the resident memory after it.
+//
+//   build/bench/synth_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "model/model_file.h"
+#include "model/model_store.h"
+#include "resident_memory.h"
+#include "synth/synthesizer.h"
+
+namespace {
+
+using namespace mnk;
+
+std::string model_path() {
+  const char* env = std::getenv("MANIKIN_MODEL");
+  return env && *env ? env : std::string(MANIKIN_SOURCE_DIR) + "/models/default.mnk";
+}
+
+std::shared_ptr<const model::ShapeModel> shared_model() {
+  static const auto m = model::load_shape_model(model::ModelFile::open(model_path()));
+  return m;
+}
+
+// Three requests of the kind the issue names, cycled: a woman from 4 items, a man from 3, a man
+// from 7.
+synth::Request request(int k, synth::Blend blend) {
+  synth::Request r;
+  r.blend = blend;
+  switch (k % 3) {
+    case 0:
+      r.gender = model::Gender::Female;
+      r.items = {{"age", 34}, {"stature", 1640}, {"hip_circumference", 1010}, {"weight", 64}};
+      break;
+    case 1:
+      r.gender = model::Gender::Male;
+      r.items = {{"stature", 1760}, {"weight", 82}, {"age", 28}};
+      break;
+    default:
+      r.gender = model::Gender::Male;
+      r.items = {{"age", 41}, {"stature", 1810}, {"weight", 95}, {"chest_circumference", 1080},
+                 {"waist_circumference", 960}, {"hip_circumference", 1050}, {"crotch_height", 830}};
+  }
+  return r;
+}
+
+void synthesize(benchmark::State& state, synth::Blend blend) {
+  synth::Synthesizer s(shared_model());
+  int k = 0;
+  for (auto _ : state) {
+    const synth::Result r = s.synthesize(request(k++, blend));
+    benchmark::DoNotOptimize(r.V.data());
+  }
+}
+
+void BM_SynthesizeIic(benchmark::State& state) { synthesize(state, synth::Blend::Iic); }
+void BM_SynthesizeLinearBlendBaseline(benchmark::State& state) { synthesize(state, synth::Blend::Linear); }
+
+void BM_OpenModel(benchmark::State& state) {
+  const double before = bench::vm_rss_mb();
+  double after = 0;
+  for (auto _ : state) {
+    const auto m = model::load_shape_model(model::ModelFile::open(model_path()));
+    after = bench::vm_rss_mb();
+    benchmark::DoNotOptimize(m.get());
+  }
+  state.counters["rss_before_MiB"] = before;
+  state.counters["rss_open_MiB"] = after;
+}
+
+// Open first: its resident-memory counters then see no other model in the process.
+BENCHMARK(BM_OpenModel)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_SynthesizeIic)->Unit(benchmark::kMillisecond)->Iterations(12);
+BENCHMARK(BM_SynthesizeLinearBlendBaseline)->Unit(benchmark::kMillisecond)->Iterations(12);
+
+}  // namespace
+
+BENCHMARK_MAIN();
