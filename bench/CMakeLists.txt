@@ -24,3 +24,5 @@ manikin_add_benchmark(spectrum_bench spectrum_bench.cpp ${PROJECT_SOURCE_DIR}/te
 manikin_add_benchmark(spectrum_proportionality_eval spectrum_proportionality_eval.cpp ${PROJECT_SOURCE_DIR}/tests/spectrum/proportionality.cpp ${PROJECT_SOURCE_DIR}/tests/spectrum/spectrum_fixtures.cpp)
 manikin_add_benchmark(synth_bench synth_bench.cpp)
 target_compile_definitions(synth_bench PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+manikin_add_benchmark(iic_blend_eval iic_blend_eval.cpp)
+target_compile_definitions(iic_blend_eval PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

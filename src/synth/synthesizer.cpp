@@ -129,7 +129,11 @@ MatrixX3d Synthesizer::blend_and_decode(const model::GenderModel& gm, const std:
   const iic::Coordinates blended = iic::blend(ptrs, w);
   // The decode is defined up to a rigid motion: put it where the linear blend of the same
   // bodies stands, then its soles on the floor.
-  MatrixX3d V = align_rigidly(decoder_.decode(blended), linear);
+  // SVD orthonormalization: on blends of sample bodies it keeps the blended edge lengths 4x
+  // better than QR (bench/iic_blend_eval: mean relative length error 0.25% against 1-2%).
+  iic::DecodeOptions options;
+  options.orthonormalization = iic::Orthonormalization::SVD;
+  MatrixX3d V = align_rigidly(decoder_.decode(blended, options), linear);
   V.col(1).array() -= V.col(1).minCoeff();
   return V;
 }
