@@ -3,6 +3,7 @@
 #include <arpack/arpack.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <mutex>
 #include <numeric>
 #include <string>
@@ -23,6 +24,22 @@ std::string arpack_message(const char* routine, int info) {
   return std::string("ARPACK ") + routine + " failed with info = " + std::to_string(info);
 }
 
+// ARPACK's own random start (info = 0) draws from a seed shared by the whole process, so a
+// solve's result would depend on how many solves ran before it (a model build would then
+// depend on its thread count). A fixed pseudo-random vector (splitmix64) makes every solve
+// depend on its problem only; random rather than constant, so that no symmetry class of
+// eigenvectors is missed.
+void fill_start(std::vector<double>& resid) {
+  uint64_t state = 0x6A09E667F3BCC909ull;
+  for (double& x : resid) {
+    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    x = static_cast<double>(z >> 11) / 9007199254740992.0 - 0.5;
+  }
+}
+
 // One reverse-communication driver for both modes. mode 1: OP = A; mode 3: OP = (A - sB)^{-1} B.
 EigsResult run(int n, int mode, double sigma, const LinearOp& op, const LinearOp& apply_b,
                const char* which, const EigsOptions& o) {
@@ -37,11 +54,12 @@ EigsResult run(int n, int mode, double sigma, const LinearOp& op, const LinearOp
 
   const char bmat[2] = {generalized ? 'G' : 'I', 0};
   std::vector<double> resid(static_cast<std::size_t>(n), 0.0);
-  int info = 0;
+  int info = 1;  // always our own starting vector (below)
   if (o.start) {
     if (o.start->size() != n) throw InvalidInputError("starting vector has the wrong length");
     std::copy(o.start->data(), o.start->data() + n, resid.begin());
-    info = 1;
+  } else {
+    fill_start(resid);
   }
   std::vector<double> v(static_cast<std::size_t>(n) * ncv), workd(3 * static_cast<std::size_t>(n));
   const int lworkl = ncv * (ncv + 8);

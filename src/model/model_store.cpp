@@ -54,9 +54,11 @@ void store_shape_model(const ShapeModel& m, ModelWriter& w) {
   for (const auto& id : m.size_items) sizes += id + "\n";
   add_text(w, "model.size_items", sizes);
   add_array<double>(w, "samples.mean", m.samples.mean.data(), {static_cast<std::uint64_t>(m.samples.mean.size())});
-  // float32 as built: exact, so store -> load -> store is byte-identical (a q16 re-quantization
-  // of decoded values would not be), and usable in place.
-  add_matrix(w, "samples.basis", m.samples.basis);
+  // Exact as built, so store -> load -> store is byte-identical (a q16 re-quantization of
+  // decoded values would not be).
+  // float16: the basis was rounded to it at build (sample_basis.h), so this is exact.
+  add_float16(w, "samples.basis", m.samples.basis.data(),
+              {static_cast<std::uint64_t>(m.samples.basis.rows()), static_cast<std::uint64_t>(m.samples.basis.cols())});
   add_matrix(w, "samples.coefficients", m.samples.coefficients);
   add_array<std::int64_t>(w, "samples.subject_ids", m.subject_ids.data(), {m.subject_ids.size()});
   std::map<std::string, std::string> meta{{"female.density_kg_per_litre", io::format_double(m.genders[0].density.kg_per_litre)},
@@ -117,7 +119,12 @@ std::shared_ptr<const ShapeModel> load_shape_model(const ModelFile& f) {
                                                       static_cast<Eigen::Index>(f.section("samples.mean").dims[0]));
   const Eigen::Index dim = m->samples.mean.size();
   if (dim % 3 != 0 || dim / 3 <= m->faces.maxCoeff()) bad(f, "samples.mean", "does not match template.faces");
-  m->samples.basis = load_matrix<float>(f, "samples.basis", -1, dim);
+  {
+    std::vector<std::uint64_t> dims;
+    const std::vector<float> basis = read_floats(f, "samples.basis", &dims);
+    if (dims.size() != 2 || dims[1] != static_cast<std::uint64_t>(dim)) bad(f, "samples.basis", "does not match samples.mean");
+    m->samples.basis = Eigen::Map<const RowMatrixXf>(basis.data(), static_cast<Eigen::Index>(dims[0]), dim);
+  }
   m->samples.coefficients = load_matrix<float>(f, "samples.coefficients", -1, m->samples.rank());
   m->subject_ids = load_vector<std::int64_t>(f, "samples.subject_ids", static_cast<std::size_t>(m->samples.sample_count()));
   m->samples.max_error_mm = number(meta, f, "model.meta", "samples.max_error_mm");

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "model/float16.h"
 
 namespace mnk::model {
 
@@ -118,7 +119,20 @@ SampleBasis build_sample_basis(const RowMatrixXf& samples, const SampleBasisOpti
     B = qr.householderQ() * Eigen::MatrixXd::Identity(dim, r);
     B.transposeInPlace();
     out.basis = B.cast<float>();
-    out.coefficients = centred * out.basis.transpose();
+    if (options.half_precision_basis) {
+      // Round the basis to float16 now, so that the coefficients fit and the errors measure
+      // the basis the model file stores (float16 -> float32 -> float16 is exact).
+      std::vector<std::uint16_t> half(static_cast<std::size_t>(out.basis.size()));
+      encode_float16_array(out.basis.data(), half.size(), half.data());
+      decode_float16_array(half.data(), half.size(), out.basis.data());
+      // The rounded rows are not exactly orthonormal: least-squares coefficients.
+      const Eigen::MatrixXd Bq = out.basis.cast<double>();
+      const Eigen::MatrixXd gram_b = Bq * Bq.transpose();
+      const Eigen::MatrixXd proj = (centred * out.basis.transpose()).cast<double>();
+      out.coefficients = gram_b.ldlt().solve(proj.transpose()).transpose().cast<float>();
+    } else {
+      out.coefficients = centred * out.basis.transpose();
+    }
     code_errors(centred, out.basis, out.coefficients, out.max_error_mm, out.rms_error_mm);
     if (out.max_error_mm <= options.tolerance_mm || r >= limit) break;
     r = std::min(limit, std::max(r + 4, r * 3 / 2));

@@ -16,11 +16,13 @@ using RowMatrixXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::
 struct SampleBasisOptions {
   double tolerance_mm = 0.05;  // largest vertex error allowed over the samples
   int max_rank = 400;          // the basis never grows beyond this many components
+  // Round the basis to float16 (half the file size; the errors are measured after rounding).
+  bool half_precision_basis = true;
 };
 
 struct SampleBasis {
   Eigen::VectorXd mean;        // 3 #V: x0 y0 z0 x1 ...
-  RowMatrixXf basis;           // r by 3 #V, orthonormal rows
+  RowMatrixXf basis;           // r by 3 #V, orthonormal rows (to float16 precision when rounded)
   RowMatrixXf coefficients;    // N by r
   double max_error_mm = 0;     // measured: largest vertex distance over all samples
   double rms_error_mm = 0;     // measured: RMS vertex distance over all samples

@@ -31,7 +31,7 @@ RowMatrixXf family(int n) {
 
 TEST(SampleBasis, FindsTheRankOfALowDimensionalFamilyAndMeetsTolerance) {
   const RowMatrixXf X = family(60);
-  const SampleBasis b = build_sample_basis(X, {0.01, 50});
+  const SampleBasis b = build_sample_basis(X, {0.01, 50, false});
   EXPECT_LE(b.rank(), 8);  // 6 directions (+ float rounding)
   EXPECT_GE(b.rank(), 6);
   EXPECT_LE(b.max_error_mm, 0.01);
@@ -42,6 +42,23 @@ TEST(SampleBasis, FindsTheRankOfALowDimensionalFamilyAndMeetsTolerance) {
   }
   const RowMatrixXf BBt = b.basis * b.basis.transpose();
   EXPECT_LT((BBt - RowMatrixXf::Identity(b.rank(), b.rank())).norm(), 1e-4);
+}
+
+TEST(SampleBasis, AFloat16BasisKeepsTheRankAndMeasuresItsOwnError) {
+  // Coordinates up to ~120 mm: float16 rounding of the basis costs ~0.01-0.02 mm here.
+  const RowMatrixXf X = family(60);
+  const SampleBasis b = build_sample_basis(X, {0.05, 50, true});
+  EXPECT_LE(b.rank(), 8);
+  EXPECT_GE(b.rank(), 6);
+  EXPECT_LE(b.max_error_mm, 0.05);
+  EXPECT_GT(b.max_error_mm, 1e-4);  // the rounding is measured, not hidden
+  double worst = 0;
+  for (int j = 0; j < 60; ++j) worst = std::max(worst, (b.body(j) - Eigen::Map<const Eigen::Matrix<float, -1, 3, Eigen::RowMajor>>(
+                                                                      X.row(j).data(), X.cols() / 3, 3).cast<double>())
+                                                           .rowwise().norm().maxCoeff());
+  EXPECT_NEAR(worst, b.max_error_mm, 1e-3);
+  const RowMatrixXf BBt = b.basis * b.basis.transpose();
+  EXPECT_LT((BBt - RowMatrixXf::Identity(b.rank(), b.rank())).norm(), 1e-2);
 }
 
 TEST(SampleBasis, MaxRankCapsAndReportsTheErrorReached) {
