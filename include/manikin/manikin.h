@@ -19,6 +19,7 @@
 #include "manikin/population.h"
 #include "manikin/eval.h"
 #include "manikin/spectrum.h"
+#include "manikin/synth.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -9,7 +9,8 @@
  *
  * Thread-safety: an mnk_model is immutable once opened. Any number of threads may use one
  * model at once, including with MNK_MODEL_VERIFY_ON_ACCESS (the first-access checks are
- * synchronized). mnk_model_free needs the model to be unused by every thread.
+ * synchronized). mnk_model_free needs the model to be unused by every thread; an mnk_synth made
+ * from the model keeps what it needs, so the model may be freed before it.
  */
 #ifndef MANIKIN_MODEL_H
 #define MANIKIN_MODEL_H
@@ -105,6 +106,79 @@ MNK_API int mnk_model_provenance_key(const mnk_model *model, size_t index, char 
 /* The value of `key`; MNK_ENOTFOUND when the model's provenance has no such key. */
 MNK_API int mnk_model_provenance_value(const mnk_model *model, const char *key, char *buffer, size_t capacity,
                                        size_t *needed);
+
+/* ---- The shape model ------------------------------------------------------------------------
+ * A model file may hold a learned shape model (section "model.size_items" and the per-gender
+ * sections of docs/model-format.md); mnk_model_open then loads and checks it, and the queries
+ * below describe it. A shape model is what mnk_synth (manikin/synth.h) makes bodies from. */
+
+/* Gender of a body: the model holds one sub-model per gender. Values are pinned. */
+typedef enum mnk_gender {
+  MNK_GENDER_FEMALE = 0,
+  MNK_GENDER_MALE = 1
+} mnk_gender;
+
+/* 1 when the model file holds a shape model, 0 when it does not or model is NULL. */
+MNK_API int mnk_model_has_shape(const mnk_model *model);
+
+/* Size items: the body sizes a request may give ("age" first, then the measured items such as
+ * "stature" or "hip_circumference"); 0 for a NULL model or one without a shape model. */
+MNK_API size_t mnk_model_item_count(const mnk_model *model);
+
+/* The id of size item `index` (NUL-terminated; capacity and *needed in bytes including the NUL).
+ * MNK_EINVAL when the model has no shape model or index is not below the count. */
+MNK_API int mnk_model_item_id(const mnk_model *model, size_t index, char *buffer, size_t capacity,
+                              size_t *needed);
+
+#define MNK_MODEL_ITEM_INFO_VERSION 1
+typedef struct mnk_model_item_info {
+  uint32_t version;     /* set by the caller: MNK_MODEL_ITEM_INFO_VERSION */
+  const char *id;       /* "hip_circumference"; strings are borrowed from the model */
+  const char *name;     /* "hip circumference, maximum" */
+  const char *unit;     /* "mm", "kg" or "years" */
+  double iso_limit_mm;  /* ISO 20685 maximum allowable error; 0 when the item has none */
+} mnk_model_item_info;
+#define MNK_MODEL_ITEM_INFO_INIT { MNK_MODEL_ITEM_INFO_VERSION, NULL, NULL, NULL, 0.0 }
+MNK_API int mnk_model_item_info_init(mnk_model_item_info *info, uint32_t version);
+
+/* Describe size item `index` (info->version must be set). */
+MNK_API int mnk_model_item_describe(const mnk_model *model, size_t index, mnk_model_item_info *info);
+
+/* The range of size item `id` over the model's sample bodies of `gender` (an mnk_gender), in
+ * the item's unit: the values a request may give without extrapolation. min or max may be NULL.
+ * MNK_ENOTFOUND for an unknown id, MNK_EINVAL for an invalid gender or a model without a shape. */
+MNK_API int mnk_model_item_range(const mnk_model *model, int gender, const char *id, double *min, double *max);
+
+/* The number of sample bodies the model learned `gender` from. */
+MNK_API int mnk_model_sample_count(const mnk_model *model, int gender, size_t *out);
+
+/* ---- Building a shape model ----------------------------------------------------------------- */
+
+#define MNK_MODEL_BUILD_OPTIONS_VERSION 1
+typedef struct mnk_model_build_options {
+  uint32_t version;                /* MNK_MODEL_BUILD_OPTIONS_VERSION */
+  uint32_t spectrum_k;             /* MDS descriptor length, >= 2; default 100 */
+  uint32_t neighbors;              /* samples per local space, >= 4; default 12 */
+  uint32_t dimension;              /* manifold dimension, 1..neighbors-2; 0 (default) estimates it */
+  uint32_t max_samples_per_gender; /* use at most this many train bodies per gender (the first by
+                                      subject id); 0 (default) = all */
+  uint32_t threads;                /* worker threads, 1..64; default 2. The model does not depend on it */
+  mnk_progress_cb progress;        /* optional; called on the calling thread with the stage name
+                                      ("spectra", "manifold female", ...); non-zero return stops */
+  void *payload;                   /* passed to progress */
+} mnk_model_build_options;
+#define MNK_MODEL_BUILD_OPTIONS_INIT { MNK_MODEL_BUILD_OPTIONS_VERSION, 100, 12, 0, 0, 2, NULL, NULL }
+MNK_API int mnk_model_build_options_init(mnk_model_build_options *opts, uint32_t version);
+
+/* Builds a shape model from the train split of a population file (mnk_population_build) and the
+ * template under `shared_dir` (the folder holding data/makehuman-hm08), and writes it to
+ * `output_path` (written to a temporary file and renamed, so readers never see a partial file).
+ * opts may be NULL. Deterministic: the same inputs and options give the same file, whatever
+ * the thread count. Errors: MNK_EIO/MNK_EPARSE/MNK_ECORRUPT for unreadable inputs, MNK_ETOPOLOGY
+ * when the population does not match the template, MNK_EINVAL for an option out of its range or a
+ * gender with too few train bodies, MNK_ECANCELLED when the progress callback stopped it. */
+MNK_API int mnk_model_build(const char *population_path, const char *shared_dir, const char *output_path,
+                            const mnk_model_build_options *opts);
 
 #ifdef __cplusplus
 }

@@ -11,4 +11,5 @@ target_sources(manikin_obj PRIVATE
   render_capi.cpp
   reparam_capi.cpp
   spectrum_capi.cpp
+  synth_capi.cpp
 )

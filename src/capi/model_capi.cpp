@@ -6,7 +6,11 @@
 #include "capi/guard.h"
 #include "capi/model_handles.h"
 #include "manikin/model.h"
+#include "model/model_build.h"
 #include "model/model_sections.h"
+#include "model/model_store.h"
+#include "model/model_writer.h"
+#include "population/population_file.h"
 
 using mnk::capi::guard;
 using mnk::capi::require;
@@ -27,8 +31,49 @@ mnk::model::OpenOptions to_open_options(const mnk_model_options* opts) {
   return o;
 }
 
+// The section whose presence says that a file holds a shape model.
+constexpr const char* kShapeSection = "model.size_items";
+
 void copy_string(const std::string& s, char* buffer, std::size_t capacity, std::size_t* needed) {
   mnk::capi::copy_out("mnk_model", s.c_str(), s.size() + 1, buffer, capacity, needed);
+}
+
+// The size item at `index`; InvalidInputError past the end.
+std::size_t size_item_at(const mnk::model::ShapeModel& m, std::size_t index) {
+  if (index >= m.size_items.size())
+    throw mnk::InvalidInputError("item index " + std::to_string(index) + " is not below the size item count " +
+                                 std::to_string(m.size_items.size()));
+  return index;
+}
+
+const mnk::measure::ItemDef& item_def(const mnk::model::ShapeModel& m, const std::string& id) {
+  for (const auto& def : m.items)
+    if (def.id == id) return def;
+  throw mnk::InternalError("size item '" + id + "' is not in the model's item table");
+}
+
+// The C options over model::BuildOptions; the macro's defaults are BuildOptions' (asserted).
+mnk::model::BuildOptions to_build_options(const mnk_model_build_options& o) {
+  constexpr mnk::model::BuildOptions defaults{};
+  constexpr mnk_model_build_options c_defaults = MNK_MODEL_BUILD_OPTIONS_INIT;
+  static_assert(c_defaults.spectrum_k == defaults.spectrum_k && c_defaults.neighbors == defaults.neighbors &&
+                    c_defaults.dimension == defaults.dimension &&
+                    c_defaults.max_samples_per_gender == defaults.max_samples_per_gender &&
+                    c_defaults.threads == defaults.threads,
+                "MNK_MODEL_BUILD_OPTIONS_INIT must give model::BuildOptions' defaults");
+  auto as_int = [](uint32_t v, const char* field) {
+    if (v > 1000000u)
+      throw mnk::InvalidInputError(std::string("mnk_model_build_options.") + field + " is " + std::to_string(v) +
+                                   ", far beyond any sensible value");
+    return static_cast<int>(v);
+  };
+  mnk::model::BuildOptions b;
+  b.spectrum_k = as_int(o.spectrum_k, "spectrum_k");
+  b.neighbors = as_int(o.neighbors, "neighbors");
+  b.dimension = as_int(o.dimension, "dimension");
+  b.max_samples_per_gender = as_int(o.max_samples_per_gender, "max_samples_per_gender");
+  b.threads = as_int(o.threads, "threads");
+  return b;
 }
 
 }  // namespace
@@ -61,6 +106,7 @@ int mnk_model_open(mnk_model** out, const char* path, const mnk_model_options* o
     auto h = std::make_unique<mnk_model>(mnk::model::ModelFile::open(path, to_open_options(opts)));
     if (h->file.find(mnk::model::kProvenanceSection) >= 0)
       h->provenance = mnk::model::read_key_values(h->file, mnk::model::kProvenanceSection);
+    if (h->file.find(kShapeSection) >= 0) h->shape = mnk::model::load_shape_model(h->file);
     *out = h.release();
   });
 }
@@ -141,6 +187,101 @@ int mnk_model_provenance_value(const mnk_model* model, const char* key, char* bu
     if (it == p.end() || it->first != key)
       throw mnk::NotFoundError(std::string("the model's provenance has no key '") + key + "'");
     copy_string(it->second, buffer, capacity, needed);
+  });
+}
+
+// ---- The shape model ----
+
+int mnk_model_has_shape(const mnk_model* model) { return model && model->shape ? 1 : 0; }
+
+size_t mnk_model_item_count(const mnk_model* model) {
+  return model && model->shape ? model->shape->size_items.size() : 0;
+}
+
+int mnk_model_item_id(const mnk_model* model, size_t index, char* buffer, size_t capacity, size_t* needed) {
+  return guard(__func__, [&] {
+    const auto& m = mnk::capi::shape_of(model);
+    copy_string(m.size_items[size_item_at(m, index)], buffer, capacity, needed);
+  });
+}
+
+int mnk_model_item_info_init(mnk_model_item_info* info, uint32_t version) {
+  return guard(__func__, [&] {
+    require(info, "info");
+    mnk::capi::check_struct_version(version, MNK_MODEL_ITEM_INFO_VERSION, "mnk_model_item_info");
+    *info = mnk_model_item_info MNK_MODEL_ITEM_INFO_INIT;
+    info->version = version;
+  });
+}
+
+int mnk_model_item_describe(const mnk_model* model, size_t index, mnk_model_item_info* info) {
+  return guard(__func__, [&] {
+    const auto& m = mnk::capi::shape_of(model);
+    const std::size_t k = size_item_at(m, index);
+    require(info, "info");
+    mnk::capi::check_struct_version(info->version, MNK_MODEL_ITEM_INFO_VERSION, "mnk_model_item_info");
+    const mnk::measure::ItemDef& def = item_def(m, m.size_items[k]);
+    info->id = m.size_items[k].c_str();
+    info->name = def.name.c_str();
+    info->unit = def.unit.c_str();
+    info->iso_limit_mm = mnk::measure::iso_limit_mm(def.iso_class);
+  });
+}
+
+int mnk_model_item_range(const mnk_model* model, int gender, const char* id, double* min, double* max) {
+  return guard(__func__, [&] {
+    const auto& m = mnk::capi::shape_of(model);
+    const mnk::model::GenderModel& gm = m.gender(mnk::capi::to_gender(gender));
+    require(id, "id");
+    const int k = m.size_index(id);
+    if (k < 0) throw mnk::NotFoundError(std::string("the model has no size item '") + id + "'");
+    if (min) *min = gm.size_min[k];
+    if (max) *max = gm.size_max[k];
+  });
+}
+
+int mnk_model_sample_count(const mnk_model* model, int gender, size_t* out) {
+  return guard(__func__, [&] {
+    const auto& m = mnk::capi::shape_of(model);
+    const mnk::model::Gender g = mnk::capi::to_gender(gender);
+    *require(out, "out") = m.gender(g).samples.size();
+  });
+}
+
+// ---- Building a shape model ----
+
+int mnk_model_build_options_init(mnk_model_build_options* opts, uint32_t version) {
+  return guard(__func__, [&] {
+    require(opts, "opts");
+    mnk::capi::check_struct_version(version, MNK_MODEL_BUILD_OPTIONS_VERSION, "mnk_model_build_options");
+    *opts = mnk_model_build_options MNK_MODEL_BUILD_OPTIONS_INIT;
+    opts->version = version;
+  });
+}
+
+int mnk_model_build(const char* population_path, const char* shared_dir, const char* output_path,
+                    const mnk_model_build_options* opts) {
+  return guard(__func__, [&] {
+    require(population_path, "population_path");
+    require(shared_dir, "shared_dir");
+    require(output_path, "output_path");
+    mnk_model_build_options o = MNK_MODEL_BUILD_OPTIONS_INIT;
+    if (opts) {
+      mnk::capi::check_struct_version(opts->version, MNK_MODEL_BUILD_OPTIONS_VERSION, "mnk_model_build_options");
+      o = *opts;
+    }
+    const mnk::model::BuildOptions b = to_build_options(o);
+    mnk::model::BuildProgress progress;
+    if (o.progress)
+      progress = [&](const std::string& stage, std::size_t done, std::size_t total) {
+        return o.progress(stage.c_str(), done, total, o.payload) == 0;
+      };
+    const auto population = mnk::population::read_population(population_path);
+    const mnk::body::Template tmpl = mnk::body::load_template(shared_dir);
+    const mnk::model::ShapeModel model = mnk::model::build_shape_model(population, tmpl, b, progress);
+    mnk::model::ModelWriter writer;
+    mnk::model::store_shape_model(model, writer);
+    writer.write(output_path);
   });
 }
 
