@@ -2,9 +2,13 @@
 # the shared library as a CAD host would.
 add_executable(manikin_cli
   main.cpp
+  build_command.cpp
   cli_common.cpp
   convert_command.cpp
   eval_command.cpp
+  generate_batch.cpp
+  generate_command.cpp
+  generate_support.cpp
   info_command.cpp
   measure_command.cpp
   model_info_command.cpp
@@ -15,6 +19,7 @@ add_executable(manikin_cli
 )
 set_target_properties(manikin_cli PROPERTIES OUTPUT_NAME manikin)
 target_link_libraries(manikin_cli PRIVATE manikin manikin_warnings)
-target_compile_definitions(manikin_cli PRIVATE MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}")
+target_compile_definitions(manikin_cli PRIVATE MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}"
+                           MANIKIN_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.mnk")
 target_include_directories(manikin_cli PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
 set_target_properties(manikin_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -19,6 +19,32 @@ int usage_error(const std::string& command, const std::string& message, const st
   return kUsage;
 }
 
+std::string json_string(const char* s) {
+  std::string out = "\"";
+  for (; *s; ++s) {
+    const unsigned char c = static_cast<unsigned char>(*s);
+    if (c == '"' || c == '\\')
+      out += '\\', out += static_cast<char>(c);
+    else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else
+      out += static_cast<char>(c);
+  }
+  return out + "\"";
+}
+
+bool parse_double(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (*end || errno == ERANGE) return false;
+  out = v;
+  return true;
+}
+
 bool parse_uint64(const std::string& s, uint64_t& out) {
   if (s.empty() || s[0] < '0' || s[0] > '9') return false;
   char* end = nullptr;
@@ -36,8 +62,15 @@ bool parse_uint(const std::string& s, uint32_t& out) {
   return true;
 }
 
-int draw_progress(const char*, uint64_t done, uint64_t total, void* payload) {
+int draw_progress(const char* stage, uint64_t done, uint64_t total, void* payload) {
   ProgressBar& bar = *static_cast<ProgressBar*>(payload);
+  const std::string name = stage ? stage : "";
+  if (name != bar.stage) {
+    end_progress(bar);
+    bar.stage = name;
+    bar.start = std::chrono::steady_clock::now();
+    bar.first = UINT64_MAX;
+  }
   if (bar.first == UINT64_MAX) bar.first = done;
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - bar.start).count();
   const double rate = done > bar.first && secs > 0 ? static_cast<double>(done - bar.first) / secs : 0.0;
@@ -46,11 +79,17 @@ int draw_progress(const char*, uint64_t done, uint64_t total, void* payload) {
   std::string line(static_cast<std::size_t>(filled), '#');
   line.resize(width, '.');
   const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
-  std::fprintf(stderr, "\r[%s] %llu/%llu  %.2f %s/s  %4.0f s left ", line.c_str(), static_cast<unsigned long long>(done),
-               static_cast<unsigned long long>(total), rate, bar.unit.c_str(), eta);
-  if (done == total) std::fprintf(stderr, "\n");
+  std::fprintf(stderr, "\r%s [%s] %llu/%llu  %.2f %s/s  %4.0f s left ", bar.stage.c_str(), line.c_str(),
+               static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), rate, bar.unit.c_str(), eta);
+  bar.open = done != total;
+  if (!bar.open) std::fprintf(stderr, "\n");
   std::fflush(stderr);
   return 0;
+}
+
+void end_progress(ProgressBar& bar) {
+  if (bar.open) std::fprintf(stderr, "\n");
+  bar.open = false;
 }
 
 }  // namespace cli

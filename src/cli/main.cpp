@@ -16,6 +16,8 @@ int model_info_command(const Args& args);
 int population_command(const Args& args);
 int eval_command(const Args& args);
 int spectrum_command(const Args& args);
+int build_command(const Args& args);
+int generate_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -36,6 +38,8 @@ const Command kCommands[] = {
     {"population", cli::population_command, "fit a body to every ANSUR II subject and write the population file"},
     {"eval", cli::eval_command, "accuracy of the baselines on the ANSUR II test split (CSV + Markdown)"},
     {"spectrum", cli::spectrum_command, "the MDS or Laplace-Beltrami shape spectrum of a mesh"},
+    {"build", cli::build_command, "build a shape model from a population file"},
+    {"generate", cli::generate_command, "a body from body sizes (one, or a CSV batch), with requested vs achieved"},
 };
 
 void print_help(std::FILE* to) {

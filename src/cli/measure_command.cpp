@@ -14,22 +14,6 @@ namespace cli {
 
 namespace {
 
-std::string json_string(const char* s) {
-  std::string out = "\"";
-  for (; *s; ++s) {
-    const unsigned char c = static_cast<unsigned char>(*s);
-    if (c == '"' || c == '\\')
-      out += '\\', out += static_cast<char>(c);
-    else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else
-      out += static_cast<char>(c);
-  }
-  return out + "\"";
-}
-
 int list_items(const std::string& shared) {
   mnk_template* t = nullptr;
   mnk_tape* tape = nullptr;

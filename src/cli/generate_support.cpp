@@ -1,0 +1,126 @@
+#include "generate_support.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "cli_common.h"
+
+namespace cli {
+
+namespace {
+
+// A number for the table: "-" for NaN.
+std::string cell(double v, bool sign = false) {
+  if (std::isnan(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, sign ? "%+.1f" : "%.1f", v);
+  return buf;
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string model_path(const std::string& option) {
+  if (!option.empty()) return option;
+  if (const char* env = std::getenv("MANIKIN_MODEL"); env && *env) return env;
+  return MANIKIN_DEFAULT_MODEL;
+}
+
+mnk_model* open_shape_model(const std::string& path) {
+  if (!std::ifstream(path)) {
+    std::fprintf(stderr,
+                 "manikin: no model file at %s\n"
+                 "  build one:  manikin population --shared DIR --split train -o population.mnkp\n"
+                 "              manikin build --population population.mnkp -o %s\n"
+                 "  or choose one with --model PATH or the MANIKIN_MODEL environment variable\n",
+                 path.c_str(), path.c_str());
+    return nullptr;
+  }
+  mnk_model* model = nullptr;
+  if (mnk_model_open(&model, path.c_str(), nullptr) != MNK_OK) {
+    report_failure("cannot open the model " + path);
+    return nullptr;
+  }
+  if (!mnk_model_has_shape(model)) {
+    std::fprintf(stderr, "manikin: %s holds no shape model; build one with 'manikin build'\n", path.c_str());
+    mnk_model_free(model);
+    return nullptr;
+  }
+  return model;
+}
+
+std::vector<std::string> size_items(const mnk_model* model) {
+  std::vector<std::string> ids;
+  for (size_t k = 0; k < mnk_model_item_count(model); ++k) {
+    size_t needed = 0;
+    mnk_model_item_id(model, k, nullptr, 0, &needed);
+    std::string id(needed, '\0');
+    mnk_model_item_id(model, k, id.data(), id.size(), nullptr);
+    id.pop_back();  // the NUL
+    ids.push_back(id);
+  }
+  return ids;
+}
+
+std::string dashes_to_underscores(std::string s) {
+  for (char& c : s)
+    if (c == '-') c = '_';
+  return s;
+}
+
+int parse_gender(const std::string& s) {
+  std::string lower;
+  for (char c : s) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == "female") return MNK_GENDER_FEMALE;
+  if (lower == "male") return MNK_GENDER_MALE;
+  return -1;
+}
+
+const char* gender_string(int gender) { return gender == MNK_GENDER_MALE ? "male" : "female"; }
+
+void print_item_table(const mnk_body* body, const std::string& model, const std::string& output) {
+  std::printf("%s body from %s%s%s\n", gender_string(mnk_body_gender(body)), model.c_str(),
+              output.empty() ? "" : " -> ", output.c_str());
+  std::printf("%-30s %10s %10s %10s %10s  %s\n", "item", "requested", "target", "achieved", "deviation", "unit");
+  for (size_t k = 0; k < mnk_body_item_count(body); ++k) {
+    mnk_body_item_info i = MNK_BODY_ITEM_INFO_INIT;
+    mnk_body_item(body, k, &i);
+    if (std::string(i.id) == "gender") continue;  // in the heading
+    const double requested = i.requested ? i.requested_value : NAN;
+    std::printf("%-30s %10s %10s %10s %10s  %s", i.id, cell(requested).c_str(), cell(i.target).c_str(),
+                cell(i.achieved).c_str(), cell(i.achieved - i.target, true).c_str(), i.unit);
+    if (i.status != MNK_ITEM_OK && i.status != MNK_ITEM_NOT_MEASURED)
+      std::printf("  (%s%s%s)", mnk_item_status_string(i.status), i.message[0] ? ": " : "", i.message);
+    std::printf("\n");
+  }
+}
+
+void print_item_json(const mnk_body* body, const std::string& model, const std::string& output) {
+  std::printf("{\n  \"model\": %s,\n  \"gender\": \"%s\",\n  \"output\": %s,\n  \"items\": [\n",
+              json_string(model.c_str()).c_str(), gender_string(mnk_body_gender(body)),
+              output.empty() ? "null" : json_string(output.c_str()).c_str());
+  const size_t n = mnk_body_item_count(body);
+  for (size_t k = 0; k < n; ++k) {
+    mnk_body_item_info i = MNK_BODY_ITEM_INFO_INIT;
+    mnk_body_item(body, k, &i);
+    std::printf("    {\"id\": %s, \"unit\": %s, \"requested\": %s, \"requested_value\": %s, \"target\": %s, "
+                "\"achieved\": %s, \"deviation\": %s, \"status\": %s, \"message\": %s}%s\n",
+                json_string(i.id).c_str(), json_string(i.unit).c_str(), i.requested ? "true" : "false",
+                json_number(i.requested ? i.requested_value : NAN).c_str(), json_number(i.target).c_str(),
+                json_number(i.achieved).c_str(), json_number(i.achieved - i.target).c_str(),
+                json_string(mnk_item_status_string(i.status)).c_str(), json_string(i.message).c_str(),
+                k + 1 < n ? "," : "");
+  }
+  std::printf("  ]\n}\n");
+}
+
+}  // namespace cli
