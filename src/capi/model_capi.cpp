@@ -271,6 +271,7 @@ int mnk_model_build(const char* population_path, const char* shared_dir, const c
       o = *opts;
     }
     const mnk::model::BuildOptions b = to_build_options(o);
+    mnk::model::check_build_options(b);
     mnk::model::BuildProgress progress;
     if (o.progress)
       progress = [&](const std::string& stage, std::size_t done, std::size_t total) {

@@ -91,6 +91,8 @@ void check_options(const BuildOptions& o) {
 
 }  // namespace
 
+void check_build_options(const BuildOptions& options) { check_options(options); }
+
 ShapeModel build_shape_model(const population::PopulationFile& population, const body::Template& tmpl,
                              const BuildOptions& options, const BuildProgress& progress) {
   check_options(options);

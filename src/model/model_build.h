@@ -33,6 +33,10 @@ struct BuildOptions {
 // Called with a stage name and progress; return false to cancel (CancelledError).
 using BuildProgress = std::function<bool(const std::string& stage, std::size_t done, std::size_t total)>;
 
+// InvalidInputError / RangeError naming the option that is out of its range (build_shape_model
+// checks the same first); lets a caller fail before reading a large population.
+void check_build_options(const BuildOptions& options);
+
 ShapeModel build_shape_model(const population::PopulationFile& population, const body::Template& tmpl,
                              const BuildOptions& options, const BuildProgress& progress = {});
 

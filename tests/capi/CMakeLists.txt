@@ -18,3 +18,16 @@ set_tests_properties(capi.capi_model_test PROPERTIES FIXTURES_REQUIRED model_fil
 manikin_add_cmocka(capi_population_test population_test.c)
 manikin_add_cmocka(capi_spectrum_test spectrum_test.c)
 target_link_libraries(capi_spectrum_test PRIVATE m)
+
+# The small shape model for the synthesis tests (fixture "shape_model_file"), built through
+# mnk_model_build; then the synthesis C API on it.
+add_executable(shape_model_fixture shape_model_fixture.cpp)
+target_link_libraries(shape_model_fixture PRIVATE manikin_test_support manikin_warnings)
+set(MANIKIN_TEST_SHAPE_MODEL ${PROJECT_BINARY_DIR}/tests/small-shape-model.mnk CACHE INTERNAL "")
+add_test(NAME capi.shape_model_fixture COMMAND shape_model_fixture ${MANIKIN_TEST_SHAPE_MODEL})
+set_tests_properties(capi.shape_model_fixture PROPERTIES FIXTURES_SETUP shape_model_file
+  ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
+manikin_add_cmocka(capi_synth_test synth_test.c)
+target_link_libraries(capi_synth_test PRIVATE m)
+set_tests_properties(capi.capi_synth_test PROPERTIES FIXTURES_REQUIRED "shape_model_file;model_file"
+  ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR};MANIKIN_TEST_SHAPE_MODEL=${MANIKIN_TEST_SHAPE_MODEL};MANIKIN_TEST_MODEL=${MANIKIN_TEST_MODEL}")
