@@ -98,6 +98,7 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
   ProgressBar bar;
   bar.unit = "bodies";
   std::size_t failed = 0;
+  draw_progress("generate", 0, rows.size(), &bar);  // the rate counts from here
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const std::vector<std::string>& cells = rows[r];
     const std::string row = std::to_string(r + 1);
