@@ -109,8 +109,9 @@ MNK_API int mnk_model_provenance_value(const mnk_model *model, const char *key, 
 
 /* ---- The shape model ------------------------------------------------------------------------
  * A model file may hold a learned shape model (section "model.size_items" and the per-gender
- * sections of docs/model-format.md); mnk_model_open then loads and checks it, and the queries
- * below describe it. A shape model is what mnk_synth (manikin/synth.h) makes bodies from. */
+ * sections of docs/model-format.md); mnk_model_open then loads and checks it (reading every
+ * section it uses, so with MNK_MODEL_VERIFY_ON_ACCESS those are verified at open as well), and
+ * the queries below describe it. A shape model is what mnk_synth (manikin/synth.h) makes bodies from. */
 
 /* Gender of a body: the model holds one sub-model per gender. Values are pinned. */
 typedef enum mnk_gender {

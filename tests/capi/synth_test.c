@@ -319,6 +319,26 @@ static void build_refuses_bad_options(void **state) {
   assert_int_equal(o.neighbors, 12);
 }
 
+static void info_inits_check_versions(void **state) {
+  mnk_model_item_info mi;
+  mnk_body_item_info bi;
+  mnk_body_landmark_info li;
+  (void)state;
+  assert_int_equal(mnk_model_item_info_init(&mi, MNK_MODEL_ITEM_INFO_VERSION), MNK_OK);
+  assert_int_equal(mi.version, MNK_MODEL_ITEM_INFO_VERSION);
+  assert_null(mi.id);
+  assert_int_equal(mnk_body_item_info_init(&bi, MNK_BODY_ITEM_INFO_VERSION), MNK_OK);
+  assert_int_equal(bi.version, MNK_BODY_ITEM_INFO_VERSION);
+  assert_int_equal(mnk_body_landmark_info_init(&li, MNK_BODY_LANDMARK_INFO_VERSION), MNK_OK);
+  assert_int_equal(li.version, MNK_BODY_LANDMARK_INFO_VERSION);
+  assert_int_equal(mnk_model_item_info_init(&mi, 0), MNK_EVERSION);
+  assert_int_equal(mnk_body_item_info_init(&bi, 2), MNK_EVERSION);
+  assert_message_has("mnk_body_item_info");
+  assert_int_equal(mnk_body_landmark_info_init(&li, 2), MNK_EVERSION);
+  assert_int_equal(mnk_body_landmark_info_init(NULL, 1), MNK_EINVAL);
+  assert_int_equal(mnk_model_build_options_init(NULL, 1), MNK_EINVAL);
+}
+
 /* Determinism: eight threads, each with its own synthesizer on one shared model, make
  * bit-identical bodies. */
 #define THREADS 8
@@ -382,6 +402,7 @@ int main(void) {
       cmocka_unit_test(generates_a_closed_body_of_the_requested_stature),
       cmocka_unit_test(bad_requests_are_refused_precisely),
       cmocka_unit_test(build_refuses_bad_options),
+      cmocka_unit_test(info_inits_check_versions),
       cmocka_unit_test(threads_make_identical_bodies),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
