@@ -2,7 +2,8 @@
 // a population of 40 train subjects per gender fitted from ../shared (the C API has no
 // per-gender limit, so the population is built with the C++ builder), then a model with
 // spectrum_k = 30 and 8 neighbours. About a minute on 2 cores.
-// usage: shape_model_fixture OUT.mnk   ($MANIKIN_TEST_POPULATION: reuse or keep that population)
+// usage: shape_model_fixture OUT.mnk [POPULATION.mnkp]: the population is kept at POPULATION
+// (for the CLI test of `manikin build`), else removed; $MANIKIN_TEST_POPULATION: reuse that one.
 #include <unistd.h>
 
 #include <cstdio>
@@ -37,16 +38,17 @@ void build_population(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUT.mnk\n", argv[0]);
+  if (argc != 2 && argc != 3) {
+    std::fprintf(stderr, "usage: %s OUT.mnk [POPULATION.mnkp]\n", argv[0]);
     return 2;
   }
   const char* given = std::getenv("MANIKIN_TEST_POPULATION");
-  const bool keep = given && *given;
-  const std::string population =
-      keep ? given : "/tmp/manikin-shape-model-fixture-" + std::to_string(::getpid()) + ".mnkp";
+  const bool reuse = given && *given, keep = reuse || argc == 3;
+  const std::string population = reuse ? given
+                                 : argc == 3 ? argv[2]
+                                             : "/tmp/manikin-shape-model-fixture-" + std::to_string(::getpid()) + ".mnkp";
   try {
-    if (!keep || !std::ifstream(population)) build_population(population);
+    if (!reuse || !std::ifstream(population)) build_population(population);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shape_model_fixture: population: %s\n", e.what());
     return 1;

@@ -5,7 +5,10 @@
 #   generate_batch  a CSV of three people (one out of range): two bodies, the summary, exit 1
 #   generate_errors exit code and message for an unknown flag, an out-of-range value, a missing
 #                   gender, a missing model file (also through MANIKIN_MODEL); build's usage errors
-# Inputs: -DCASE= -DMANIKIN=<tool> -DMODEL=<shape model> -DWORK=<scratch folder>
+#   build_small     `manikin build` on 30 bodies per gender of the fixture's population: the stages
+#                   are drawn, the options recorded, and the model makes a body of the asked stature
+# Inputs: -DCASE= -DMANIKIN=<tool> -DMODEL=<shape model> -DPOPULATION=<its population>
+#         -DWORK=<scratch folder>
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -112,6 +115,21 @@ elseif(CASE STREQUAL "generate_errors")
   expect_match("${err}" "cannot build .*m.mnk: .*no-such.mnkp" "a missing population is named")
   run(0 "${MANIKIN}" generate --help)
   run(0 "${MANIKIN}" build --help)
+elseif(CASE STREQUAL "build_small")
+  # 30 bodies per gender: the fewest a Gaussian over the 28 size items allows.
+  set(small --population "${POPULATION}" --k 30 --neighbors 8 --max-per-gender 30)
+  run(0 "${MANIKIN}" build ${small} -o "${WORK}/small.mnk")
+  expect_match("${err}" "spectra \\[#+\\] [0-9]+/[0-9]+ " "the spectra stage is drawn")
+  expect_match("${err}" "manifold female \\[" "the manifold stage is named")
+  expect_match("${out}" "small.mnk: shape model written" "the closing line")
+  run(0 "${MANIKIN}" model-info "${WORK}/small.mnk")
+  expect_match("${out}" "checksums +ok" "the model verifies")
+  expect_match("${out}" "build.options = spectrum_k=30 neighbors=8 .*max_samples_per_gender=30" "the options are recorded")
+  expect_match("${out}" "female.samples += 30\n" "30 women")
+  run(0 "${MANIKIN}" generate --model "${WORK}/small.mnk" --gender male --stature 1750 -o "${WORK}/man.off")
+  expect_match("${out}" "\nstature +1750\\.0 +1750\\.0 +[0-9.]+ +[+-][0-4]\\.[0-9] +mm\n" "a body of the new model")
+  run(1 "${MANIKIN}" build ${small} --neighbors 2 -o "${WORK}/bad.mnk")
+  expect_match("${err}" "neighbors must be >= 4" "an option out of its range")
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
 endif()
