@@ -158,24 +158,26 @@ MNK_API int mnk_model_sample_count(const mnk_model *model, int gender, size_t *o
 #define MNK_MODEL_BUILD_OPTIONS_VERSION 1
 typedef struct mnk_model_build_options {
   uint32_t version;                /* MNK_MODEL_BUILD_OPTIONS_VERSION */
-  uint32_t spectrum_k;             /* MDS descriptor length, >= 2; default 100 */
+  uint32_t spectrum_k;             /* MDS descriptor length, >= 2; default 30 */
   uint32_t neighbors;              /* samples per local space, >= 4; default 12 */
   uint32_t dimension;              /* manifold dimension, 1..neighbors-2; 0 (default) estimates it */
-  uint32_t max_samples_per_gender; /* use at most this many train bodies per gender (the first by
-                                      subject id); 0 (default) = all */
+  uint32_t max_samples_per_gender; /* use at most this many train bodies per gender, spread evenly
+                                      over the subject ids; 0 = all; default 1500 */
   uint32_t threads;                /* worker threads, 1..64; default 2. The model does not depend on it */
   mnk_progress_cb progress;        /* optional; called on the calling thread with the stage name
                                       ("spectra", "manifold female", ...); non-zero return stops */
   void *payload;                   /* passed to progress */
 } mnk_model_build_options;
-#define MNK_MODEL_BUILD_OPTIONS_INIT { MNK_MODEL_BUILD_OPTIONS_VERSION, 100, 12, 0, 0, 2, NULL, NULL }
+#define MNK_MODEL_BUILD_OPTIONS_INIT { MNK_MODEL_BUILD_OPTIONS_VERSION, 30, 12, 0, 1500, 2, NULL, NULL }
 MNK_API int mnk_model_build_options_init(mnk_model_build_options *opts, uint32_t version);
 
 /* Builds a shape model from the train split of a population file (mnk_population_build) and the
  * template under `shared_dir` (the folder holding data/makehuman-hm08), and writes it to
  * `output_path` (written to a temporary file and renamed, so readers never see a partial file).
- * opts may be NULL. Deterministic: the same inputs and options give the same file, whatever
- * the thread count. Errors: MNK_EIO/MNK_EPARSE/MNK_ECORRUPT for unreadable inputs, MNK_ETOPOLOGY
+ * The defaults are the settings of the built-in model (scripts/build-default-model.sh); the
+ * provenance records them and a fingerprint of the data under shared_dir.
+ * opts may be NULL. With threads = 1 the same inputs and options give the same file; with more
+ * threads the order of the eigensolves may change the last digits of some values. Errors: MNK_EIO/MNK_EPARSE/MNK_ECORRUPT for unreadable inputs, MNK_ETOPOLOGY
  * when the population does not match the template, MNK_EINVAL for an option out of its range or a
  * gender with too few train bodies, MNK_ECANCELLED when the progress callback stopped it. */
 MNK_API int mnk_model_build(const char *population_path, const char *shared_dir, const char *output_path,

@@ -39,6 +39,12 @@ typedef enum mnk_completion {
   MNK_COMPLETION_LOCAL_AVERAGE = 1 /* the thesis: the mean over the chosen local space */
 } mnk_completion;
 
+/* How the chosen sample bodies are blended. Values are pinned. */
+typedef enum mnk_blend {
+  MNK_BLEND_IIC = 0,   /* the thesis: blend their intrinsic coordinates and decode (default) */
+  MNK_BLEND_LINEAR = 1 /* blend vertex positions: faster, the baseline the thesis improves on */
+} mnk_blend;
+
 /* One requested body size: a size item id and its value in the item's unit (mm, kg, years). */
 typedef struct mnk_synth_item {
   const char *id;
@@ -59,14 +65,15 @@ typedef struct mnk_synth_request {
   double refine_tolerance;      /* refinement stops when every requested item is within this
                                    fraction of its ISO 20685 limit (1 kg for weight); (0, 1],
                                    default 0.2 */
+  int blend;                    /* mnk_blend; default MNK_BLEND_IIC */
 } mnk_synth_request;
 #define MNK_SYNTH_REQUEST_INIT \
-  { MNK_SYNTH_REQUEST_VERSION, MNK_GENDER_FEMALE, NULL, 0, MNK_COMPLETION_GAUSSIAN, 0.0, 3, 0.2 }
+  { MNK_SYNTH_REQUEST_VERSION, MNK_GENDER_FEMALE, NULL, 0, MNK_COMPLETION_GAUSSIAN, 0.0, 3, 0.2, MNK_BLEND_IIC }
 MNK_API int mnk_synth_request_init(mnk_synth_request *req, uint32_t version);
 
 /* Makes a body. Errors: MNK_ENOTFOUND for an unknown item id, MNK_EINVAL for a duplicated or
- * non-finite item, "gender" among the items, an invalid gender or completion, or a knob out of
- * its range, MNK_ERANGE when a value lies outside the allowed range (the message names the item
+ * non-finite item, "gender" among the items, an invalid gender, completion or blend, or a knob
+ * out of its range, MNK_ERANGE when a value lies outside the allowed range (the message names the item
  * and the range). Every message names the item. */
 MNK_API int mnk_synth_generate(mnk_body **out, mnk_synth *synth, const mnk_synth_request *req);
 

@@ -52,15 +52,9 @@ const mnk::measure::ItemDef& item_def(const mnk::model::ShapeModel& m, const std
   throw mnk::InternalError("size item '" + id + "' is not in the model's item table");
 }
 
-// The C options over model::BuildOptions; the macro's defaults are BuildOptions' (asserted).
+// The C options over model::BuildOptions (tests/capi/build_options_defaults_test.cpp checks that
+// MNK_MODEL_BUILD_OPTIONS_INIT gives BuildOptions' defaults).
 mnk::model::BuildOptions to_build_options(const mnk_model_build_options& o) {
-  constexpr mnk::model::BuildOptions defaults{};
-  constexpr mnk_model_build_options c_defaults = MNK_MODEL_BUILD_OPTIONS_INIT;
-  static_assert(c_defaults.spectrum_k == defaults.spectrum_k && c_defaults.neighbors == defaults.neighbors &&
-                    c_defaults.dimension == defaults.dimension &&
-                    c_defaults.max_samples_per_gender == defaults.max_samples_per_gender &&
-                    c_defaults.threads == defaults.threads,
-                "MNK_MODEL_BUILD_OPTIONS_INIT must give model::BuildOptions' defaults");
   auto as_int = [](uint32_t v, const char* field) {
     if (v > 1000000u)
       throw mnk::InvalidInputError(std::string("mnk_model_build_options.") + field + " is " + std::to_string(v) +
@@ -270,7 +264,8 @@ int mnk_model_build(const char* population_path, const char* shared_dir, const c
       mnk::capi::check_struct_version(opts->version, MNK_MODEL_BUILD_OPTIONS_VERSION, "mnk_model_build_options");
       o = *opts;
     }
-    const mnk::model::BuildOptions b = to_build_options(o);
+    mnk::model::BuildOptions b = to_build_options(o);
+    b.shared_dir = shared_dir;  // its fingerprint goes into the provenance
     mnk::model::check_build_options(b);
     mnk::model::BuildProgress progress;
     if (o.progress)

@@ -23,6 +23,9 @@ mnk::synth::Request to_request(const mnk_synth_request& r) {
                                  ", not an mnk_completion");
   q.completion = r.completion == MNK_COMPLETION_GAUSSIAN ? mnk::synth::Completion::ConditionalGaussian
                                                          : mnk::synth::Completion::LocalAverage;
+  if (r.blend != MNK_BLEND_IIC && r.blend != MNK_BLEND_LINEAR)
+    throw mnk::InvalidInputError("mnk_synth_request.blend is " + std::to_string(r.blend) + ", not an mnk_blend");
+  q.blend = r.blend == MNK_BLEND_IIC ? mnk::synth::Blend::Iic : mnk::synth::Blend::Linear;
   if (r.item_count > 0 && !r.items)
     throw mnk::InvalidInputError("mnk_synth_request.items is NULL but item_count is " + std::to_string(r.item_count));
   for (std::size_t k = 0; k < r.item_count; ++k) {

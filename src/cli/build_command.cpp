@@ -28,10 +28,10 @@ int build_command(const Args& args) {
     };
     if (a == "--help") {
       std::printf("usage: %s\n\nBuilds a shape model from the train split of a population file (manikin population)\n"
-                  "and writes it to MODEL, for 'manikin generate --model MODEL'. Defaults: --k %u (MDS\n"
-                  "descriptor length), --neighbors %u (samples per local space), --dimension 0 (estimated),\n"
-                  "--max-per-gender 0 (every train body), --threads %u. The model does not depend on --threads.\n",
-                  usage.c_str(), o.spectrum_k, o.neighbors, o.threads);
+                  "and writes it to MODEL, for 'manikin generate --model MODEL'. Defaults (the built-in\n"
+                  "model's): --k %u (MDS descriptor length), --neighbors %u (samples per local space),\n"
+                  "--dimension 0 (estimated), --max-per-gender %u (0 = every train body), --threads %u.\n",
+                  usage.c_str(), o.spectrum_k, o.neighbors, o.max_samples_per_gender, o.threads);
       return kOk;
     } else if (a == "--population") {
       if (!value(population)) return usage_error("build", "--population needs a file", usage);

@@ -1,5 +1,5 @@
 // manikin generate --gender female|male [--ITEM VALUE ...] [-o BODY] [--json] [--model PATH]
-//                  [--completion gaussian|local] [--extrapolate FRACTION] [--no-refine]
+//                  [--completion gaussian|local] [--blend iic|linear] [--extrapolate FRACTION] [--no-refine]
 // manikin generate --batch PEOPLE.csv --out-dir DIR [--format stl|ply|obj|off] [...]
 // manikin generate --list [--model PATH]
 // Every size item of the model is a flag with dashes (--hip-circumference 1010).
@@ -22,7 +22,7 @@ namespace {
 
 const char* const kUsageText =
     "manikin generate --gender female|male [--ITEM VALUE ...] [-o BODY] [--json] [--model PATH] "
-    "[--completion gaussian|local] [--extrapolate FRACTION] [--no-refine] | "
+    "[--completion gaussian|local] [--blend iic|linear] [--extrapolate FRACTION] [--no-refine] | "
     "manikin generate --batch PEOPLE.csv --out-dir DIR [--format stl|ply|obj|off] [...] | manikin generate --list";
 
 int list_items(const mnk_model* model) {
@@ -101,6 +101,11 @@ int generate_command(const Args& args) {
       if (v == "gaussian") req.completion = MNK_COMPLETION_GAUSSIAN;
       else if (v == "local") req.completion = MNK_COMPLETION_LOCAL_AVERAGE;
       else return usage_error("generate", "--completion must be gaussian or local, not '" + v + "'", kUsageText);
+    } else if (a == "--blend") {
+      if (!value(v)) return usage_error("generate", "--blend needs iic or linear", kUsageText);
+      if (v == "iic") req.blend = MNK_BLEND_IIC;
+      else if (v == "linear") req.blend = MNK_BLEND_LINEAR;
+      else return usage_error("generate", "--blend must be iic or linear, not '" + v + "'", kUsageText);
     } else if (a == "--extrapolate") {
       if (!value(v) || !parse_double(v, req.extrapolation))
         return usage_error("generate", "--extrapolate needs a fraction of the population range", kUsageText);

@@ -32,3 +32,8 @@ manikin_add_cmocka(capi_synth_test synth_test.c)
 target_link_libraries(capi_synth_test PRIVATE m)
 set_tests_properties(capi.capi_synth_test PROPERTIES FIXTURES_REQUIRED "shape_model_file;model_file"
   ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR};MANIKIN_TEST_SHAPE_MODEL=${MANIKIN_TEST_SHAPE_MODEL};MANIKIN_TEST_MODEL=${MANIKIN_TEST_MODEL}")
+
+# The C INIT macros give the core's defaults.
+add_executable(capi_build_options_defaults_test build_options_defaults_test.cpp)
+target_link_libraries(capi_build_options_defaults_test PRIVATE manikin_test_support manikin_warnings)
+add_test(NAME capi.build_options_defaults COMMAND capi_build_options_defaults_test)

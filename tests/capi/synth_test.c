@@ -267,6 +267,13 @@ static void bad_requests_are_refused_precisely(void **state) {
   assert_int_equal(mnk_synth_generate(&b, s, &req), MNK_EINVAL);
   assert_message_has("completion");
   req.completion = MNK_COMPLETION_LOCAL_AVERAGE;
+  req.blend = 2;
+  assert_int_equal(mnk_synth_generate(&b, s, &req), MNK_EINVAL);
+  assert_message_has("blend is 2");
+  req.blend = MNK_BLEND_LINEAR;
+  assert_int_equal(mnk_synth_generate(&b, s, &req), MNK_OK); /* a linear blend, local average */
+  mnk_body_free(b);
+  b = NULL;
   req.refine_iterations = -1;
   assert_int_equal(mnk_synth_generate(&b, s, &req), MNK_EINVAL);
   assert_message_has("refine_iterations");
@@ -315,8 +322,8 @@ static void build_refuses_bad_options(void **state) {
   /* A model file is no population file. */
   assert_int_equal(mnk_model_build(shape_model_path(), shared_dir(), "/nonexistent/x.mnk", NULL), MNK_EFORMAT);
   assert_int_equal(mnk_model_build_options_init(&o, MNK_MODEL_BUILD_OPTIONS_VERSION), MNK_OK);
-  assert_int_equal(o.spectrum_k, 100);
-  assert_int_equal(o.neighbors, 12);
+  assert_int_equal(o.version, MNK_MODEL_BUILD_OPTIONS_VERSION);
+  assert_null(o.progress);
 }
 
 static void info_inits_check_versions(void **state) {

@@ -1,0 +1,44 @@
+// The C structs' INIT macros give the C++ core's defaults (the macros are literals in a C
+// header, so they cannot refer to the core; this test keeps the two from drifting apart).
+#include <cstdio>
+
+#include "manikin/model.h"
+#include "manikin/synth.h"
+#include "model/model_build.h"
+#include "synth/synthesizer.h"
+
+namespace {
+
+int failures = 0;
+
+template <class A, class B>
+void expect_equal(const char* what, A c_value, B core_value) {
+  if (!(static_cast<double>(c_value) == static_cast<double>(core_value))) {
+    std::fprintf(stderr, "%s: the C default is %g, the core's %g\n", what, static_cast<double>(c_value),
+                 static_cast<double>(core_value));
+    ++failures;
+  }
+}
+
+}  // namespace
+
+int main() {
+  const mnk_model_build_options c = MNK_MODEL_BUILD_OPTIONS_INIT;
+  const mnk::model::BuildOptions core;
+  expect_equal("spectrum_k", c.spectrum_k, core.spectrum_k);
+  expect_equal("neighbors", c.neighbors, core.neighbors);
+  expect_equal("dimension", c.dimension, core.dimension);
+  expect_equal("max_samples_per_gender", c.max_samples_per_gender, core.max_samples_per_gender);
+  expect_equal("threads", c.threads, core.threads);
+
+  const mnk_synth_request r = MNK_SYNTH_REQUEST_INIT;
+  const mnk::synth::Request q;
+  expect_equal("gender", r.gender, static_cast<int>(q.gender));
+  expect_equal("completion", r.completion, static_cast<int>(q.completion));
+  expect_equal("blend", r.blend, static_cast<int>(q.blend));
+  expect_equal("extrapolation", r.extrapolation, q.extrapolation);
+  expect_equal("refine_iterations", r.refine_iterations, q.refine_iterations);
+  expect_equal("refine_tolerance", r.refine_tolerance, q.refine_tolerance);
+  if (failures == 0) std::printf("C option defaults match the core's\n");
+  return failures == 0 ? 0 : 1;
+}
