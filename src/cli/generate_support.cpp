@@ -41,6 +41,7 @@ mnk_model* open_shape_model(const std::string& path) {
                  "manikin: no model file at %s\n"
                  "  build one:  manikin population --shared DIR --split train -o population.mnkp\n"
                  "              manikin build --population population.mnkp -o %s\n"
+                 "  (in the source tree, scripts/build-default-model.sh makes the built-in model)\n"
                  "  or choose one with --model PATH or the MANIKIN_MODEL environment variable\n",
                  path.c_str(), path.c_str());
     return nullptr;
