@@ -15,6 +15,11 @@ function(manikin_add_gtest name)
     PROPERTIES ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
 endfunction()
 
+# The small shape model (and its population) that tests/capi's fixture "shape_model_file"
+# builds; the synthesis tests of capi, cli and eval read them.
+set(MANIKIN_TEST_SHAPE_MODEL ${PROJECT_BINARY_DIR}/tests/small-shape-model.mnk)
+set(MANIKIN_TEST_SHAPE_POPULATION ${PROJECT_BINARY_DIR}/tests/small-shape-population.mnkp)
+
 add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)

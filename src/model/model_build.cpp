@@ -247,8 +247,24 @@ ShapeModel build_shape_model(const population::PopulationFile& population, const
       gm.samples.push_back(static_cast<int32_t>(offset + static_cast<std::size_t>(j)));
       gm.sizes.row(j) = samples[offset + static_cast<std::size_t>(j)].sizes.transpose();
     }
+    // The accepted range of a size item: what the sample bodies measure, widened to what the
+    // gender's train people measured in the survey (requests are people's values; where the
+    // tape's definition differs from the survey's, the two ranges differ).
     gm.size_min = gm.sizes.colwise().minCoeff().transpose();
     gm.size_max = gm.sizes.colwise().maxCoeff().transpose();
+    for (std::size_t k = 0; k < model.size_items.size(); ++k) {
+      const auto it = std::find(header.items.begin(), header.items.end(), model.size_items[k]);
+      const bool age = model.size_items[k] == "age";
+      if (it == header.items.end() && !age) continue;
+      const auto col = static_cast<std::size_t>(it - header.items.begin());
+      for (const auto& r : population.records) {
+        if (r.split != io::Split::Train || r.male != (g == 1)) continue;
+        const double v = age ? r.age_years : (col < r.targets.size() ? r.targets[col] : std::nan(""));
+        if (!std::isfinite(v)) continue;
+        gm.size_min[static_cast<Eigen::Index>(k)] = std::min(gm.size_min[static_cast<Eigen::Index>(k)], v);
+        gm.size_max[static_cast<Eigen::Index>(k)] = std::max(gm.size_max[static_cast<Eigen::Index>(k)], v);
+      }
+    }
     if (progress && !progress(std::string("manifold ") + gender_name(gm.gender), 0, 1))
       throw CancelledError("model build cancelled");
     manifold::ManifoldOptions mo;

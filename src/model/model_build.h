@@ -23,7 +23,7 @@ struct BuildOptions {
   int neighbors = 12;            // samples per local space (manifold k)
   int dimension = 0;             // manifold parameters m; 0 = intrinsic-dimension estimate
   double explained_variance = 0.95;
-  double basis_tolerance_mm = 0.1;   // sample code accuracy (SampleBasis; 1/20 of the smallest ISO limit)
+  double basis_tolerance_mm = 0.2;   // sample code accuracy (SampleBasis; 1/10 of the smallest ISO limit)
   // 0 = every train subject; else N spread evenly over the ids (1500: every train woman, half
   // of the train men: the spectra dominate the build time).
   int max_samples_per_gender = 1500;

@@ -69,6 +69,10 @@ void store_shape_model(const ShapeModel& m, ModelWriter& w) {
     const Gender g = gm.gender;
     add_array<std::int32_t>(w, g_(g, "samples"), gm.samples.data(), {gm.samples.size()});
     add_matrix(w, g_(g, "sizes"), gm.sizes);
+    RowMatrix range(2, gm.size_min.size());
+    range.row(0) = gm.size_min.transpose();
+    range.row(1) = gm.size_max.transpose();
+    add_matrix(w, g_(g, "size_range"), range);
     const manifold::ShapeManifold::State ms = gm.manifold.state();
     add_matrix(w, g_(g, "manifold.parameters"), ms.S);
     add_matrix(w, g_(g, "manifold.neighbors"), ms.neighbors);
@@ -171,8 +175,11 @@ std::shared_ptr<const ShapeModel> load_shape_model(const ModelFile& f) {
     } catch (const InvalidInputError& e) {
       bad(f, pre + ".*", std::string("does not describe a consistent model: ") + e.what());
     }
-    gm.size_min = gm.sizes.colwise().minCoeff().transpose();
-    gm.size_max = gm.sizes.colwise().maxCoeff().transpose();
+    const RowMatrix range = load_matrix<double>(f, g_(g, "size_range"), 2, p);
+    gm.size_min = range.row(0).transpose();
+    gm.size_max = range.row(1).transpose();
+    if (!range.allFinite() || (gm.size_min.array() > gm.size_max.array()).any())
+      bad(f, g_(g, "size_range"), "is not a range (min <= max, finite)");
     gm.completion = std::make_unique<synth::GaussianCompletion>(gm.sizes);
   }
   const auto prov = read_key_values(f, kProvenanceSection);

@@ -30,7 +30,9 @@ struct GenderModel {
   Gender gender = Gender::Female;
   std::vector<int32_t> samples;   // indices into ShapeModel::samples (and subject_ids)
   RowMatrix sizes;      // #samples by #size_items: the samples' body sizes
-  Eigen::VectorXd size_min, size_max;  // per size item over the samples
+  // Accepted request range per size item: the samples' measured sizes and the gender's train
+  // people's survey values together.
+  Eigen::VectorXd size_min, size_max;
   manifold::ShapeManifold manifold;    // learned on the samples' MDS descriptors
   reparam::PiecewiseRbf map;           // standardized body sizes -> shape parameters
   std::unique_ptr<synth::GaussianCompletion> completion;  // over `sizes`

@@ -1,6 +1,7 @@
 #include "synth/synthesizer.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -174,10 +175,14 @@ Result Synthesizer::synthesize(const Request& request) {
   // and the unrequested ones toward their completed values (variance: their conditional
   // variance given the request). Unrequested items thus move as the population's correlations
   // with the requested ones imply, and no further than their own spread allows.
-  // Each step is at most kMaxStep population standard deviations long (Mahalanobis), so a
-  // request far from the local space is approached gradually; a step after which the tape
-  // cannot take a requested item any more is undone and ends the refinement.
-  constexpr double kMaxStep = 3.0;
+  // The whole change stays within kMaxChange population standard deviations (Mahalanobis) of
+  // the blend, so a request the samples cannot reach (beyond their range, or an item whose
+  // survey definition the tape does not follow) bends the body only so far; a step after which
+  // the tape cannot take a requested item any more is undone and ends the refinement.
+  // The change is L J^T Y for an item-space vector Y, so its length is sqrt(Y^T (J L J^T) Y).
+  constexpr double kMaxChange = 3.0;
+  const auto q_all = static_cast<Eigen::Index>(tape_items.size());
+  Eigen::VectorXd Y = Eigen::VectorXd::Zero(q_all);
   MatrixX3d before_step;
   for (int it = 0; it < request.refine_iterations; ++it) {
     const measure::MeasureResult mr = gm.tape->measure(out.V, tape_items);
@@ -210,21 +215,25 @@ Result Synthesizer::synthesize(const Request& request) {
     if (done && it > 0) break;
     const auto na = static_cast<Eigen::Index>(active.size());
     if (na == 0) break;
-    Eigen::MatrixXd JLJt(na, na), LJt(gm.refine.LJt.rows(), na);
+    Eigen::MatrixXd A(na, na);
     Eigen::VectorXd r(na);
     for (Eigen::Index a = 0; a < na; ++a) {
       const Eigen::Index qa = active[static_cast<std::size_t>(a)];
-      LJt.col(a) = gm.refine.LJt.col(qa);
       r[a] = residual[static_cast<std::size_t>(a)];
-      for (Eigen::Index b = 0; b < na; ++b) JLJt(a, b) = gm.refine.JLJt(qa, active[static_cast<std::size_t>(b)]);
+      for (Eigen::Index b = 0; b < na; ++b) A(a, b) = gm.refine.JLJt(qa, active[static_cast<std::size_t>(b)]);
+      A(a, a) += variance[static_cast<std::size_t>(a)];
     }
-    Eigen::MatrixXd A = JLJt;
-    for (Eigen::Index a = 0; a < na; ++a) A(a, a) += variance[static_cast<std::size_t>(a)];
-    Eigen::VectorXd y = A.ldlt().solve(r);
-    // |delta|^2 in the code covariance's metric: y^T (J L J^T) y.
-    const double length = std::sqrt(std::max(0.0, y.dot(JLJt * y)));
-    if (length > kMaxStep) y *= kMaxStep / length;
-    const Eigen::VectorXf delta = (LJt * y).cast<float>();
+    const Eigen::VectorXd y = A.ldlt().solve(r);
+    Eigen::VectorXd step = Eigen::VectorXd::Zero(q_all);
+    for (Eigen::Index a = 0; a < na; ++a) step[active[static_cast<std::size_t>(a)]] = y[a];
+    // Largest t in (0, 1] with |Y + t step| <= kMaxChange: a quadratic in t.
+    const Eigen::VectorXd Ms = gm.refine.JLJt * step;
+    const double aa = step.dot(Ms), bb = 2.0 * Y.dot(Ms), cc = Y.dot(gm.refine.JLJt * Y) - kMaxChange * kMaxChange;
+    double t = 1.0;
+    if (aa > 0 && aa + bb + cc > 0) t = std::clamp((-bb + std::sqrt(std::max(0.0, bb * bb - 4 * aa * cc))) / (2 * aa), 0.0, 1.0);
+    if (!(t > 1e-3)) break;  // the change has reached its bound
+    Y += t * step;
+    const Eigen::VectorXf delta = (gm.refine.LJt * (t * step)).cast<float>();
     before_step = out.V;
     const Eigen::VectorXf change = model_->samples.basis.transpose() * delta;  // 3 #V: x0 y0 z0 x1 ...
     out.V += Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(change.data(), out.V.rows(), 3)

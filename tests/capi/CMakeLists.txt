@@ -23,8 +23,6 @@ target_link_libraries(capi_spectrum_test PRIVATE m)
 # mnk_model_build; then the synthesis C API on it.
 add_executable(shape_model_fixture shape_model_fixture.cpp)
 target_link_libraries(shape_model_fixture PRIVATE manikin_test_support manikin_warnings)
-set(MANIKIN_TEST_SHAPE_MODEL ${PROJECT_BINARY_DIR}/tests/small-shape-model.mnk CACHE INTERNAL "")
-set(MANIKIN_TEST_SHAPE_POPULATION ${PROJECT_BINARY_DIR}/tests/small-shape-population.mnkp CACHE INTERNAL "")
 add_test(NAME capi.shape_model_fixture COMMAND shape_model_fixture ${MANIKIN_TEST_SHAPE_MODEL} ${MANIKIN_TEST_SHAPE_POPULATION})
 set_tests_properties(capi.shape_model_fixture PROPERTIES FIXTURES_SETUP shape_model_file
   ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")

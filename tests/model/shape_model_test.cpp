@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "mesh/validate.h"
 #include "model/model_file.h"
+#include "model/model_build.h"
 #include "model/model_store.h"
 #include "small_model_fixture.h"
 #include "synth/synthesizer.h"
@@ -25,7 +26,7 @@ TEST(ShapeModel, SmallBuildHasBothGendersAndAnExactishSampleCode) {
     EXPECT_GE(gm.samples.size(), 30u);
     EXPECT_LE(gm.samples.size(), 40u);
   }
-  EXPECT_LE(m.samples.max_error_mm, 0.05);
+  EXPECT_LE(m.samples.max_error_mm, model::BuildOptions{}.basis_tolerance_mm);
   EXPECT_EQ(m.size_items.front(), "age");
   for (const auto& gm : m.genders) {
     EXPECT_GE(gm.manifold.dimension(), 1);

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include <filesystem>
 
 #include <unistd.h>
@@ -93,22 +96,35 @@ TEST(PopulationBuilder, BuildsResumesAndStops) {
   EXPECT_EQ(got, expected);
 }
 
-TEST(PopulationBuilder, MeasurementFailureNamesTheSubject) {
+TEST(PopulationBuilder, AnUnfittableSubjectIsLeftOutAndListedAndTheBuildGoesOn) {
   TempFile f;
   BuildOptions o;
   o.shared_dir = test::shared_dir();
   o.output = f.path;
-  o.limit = 1;
+  o.limit = 3;
   o.threads = 1;
-  auto failing = [](const MatrixX3d&) -> Eigen::VectorXd { throw SolverError("the tape lost its way"); };
-  try {
-    build_population(o, model(), failing, failing);
-    FAIL() << "no error";
-  } catch (const Error& e) {  // the subject is added to the message, the code kept
-    EXPECT_EQ(e.code(), MNK_ESOLVER);
-    EXPECT_NE(std::string(e.what()).find("subject "), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("the tape lost its way"), std::string::npos) << e.what();
+  std::set<int64_t> ids;
+  {
+    BuildOptions first = o;  // the same three subjects, fitted normally: their ids
+    TempFile g;
+    first.output = g.path;
+    build_population(first, model(), standin, standin);
+    for (const auto& r : read_population(g.path).records) ids.insert(r.subject_id);
   }
+  ASSERT_EQ(ids.size(), 3u);
+  auto failing = [](const MatrixX3d&) -> Eigen::VectorXd { throw SolverError("the tape lost its way"); };
+  const BuildSummary s = build_population(o, model(), failing, failing);
+  ASSERT_EQ(s.failures.size(), 3u);  // every subject failed, each listed with its reason
+  EXPECT_EQ(s.fitted, 0u);
+  for (const auto& fail : s.failures) {
+    EXPECT_TRUE(ids.count(fail.subject_id)) << fail.subject_id;
+    EXPECT_NE(fail.message.find("the tape lost its way"), std::string::npos) << fail.message;
+  }
+  EXPECT_TRUE(std::is_sorted(s.failures.begin(), s.failures.end(),
+                             [](const FitFailure& a, const FitFailure& b) { return a.subject_id < b.subject_id; }));
+  const PopulationFile file = read_population(f.path);
+  EXPECT_TRUE(file.complete);  // finished: nothing left to resume but the failures
+  EXPECT_TRUE(file.records.empty());
   o.shared_dir = "/nonexistent";
   EXPECT_THROW(build_population(o, model(), standin, standin), IoError);
 }
