@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages manikin builds and tests with (run as root).
+# libopenblas0-serial: Debian's alternatives then give ARPACK and CHOLMOD OpenBLAS instead of the
+# reference BLAS (spectra about twice as fast; serial, so it adds no threads of its own).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git ca-certificates
   libeigen3-dev libsuitesparse-dev libarpack2-dev libnanoflann-dev libpng-dev zlib1g-dev
+  libopenblas0-serial
   libgtest-dev libgmock-dev libbenchmark-dev libcmocka-dev abigail-tools
   clang
 )
