@@ -242,24 +242,41 @@ ShapeModel build_shape_model(const population::PopulationFile& population, const
     GenderModel& gm = model.genders[g];
     gm.gender = static_cast<Gender>(g);
     const auto n = static_cast<Eigen::Index>(chosen[g].size());
-    gm.sizes.resize(n, n_sizes);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      gm.samples.push_back(static_cast<int32_t>(offset + static_cast<std::size_t>(j)));
-      gm.sizes.row(j) = samples[offset + static_cast<std::size_t>(j)].sizes.transpose();
-    }
-    // The accepted range of a size item: what the sample bodies measure, widened to what the
-    // gender's train people measured in the survey (requests are people's values; where the
-    // tape's definition differs from the survey's, the two ranges differ).
-    gm.size_min = gm.sizes.colwise().minCoeff().transpose();
-    gm.size_max = gm.sizes.colwise().maxCoeff().transpose();
+    // Survey column of each size item (-1: age, or no survey value: the tape's is used).
+    std::vector<int> survey(model.size_items.size(), -1);
     for (std::size_t k = 0; k < model.size_items.size(); ++k) {
       const auto it = std::find(header.items.begin(), header.items.end(), model.size_items[k]);
-      const bool age = model.size_items[k] == "age";
-      if (it == header.items.end() && !age) continue;
-      const auto col = static_cast<std::size_t>(it - header.items.begin());
-      for (const auto& r : population.records) {
-        if (r.split != io::Split::Train || r.male != (g == 1)) continue;
-        const double v = age ? r.age_years : (col < r.targets.size() ? r.targets[col] : std::nan(""));
+      if (it != header.items.end()) survey[k] = static_cast<int>(it - header.items.begin());
+    }
+    auto survey_value = [&](const population::PopulationRecord& r, std::size_t k) {
+      if (model.size_items[k] == "age") return r.age_years;
+      const int c = survey[k];
+      return c >= 0 && static_cast<std::size_t>(c) < r.targets.size() ? r.targets[static_cast<std::size_t>(c)] : std::nan("");
+    };
+    // The samples' body sizes are their people's survey values (what a request gives), the
+    // tape's value where the survey has none: completion, the local space and the RBF map all
+    // work on people's values, so a request is compared with people, not with the tape's
+    // reading of their fitted bodies (which differs by the fit's error and, for a few items,
+    // by a different definition; docs/population.md). The tape's values enter the ranges.
+    gm.sizes.resize(n, n_sizes);
+    RowMatrix tape_sizes(n, n_sizes);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Sample& smp = samples[offset + static_cast<std::size_t>(j)];
+      gm.samples.push_back(static_cast<int32_t>(offset + static_cast<std::size_t>(j)));
+      tape_sizes.row(j) = smp.sizes.transpose();
+      for (std::size_t k = 0; k < model.size_items.size(); ++k) {
+        const double v = survey_value(*smp.record, k);
+        gm.sizes(j, static_cast<Eigen::Index>(k)) = std::isfinite(v) ? v : smp.sizes[static_cast<Eigen::Index>(k)];
+      }
+    }
+    // The accepted range of a size item: the sample bodies' tape values and every train
+    // person's survey value of this gender.
+    gm.size_min = tape_sizes.colwise().minCoeff().cwiseMin(gm.sizes.colwise().minCoeff()).transpose();
+    gm.size_max = tape_sizes.colwise().maxCoeff().cwiseMax(gm.sizes.colwise().maxCoeff()).transpose();
+    for (const auto& r : population.records) {
+      if (r.split != io::Split::Train || r.male != (g == 1)) continue;
+      for (std::size_t k = 0; k < model.size_items.size(); ++k) {
+        const double v = survey_value(r, k);
         if (!std::isfinite(v)) continue;
         gm.size_min[static_cast<Eigen::Index>(k)] = std::min(gm.size_min[static_cast<Eigen::Index>(k)], v);
         gm.size_max[static_cast<Eigen::Index>(k)] = std::max(gm.size_max[static_cast<Eigen::Index>(k)], v);

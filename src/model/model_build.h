@@ -39,7 +39,7 @@ struct BuildOptions {
 
 // Bumped whenever the build's output for the same inputs and options changes (recorded as
 // build.revision, so a committed model built by older code is detected).
-inline constexpr int kBuilderRevision = 1;
+inline constexpr int kBuilderRevision = 2;
 
 
 // The options as recorded in the provenance (build.options).

@@ -29,7 +29,9 @@ const char* gender_name(Gender g);
 struct GenderModel {
   Gender gender = Gender::Female;
   std::vector<int32_t> samples;   // indices into ShapeModel::samples (and subject_ids)
-  RowMatrix sizes;      // #samples by #size_items: the samples' body sizes
+  // #samples by #size_items: the samples' body sizes as their people's survey values (the
+  // tape's value on the body where the survey has no column).
+  RowMatrix sizes;
   // Accepted request range per size item: the samples' measured sizes and the gender's train
   // people's survey values together.
   Eigen::VectorXd size_min, size_max;

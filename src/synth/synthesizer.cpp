@@ -175,12 +175,14 @@ Result Synthesizer::synthesize(const Request& request) {
   // and the unrequested ones toward their completed values (variance: their conditional
   // variance given the request). Unrequested items thus move as the population's correlations
   // with the requested ones imply, and no further than their own spread allows.
-  // The whole change stays within kMaxChange population standard deviations (Mahalanobis) of
-  // the blend, so a request the samples cannot reach (beyond their range, or an item whose
+  // The whole change stays within kMaxChange = 6 population standard deviations (Mahalanobis)
+  // of the blend (bench: manikin eval --scenarios b,d on 100 people; 3 left the requested items
+  // of (d) 9.6 mm off on average, 6 leaves 5.8 mm), so a request the samples cannot reach (beyond their range, or an item whose
   // survey definition the tape does not follow) bends the body only so far; a step after which
   // the tape cannot take a requested item any more is undone and ends the refinement.
   // The change is L J^T Y for an item-space vector Y, so its length is sqrt(Y^T (J L J^T) Y).
-  constexpr double kMaxChange = 3.0;
+  constexpr double kMaxChange = 6.0;
+  constexpr double kUnrequestedPull = 0.5;
   const auto q_all = static_cast<Eigen::Index>(tape_items.size());
   Eigen::VectorXd Y = Eigen::VectorXd::Zero(q_all);
   MatrixX3d before_step;
@@ -206,7 +208,10 @@ Result Synthesizer::synthesize(const Request& request) {
       const double tol = item_tolerance(m, m.size_items[k]) * request.refine_tolerance;
       const double r = out.sizes[static_cast<Eigen::Index>(k)] - res.value;
       if (given[k] && std::abs(r) > tol) done = false;
-      const double sd = given[k] ? 0.1 * tol : cond_sd[static_cast<Eigen::Index>(k)];
+      // Unrequested items: pulled toward their completed value (the conditional mean, the best
+      // estimate) with half their conditional spread, but no tighter than their ISO limit.
+      const double sd = given[k] ? 0.1 * tol
+                                 : std::max(item_tolerance(m, m.size_items[k]), kUnrequestedPull * cond_sd[static_cast<Eigen::Index>(k)]);
       if (!(sd > 0)) continue;
       active.push_back(static_cast<Eigen::Index>(q));
       residual.push_back(r);
@@ -215,17 +220,31 @@ Result Synthesizer::synthesize(const Request& request) {
     if (done && it > 0) break;
     const auto na = static_cast<Eigen::Index>(active.size());
     if (na == 0) break;
-    Eigen::MatrixXd A(na, na);
-    Eigen::VectorXd r(na);
-    for (Eigen::Index a = 0; a < na; ++a) {
-      const Eigen::Index qa = active[static_cast<std::size_t>(a)];
-      r[a] = residual[static_cast<std::size_t>(a)];
-      for (Eigen::Index b = 0; b < na; ++b) A(a, b) = gm.refine.JLJt(qa, active[static_cast<std::size_t>(b)]);
-      A(a, a) += variance[static_cast<std::size_t>(a)];
-    }
-    const Eigen::VectorXd y = A.ldlt().solve(r);
-    Eigen::VectorXd step = Eigen::VectorXd::Zero(q_all);
-    for (Eigen::Index a = 0; a < na; ++a) step[active[static_cast<std::size_t>(a)]] = y[a];
+    // The step for a set of items (item-space vector over all q), by the item-space solve.
+    auto solve_step = [&](bool requested_only) {
+      std::vector<Eigen::Index> use;
+      for (Eigen::Index a = 0; a < na; ++a)
+        if (!requested_only || given[static_cast<std::size_t>(active[static_cast<std::size_t>(a)]) + 1]) use.push_back(a);
+      const auto nu = static_cast<Eigen::Index>(use.size());
+      Eigen::VectorXd step = Eigen::VectorXd::Zero(q_all);
+      if (nu == 0) return step;
+      Eigen::MatrixXd A(nu, nu);
+      Eigen::VectorXd r(nu);
+      for (Eigen::Index i = 0; i < nu; ++i) {
+        const auto ai = static_cast<std::size_t>(use[static_cast<std::size_t>(i)]);
+        r[i] = residual[ai];
+        for (Eigen::Index j = 0; j < nu; ++j) A(i, j) = gm.refine.JLJt(active[ai], active[static_cast<std::size_t>(use[static_cast<std::size_t>(j)])]);
+        A(i, i) += variance[ai];
+      }
+      const Eigen::VectorXd y = A.ldlt().solve(r);
+      for (Eigen::Index i = 0; i < nu; ++i) step[active[static_cast<std::size_t>(use[static_cast<std::size_t>(i)])]] = y[i];
+      return step;
+    };
+    auto length = [&](const Eigen::VectorXd& v) { return std::sqrt(std::max(0.0, v.dot(gm.refine.JLJt * v))); };
+    // The requested items come first: when the full step would leave the bound, the step
+    // serves the requested items alone, and is shortened to the bound if even that leaves it.
+    Eigen::VectorXd step = solve_step(false);
+    if (length(Y + step) > kMaxChange) step = solve_step(true);
     // Largest t in (0, 1] with |Y + t step| <= kMaxChange: a quadratic in t.
     const Eigen::VectorXd Ms = gm.refine.JLJt * step;
     const double aa = step.dot(Ms), bb = 2.0 * Y.dot(Ms), cc = Y.dot(gm.refine.JLJt * Y) - kMaxChange * kMaxChange;
