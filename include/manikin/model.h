@@ -145,8 +145,9 @@ MNK_API int mnk_model_item_info_init(mnk_model_item_info *info, uint32_t version
 /* Describe size item `index` (info->version must be set). */
 MNK_API int mnk_model_item_describe(const mnk_model *model, size_t index, mnk_model_item_info *info);
 
-/* The range of size item `id` over the model's sample bodies of `gender` (an mnk_gender), in
- * the item's unit: the values a request may give without extrapolation. min or max may be NULL.
+/* The accepted range of size item `id` for `gender` (an mnk_gender), in the item's unit: the
+ * gender's train people's survey values and the tape's values on the model's sample bodies
+ * together; the values a request may give without extrapolation. min or max may be NULL.
  * MNK_ENOTFOUND for an unknown id, MNK_EINVAL for an invalid gender or a model without a shape. */
 MNK_API int mnk_model_item_range(const mnk_model *model, int gender, const char *id, double *min, double *max);
 
