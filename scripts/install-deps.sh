@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages manikin builds and tests with (run as root).
 # libopenblas0-serial: Debian's alternatives then give ARPACK and CHOLMOD OpenBLAS instead of the
-# reference BLAS (spectra about twice as fast; serial, so it adds no threads of its own).
+# reference BLAS (build/bench/spectrum_bench --benchmark_filter=MdsSingleShift: MDS k = 100 in
+# 0.87 s against 1.47 s, k = 500 in 24.8 s against 63.7 s; serial, so it adds no threads).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git ca-certificates
