@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
-#include "eval/rng.h"
+#include "core/splitmix64.h"
 #include "eval/subjects.h"
 #include "measure/items.h"
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/splitmix64.h"
 
 namespace mnk::linalg {
 
@@ -30,14 +31,8 @@ std::string arpack_message(const char* routine, int info) {
 // depend on its problem only; random rather than constant, so that no symmetry class of
 // eigenvectors is missed.
 void fill_start(std::vector<double>& resid) {
-  uint64_t state = 0x6A09E667F3BCC909ull;
-  for (double& x : resid) {
-    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    x = static_cast<double>(z >> 11) / 9007199254740992.0 - 0.5;
-  }
+  SplitMix64 rng(0x6A09E667F3BCC909ull);
+  for (double& x : resid) x = rng.centered_unit();
 }
 
 // One reverse-communication driver for both modes. mode 1: OP = A; mode 3: OP = (A - sB)^{-1} B.

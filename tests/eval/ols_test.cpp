@@ -9,7 +9,7 @@
 
 #include "eval/linear_fit.h"
 #include "eval/ols_baseline.h"
-#include "eval/rng.h"
+#include "core/splitmix64.h"
 #include "measure/items.h"
 
 namespace mnk::eval {
