@@ -174,6 +174,21 @@ void BM_FaceLaplacianSolve9(benchmark::State& state) {
 }
 BENCHMARK(BM_FaceLaplacianSolve9)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// The same in single precision, as the frame CG applies it.
+void BM_FaceLaplacianSolve9Single(benchmark::State& state) {
+  const Data& d = data(static_cast<int>(state.range(0)));
+  const auto& sys = d.topo->default_faces();
+  const mnk::linalg::RowMatrixXd B = mnk::linalg::RowMatrixXd::Random(sys.unknowns(), 9);
+  mnk::linalg::RowMatrixXd X;
+  mnk::linalg::SingleRows scratch;
+  for (auto _ : state) {
+    sys.row_solver().solve_permuted_single(B, X, scratch);
+    benchmark::DoNotOptimize(X.data());
+  }
+  set_size_label(state, d);
+}
+BENCHMARK(BM_FaceLaplacianSolve9Single)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -168,7 +168,8 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
   auto solve_frames = [&](const FaceSystem& sys, const FrameTargets& targets, FrameSolveStats* st) {
     if (opt.solver == FrameSolver::Gauged) {
       FrameSolveStats local_st;
-      auto X = solve_frames_gauged(topo, sys, T, targets, opt.gauged, cache_->frame_scratch, &local_st);
+      std::vector<Eigen::Matrix3d> X;
+      solve_frames_gauged(topo, sys, T, targets, opt.gauged, cache_->frame_scratch, X, &local_st);
       if (st) *st = local_st;
       if (local_st.converged) return X;
       if (!opt.direct_fallback)

@@ -9,7 +9,19 @@
 namespace mnk::iic {
 
 Eigen::Matrix3d relative_rotation(const Eigen::Vector3d& e_loc, double theta, double phi) {
-  return rotation(e_loc, theta) * rotation(Eigen::Vector3d::UnitZ(), phi);
+  // Rot(e, theta) Rot(z, phi) written out for an axis in the face's plane (e_z = 0), the one
+  // case decoding needs for every interior edge; any other axis takes the general product.
+  if (e_loc.z() != 0.0) return rotation(e_loc, theta) * rotation(Eigen::Vector3d::UnitZ(), phi);
+  const double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phi), sp = std::sin(phi);
+  const double ex = e_loc.x(), ey = e_loc.y(), k = 1.0 - ct;
+  // Columns of Rot(e, theta): Rodrigues with e e^T and [e]x of an in-plane axis.
+  const Eigen::Vector3d r0(ct + k * ex * ex, k * ex * ey, -st * ey);
+  const Eigen::Vector3d r1(k * ex * ey, ct + k * ey * ey, st * ex);
+  Eigen::Matrix3d T;
+  T.col(0) = cp * r0 + sp * r1;
+  T.col(1) = cp * r1 - sp * r0;
+  T.col(2) = Eigen::Vector3d(st * ey, -st * ex, ct);
+  return T;
 }
 
 Coordinates encode(const Topology& topology, const MatrixX3d& V) {

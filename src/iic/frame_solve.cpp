@@ -29,9 +29,12 @@ Frames weighted_soft_targets(const FaceSystem& sys, const FrameTargets& t, Eigen
   return out;
 }
 
-// Propagates G_L = G_R T (or G_R = G_L T^T) from the root along a spanning tree.
-Frames propagate(const IicTopology& topo, const Frames& T, int32_t root, const Eigen::Matrix3d& G_root) {
-  Frames G(at(static_cast<int32_t>(topo.topology().face_count())));
+// Propagates G_L = G_R T (or G_R = G_L T^T) from the root along a spanning tree into G, and
+// marks the tree's dual edges in `on_tree`: their residual rotation G_R T G_L^T is exactly I.
+void propagate(const IicTopology& topo, const Frames& T, int32_t root, const Eigen::Matrix3d& G_root, Frames& G,
+               std::vector<char>& on_tree) {
+  G.resize(at(static_cast<int32_t>(topo.topology().face_count())));
+  on_tree.assign(topo.dual().size(), 0);
   G[at(root)] = G_root;
   const std::vector<TreeStep> other = root == 0 ? std::vector<TreeStep>{} : topo.spanning_tree(root);
   const std::vector<TreeStep>& tree = root == 0 ? topo.default_tree() : other;
@@ -39,14 +42,13 @@ Frames propagate(const IicTopology& topo, const Frames& T, int32_t root, const E
     const Eigen::Matrix3d& Te = T[at(s.dual)];
     G[at(s.face)] = s.face_is_L ? Eigen::Matrix3d(G[at(s.parent)] * Te)
                                 : Eigen::Matrix3d(G[at(s.parent)] * Te.transpose());
+    on_tree[at(s.dual)] = 1;
   }
-  return G;
 }
 
-
-
-// Vectors of the gauged CG: one 3x3 matrix Y_i per free face, stored as row i (row-major
-// 3x3) of an n by 9 row-major matrix, so that the preconditioner solves all nine at once.
+// Vectors of the gauged CG: one 3x3 matrix Y_j per free face, stored as row j (row-major 3x3)
+// of an n by 9 row-major matrix in the factor's row order, so that the preconditioner solves
+// all nine columns at once without permuting copies.
 using Block = linalg::RowMatrixXd;
 using Map3 = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
 using CMap3 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
@@ -54,43 +56,73 @@ using CMap3 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
 inline CMap3 get(const Block& Y, Eigen::Index i) { return CMap3(Y.data() + 9 * i); }
 inline Map3 ref(Block& Y, Eigen::Index i) { return Map3(Y.data() + 9 * i); }
 
-// The gauged system sum ||Y_L - Y_R C_e||^2 + sum w ||Y_f - B_f||^2 over free faces and its
-// fixed-Laplacian preconditioner.
+// acc -= Y C for row-major 3x3 arrays, written out so that it inlines.
+inline void subtract_product(double* acc, const double* Y, const double* C) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) acc[3 * r + c] -= Y[3 * r] * C[c] + Y[3 * r + 1] * C[3 + c] + Y[3 * r + 2] * C[6 + c];
+}
+// The gauged system sum ||Y_L - Y_R C_k||^2 + sum w ||Y_f - B_f||^2 over free faces, applied
+// row by row (each row gathers its at most three neighbours: no scattered writes).
 struct GaugedSystem {
-  struct Link {
-    int32_t r, l;  // free indices
-    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> C;
-  };
-  std::vector<Link> links;  // dual edges with both faces free
-  Eigen::VectorXd diag;     // degree + soft weight
   const FaceSystem* sys = nullptr;
+  const double* blocks = nullptr;  // per slot (systems.h): C_k or C_k^T, row-major
+  Eigen::VectorXd diag;  // degree + soft weight, by row
 
   // out = A Y; returns <Y, A Y> (accumulated on the way, saving a pass over the vectors).
   double apply(const Block& Y, Block& out) const {
-    out = Y.array().colwise() * diag.array();
-    double yay = Y.cwiseProduct(out).sum();
-    for (const Link& k : links) {
-      const Eigen::Matrix3d YrC = get(Y, k.r) * k.C;
-      ref(out, k.l) -= YrC;
-      ref(out, k.r).noalias() -= get(Y, k.l) * k.C.transpose();
-      yay -= 2.0 * get(Y, k.l).cwiseProduct(YrC).sum();
+    const std::vector<int32_t>& start = sys->row_link_start();
+    const std::vector<int32_t>& neighbour = sys->row_neighbour();
+    const double* y = Y.data();
+    double* o = out.data();
+    double yay = 0;
+    for (Eigen::Index j = 0; j < diag.size(); ++j) {
+      const double* yj = y + 9 * j;
+      double acc[9];
+      for (int c = 0; c < 9; ++c) acc[c] = diag[j] * yj[c];
+      for (int32_t q = start[at(static_cast<int32_t>(j))]; q < start[at(static_cast<int32_t>(j)) + 1]; ++q)
+        subtract_product(acc, y + 9 * static_cast<Eigen::Index>(neighbour[at(q)]), blocks + 9 * static_cast<Eigen::Index>(q));
+      for (int c = 0; c < 9; ++c) {
+        o[9 * j + c] = acc[c];
+        yay += yj[c] * acc[c];
+      }
     }
     return yay;
   }
-  // Vectors are kept in the factor's row order, so the solve needs no permuting copies.
-  void precondition(const Block& R, Block& Z) const { sys->row_solver().solve_permuted(R, Z); }
+  // A applied to Y = I (every row the identity): row j is diag_j I minus its blocks, no products.
+  const Block& apply_to_identity(Block& out) const {
+    const std::vector<int32_t>& start = sys->row_link_start();
+    out.setZero(diag.size(), 9);
+    for (Eigen::Index j = 0; j < diag.size(); ++j) {
+      double* o = out.data() + 9 * j;
+      o[0] = o[4] = o[8] = diag[j];
+      for (int32_t q = start[at(static_cast<int32_t>(j))]; q < start[at(static_cast<int32_t>(j)) + 1]; ++q)
+        for (int c = 0; c < 9; ++c) o[c] -= blocks[9 * static_cast<Eigen::Index>(q) + c];
+    }
+    return out;
+  }
+  // z = P^-1 r, with r already in `single` (written there by the caller's pass over r).
+  // Single precision is plenty for a preconditioner (CG's tolerance is 1e-6 relative at the
+  // tightest default) and halves the memory traffic of the dominant sweeps.
+  void precondition(linalg::SingleRows& single) const {
+    sys->row_solver().solve_permuted_single_in_place(single);
+  }
 };
 
 }  // namespace
 
-Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const Frames& T,
-                           const FrameTargets& targets, const FrameSolveSettings& settings,
-                           FrameScratch& sc, FrameSolveStats* stats) {
+void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const Frames& T,
+                         const FrameTargets& targets, const FrameSolveSettings& settings, FrameScratch& sc,
+                         Frames& X, FrameSolveStats* stats) {
   const Pattern& p = sys.pattern();
   const std::vector<int32_t>& fi = sys.free_index();
+  const std::vector<int32_t>& row = sys.factor_row();
   const std::vector<DualEdge>& dual = topo.dual();
   const Eigen::Index nf = topo.topology().face_count();
   const Eigen::Index n = sys.unknowns();
+  auto slot = [&](int32_t face) {
+    const int32_t i = fi[at(face)];
+    return i < 0 ? -1 : row[at(i)];
+  };
   FrameSolveStats st;
 
   // 1. Initial gauge by propagation from a constrained face (or face 0 with the identity).
@@ -103,123 +135,158 @@ Frames solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const
     root = p.soft[0];
     G_root = orthonormalize(targets.soft[0], Orthonormalization::SVD);
   }
-  Frames G = targets.gauge ? *targets.gauge : propagate(topo, T, root, G_root);
+  Frames& G = sc.gauge;
+  if (targets.gauge) G = *targets.gauge;
+  else propagate(topo, T, root, G_root, G, sc.on_tree);
   for (std::size_t h = 0; h < p.hard.size(); ++h) G[at(p.hard[h])] = targets.hard[h];
+  // Until the first gauge step moves G, tree edges have no residual (unless a second hard face
+  // overwrote a propagated frame), so that step visits only the other third of the edges.
+  bool skip_tree = !targets.gauge && p.hard.size() <= 1;
 
   // Soft targets (sum of w * H per free face) and their rotation part for the gauge steps.
-  const Frames soft_sum = weighted_soft_targets(sys, targets, nf);
+  const bool has_soft = p.uniform > 0 || !p.soft.empty();
+  const Frames soft_sum = has_soft ? weighted_soft_targets(sys, targets, nf) : Frames{};
   const Eigen::VectorXd& w_soft = sys.soft_weight();
 
   // 2. Gauss-Newton on the rotations: min sum ||r_L - r_R - w_e||^2 (+ soft), G <- exp(r) G.
-  linalg::RowMatrixXd rhs(n, 3);
+  Block& rhs = sc.steps;
+  Block& rhs_solved = sc.steps_solved;
   for (int step = 0; step < (targets.gauge ? 0 : settings.gauge_steps); ++step) {
-    rhs.setZero();
+    rhs.setZero(n, 3);
     double worst = 0;
     for (std::size_t d = 0; d < dual.size(); ++d) {
+      if (skip_tree && sc.on_tree[d]) continue;
       const DualEdge& de = dual[d];
       const Eigen::Vector3d w = rotation_log(G[at(de.R)] * T[d] * G[at(de.L)].transpose());
       worst = std::max(worst, w.norm());
-      const int32_t r = fi[at(de.R)], l = fi[at(de.L)];
+      const int32_t r = slot(de.R), l = slot(de.L);
       if (l >= 0) rhs.row(l) += w.transpose();
       if (r >= 0) rhs.row(r) -= w.transpose();
     }
-    for (Eigen::Index f = 0; f < nf; ++f) {
+    for (Eigen::Index f = 0; has_soft && f < nf; ++f) {
       const int32_t i = fi[at(static_cast<int32_t>(f))];
       if (i < 0 || w_soft[i] == 0) continue;
       // The weighted mean target's rotation pulls G_f toward it.
       const Eigen::Matrix3d H = orthonormalize(soft_sum[at(i)] / w_soft[i], Orthonormalization::SVD);
-      rhs.row(i) += w_soft[i] * rotation_log(H * G[at(static_cast<int32_t>(f))].transpose()).transpose();
+      rhs.row(row[at(i)]) += w_soft[i] * rotation_log(H * G[at(static_cast<int32_t>(f))].transpose()).transpose();
     }
+    skip_tree = false;
     if (worst < 1e-13) break;
-    sys.solve_rows_in_place(rhs);
+    // The gauge only has to be near the solution: a single-precision solve is plenty.
+    sys.row_solver().solve_permuted_single(rhs, rhs_solved, sc.single);
     for (Eigen::Index f = 0; f < nf; ++f) {
-      const int32_t i = fi[at(static_cast<int32_t>(f))];
-      if (i >= 0) G[at(static_cast<int32_t>(f))] = rotation_exp(rhs.row(i).transpose()) * G[at(static_cast<int32_t>(f))];
+      const int32_t j = slot(static_cast<int32_t>(f));
+      if (j >= 0) G[at(static_cast<int32_t>(f))] = rotation_exp(rhs_solved.row(j).transpose()) * G[at(static_cast<int32_t>(f))];
     }
     ++st.gauge_steps;
   }
 
-  // 3. CG on the exact system in the gauge: unknowns Y_i (X_f = Y_f G_f), connection
-  //    C_e = G_R T_e G_L^T; hard faces have Y = H G^T = I.
-  // Unknown i lives at row pos[i] of the CG vectors (the preconditioner factor's order).
-  const std::vector<int>& perm = sys.row_solver().permutation();
-  std::vector<int32_t> pos(perm.size());
-  for (std::size_t j = 0; j < perm.size(); ++j) pos[at(perm[j])] = static_cast<int32_t>(j);
-  auto slot = [&](int32_t i) { return i < 0 ? -1 : pos[at(i)]; };
+  // 3. CG on the exact system in the gauge: unknowns Y (X_f = Y_f G_f), connections
+  //    C_k = G_R T_k G_L^T; hard faces have Y = H G^T = I.
+  const std::vector<int32_t>& free_links = sys.free_links();
+  const std::vector<int32_t>& link_slots = sys.link_slots();
+  sc.blocks.resize(9 * link_slots.size());
+  for (std::size_t k = 0; k < free_links.size(); ++k) {
+    const DualEdge& de = dual[at(free_links[k])];
+    const Eigen::Matrix3d C = G[at(de.R)] * T[at(free_links[k])] * G[at(de.L)].transpose();
+    Map3(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * k])) = C;
+    Map3(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * k + 1])) = C.transpose();
+  }
   GaugedSystem gs;
   gs.sys = &sys;
+  gs.blocks = sc.blocks.data();
   gs.diag.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) gs.diag[pos[at(static_cast<int32_t>(i))]] = sys.degree()[i] + w_soft[i];
-  gs.links.reserve(dual.size());
+  for (Eigen::Index i = 0; i < n; ++i) gs.diag[row[at(static_cast<int32_t>(i))]] = sys.degree()[i] + w_soft[i];
   Block& b = sc.b;
   b.setZero(n, 9);
-  for (Eigen::Index f = 0; f < nf; ++f) {
+  for (Eigen::Index f = 0; has_soft && f < nf; ++f) {
     const int32_t i = fi[at(static_cast<int32_t>(f))];
-    if (i >= 0 && w_soft[i] != 0) ref(b, slot(i)) += soft_sum[at(i)] * G[at(static_cast<int32_t>(f))].transpose();
-  }
-  for (int32_t d : sys.free_links()) {
-    const int32_t r = slot(fi[at(dual[at(d)].R)]), l = slot(fi[at(dual[at(d)].L)]);
-    gs.links.push_back({r, l, G[at(dual[at(d)].R)] * T[at(d)] * G[at(dual[at(d)].L)].transpose()});
+    if (i >= 0 && w_soft[i] != 0) ref(b, row[at(i)]) += soft_sum[at(i)] * G[at(static_cast<int32_t>(f))].transpose();
   }
   for (std::size_t d = 0; d < dual.size(); ++d) {  // edges to hard faces feed the right-hand side
-    const int32_t r = slot(fi[at(dual[d].R)]), l = slot(fi[at(dual[d].L)]);
+    const int32_t r = slot(dual[d].R), l = slot(dual[d].L);
     if ((r >= 0) == (l >= 0)) continue;
     const Eigen::Matrix3d C = G[at(dual[d].R)] * T[d] * G[at(dual[d].L)].transpose();
     if (r >= 0) ref(b, r) += C.transpose();
     else ref(b, l) += C;
   }
 
-  Block &y = sc.y, &res = sc.res, &z = sc.z, &dir = sc.dir, &Ad = sc.Ad;
+  // Preconditioned CG, with its vector updates fused into as few passes as possible: the
+  // residual's update also writes its single-precision copy for the preconditioner, which
+  // solves it in place, and z stays in single precision.
+  Block &y = sc.y, &res = sc.res, &dir = sc.dir, &Ad = sc.Ad;
+  linalg::SingleRows& z = sc.single;
   y.setZero(n, 9);
-  res.resize(n, 9);
-  z.resize(n, 9);
   dir.resize(n, 9);
   Ad.resize(n, 9);
+  z.resize(n, 9);
+  const Eigen::Index zs = z.stride();
   for (Eigen::Index i = 0; i < n; ++i) ref(y, i).setIdentity();
-  gs.apply(y, Ad);
-  res = b - Ad;
+  res = b - gs.apply_to_identity(Ad);
   const double bnorm = b.norm();
   double rnorm = res.norm();
   const double goal = settings.tolerance * (bnorm > 0 ? bnorm : 1.0);
+  // rz = <r, z> and dir = z + beta dir in two passes over the rows.
+  auto rz_of = [&] {
+    double rz = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double* r = res.data() + 9 * i;
+      const float* zi = z.values.data() + zs * i;
+      for (int c = 0; c < 9; ++c) rz += r[c] * static_cast<double>(zi[c]);
+    }
+    return rz;
+  };
+  auto update_direction = [&](double beta) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double* d = dir.data() + 9 * i;
+      const float* zi = z.values.data() + zs * i;
+      for (int c = 0; c < 9; ++c) d[c] = static_cast<double>(zi[c]) + beta * d[c];
+    }
+  };
   if (rnorm > goal) {
-    gs.precondition(res, z);
-    dir = z;
-    double rz = res.cwiseProduct(z).sum();
-    const Eigen::Index len = n * 9;
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (int c = 0; c < 9; ++c) z.values[static_cast<std::size_t>(zs * i + c)] = static_cast<float>(res(i, c));
+    gs.precondition(z);
+    double rz = rz_of();
+    update_direction(0.0);
     while (st.iterations < settings.max_iterations) {
-      const double alpha = rz / gs.apply(dir, Ad);
-      // One pass: y += alpha dir, res -= alpha Ad, |res|^2.
-      double* py = y.data();
-      double* pr = res.data();
-      const double* pd = dir.data();
-      const double* pa = Ad.data();
+      const double dad = gs.apply(dir, Ad);
+      const double alpha = rz / dad;
+      // One pass: y += alpha dir, res -= alpha Ad, |res|^2, and res into z for the solve.
       double rr = 0;
-      for (Eigen::Index q = 0; q < len; ++q) {
-        py[q] += alpha * pd[q];
-        pr[q] -= alpha * pa[q];
-        rr += pr[q] * pr[q];
+      for (Eigen::Index i = 0; i < n; ++i) {
+        double* py = y.data() + 9 * i;
+        double* pr = res.data() + 9 * i;
+        const double* pd = dir.data() + 9 * i;
+        const double* pa = Ad.data() + 9 * i;
+        float* zi = z.values.data() + zs * i;
+        for (int c = 0; c < 9; ++c) {
+          py[c] += alpha * pd[c];
+          pr[c] -= alpha * pa[c];
+          rr += pr[c] * pr[c];
+          zi[c] = static_cast<float>(pr[c]);
+        }
       }
       ++st.iterations;
       rnorm = std::sqrt(rr);
       if (rnorm <= goal) break;
-      gs.precondition(res, z);
-      const double rz_new = res.cwiseProduct(z).sum();
+      gs.precondition(z);
+      const double rz_new = rz_of();
       const double beta = rz_new / rz;
       rz = rz_new;
-      dir = z + beta * dir;
+      update_direction(beta);
     }
   }
   st.relative_residual = rnorm / (bnorm > 0 ? bnorm : 1.0);
   st.converged = rnorm <= goal;
   if (stats) *stats = st;
 
-  Frames X(at(static_cast<int32_t>(nf)));
+  X.resize(at(static_cast<int32_t>(nf)));
   for (Eigen::Index f = 0; f < nf; ++f) {
-    const int32_t i = fi[at(static_cast<int32_t>(f))];
-    X[at(static_cast<int32_t>(f))] = i >= 0 ? Eigen::Matrix3d(get(y, slot(i)) * G[at(static_cast<int32_t>(f))])
-                                            : G[at(static_cast<int32_t>(f))];
+    const int32_t j = slot(static_cast<int32_t>(f));
+    X[at(static_cast<int32_t>(f))] =
+        j >= 0 ? Eigen::Matrix3d(get(y, j) * G[at(static_cast<int32_t>(f))]) : G[at(static_cast<int32_t>(f))];
   }
-  return X;
 }
 
 Frames DirectFrameSolver::solve(const IicTopology& topo, const FaceSystem& sys, const Frames& T,

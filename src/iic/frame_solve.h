@@ -45,17 +45,20 @@ struct FrameSolveStats {
   bool converged = false;
 };
 
-// Vectors of the gauged CG, kept by a decoder so that repeated decodes do not allocate.
+// Memory of the gauged solve (gauge rotations, connections, CG vectors), kept by a decoder so
+// that repeated decodes do not allocate.
 struct FrameScratch {
-  linalg::RowMatrixXd y, res, z, dir, Ad, b;
+  std::vector<Eigen::Matrix3d> gauge;
+  std::vector<char> on_tree;  // dual edges of the propagation's spanning tree
+  std::vector<double> blocks;  // the operator's off-diagonal blocks, 9 values row-major each
+  linalg::RowMatrixXd y, res, dir, Ad, b, steps, steps_solved;
+  linalg::SingleRows single;  // the preconditioner's single-precision rows
 };
 
-// The unnormalized LS frames X (one per face). Hard faces get their targets.
-std::vector<Eigen::Matrix3d> solve_frames_gauged(const IicTopology& topo, const FaceSystem& system,
-                                                 const std::vector<Eigen::Matrix3d>& T,
-                                                 const FrameTargets& targets,
-                                                 const FrameSolveSettings& settings,
-                                                 FrameScratch& scratch, FrameSolveStats* stats);
+// The unnormalized LS frames into X (one per face). Hard faces get their targets.
+void solve_frames_gauged(const IicTopology& topo, const FaceSystem& system, const std::vector<Eigen::Matrix3d>& T,
+                         const FrameTargets& targets, const FrameSolveSettings& settings, FrameScratch& scratch,
+                         std::vector<Eigen::Matrix3d>& X, FrameSolveStats* stats);
 
 // Keeps the symbolic analysis of the last pattern it saw.
 class DirectFrameSolver {

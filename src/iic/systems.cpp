@@ -90,8 +90,10 @@ FaceSystem::FaceSystem(const Topology& topology, const std::vector<DualEdge>& du
   for (Eigen::Index i = 0; i < n_free_; ++i) t.emplace_back(i, i, degree_[i]);
   factorize(t);
   const std::vector<int>& perm = rows_.permutation();
-  std::vector<int32_t> pos(perm.size());
+  std::vector<int32_t>& pos = factor_row_;
+  pos.resize(perm.size());
   for (std::size_t j = 0; j < perm.size(); ++j) pos[static_cast<std::size_t>(perm[j])] = static_cast<int32_t>(j);
+  auto row_of = [&](int32_t face) { return pos[static_cast<std::size_t>(free_index_[static_cast<std::size_t>(face)])]; };
   std::vector<std::pair<int32_t, int32_t>> keyed;
   for (std::size_t d = 0; d < dual.size(); ++d) {
     const int32_t r = free_index_[static_cast<std::size_t>(dual[d].R)], l = free_index_[static_cast<std::size_t>(dual[d].L)];
@@ -100,6 +102,25 @@ FaceSystem::FaceSystem(const Topology& topology, const std::vector<DualEdge>& du
   std::sort(keyed.begin(), keyed.end());
   free_links_.reserve(keyed.size());
   for (const auto& kd : keyed) free_links_.push_back(kd.second);
+
+  row_link_start_.assign(static_cast<std::size_t>(n_free_) + 1, 0);
+  for (int32_t d : free_links_) {
+    ++row_link_start_[static_cast<std::size_t>(row_of(dual[static_cast<std::size_t>(d)].L)) + 1];
+    ++row_link_start_[static_cast<std::size_t>(row_of(dual[static_cast<std::size_t>(d)].R)) + 1];
+  }
+  for (Eigen::Index j = 0; j < n_free_; ++j)
+    row_link_start_[static_cast<std::size_t>(j) + 1] += row_link_start_[static_cast<std::size_t>(j)];
+  row_neighbour_.resize(2 * free_links_.size());
+  link_slots_.resize(2 * free_links_.size());
+  std::vector<int32_t> next(row_link_start_.begin(), row_link_start_.end() - 1);
+  for (std::size_t k = 0; k < free_links_.size(); ++k) {
+    const DualEdge& de = dual[static_cast<std::size_t>(free_links_[k])];
+    const int32_t r = row_of(de.R), l = row_of(de.L);
+    link_slots_[2 * k] = next[static_cast<std::size_t>(l)]++;
+    link_slots_[2 * k + 1] = next[static_cast<std::size_t>(r)]++;
+    row_neighbour_[static_cast<std::size_t>(link_slots_[2 * k])] = r;
+    row_neighbour_[static_cast<std::size_t>(link_slots_[2 * k + 1])] = l;
+  }
 }
 
 VertexSystem::VertexSystem(const Topology& topology, Pattern pattern)

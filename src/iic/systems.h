@@ -77,10 +77,20 @@ class FaceSystem : public IndexedSystem {
   // Dual edges with both faces free, ordered by their L face's row in the factor's order, so
   // that a sweep over them touches the frame CG's vectors nearly in sequence.
   const std::vector<int32_t>& free_links() const { return free_links_; }
+  // Row of each unknown in the factor's order, where the frame CG keeps its vectors.
+  const std::vector<int32_t>& factor_row() const { return factor_row_; }
+
+  // The off-diagonal blocks of the frame CG's operator, by row (factor order): row j's blocks
+  // are the slots row_link_start()[j] .. row_link_start()[j + 1] - 1, and row_neighbour()[q]
+  // is the row that slot q's block multiplies. Free link k (free_links()[k]) has two slots:
+  // link_slots()[2k] in its L row (block C_k) and link_slots()[2k + 1] in its R row (C_k^T).
+  const std::vector<int32_t>& row_link_start() const { return row_link_start_; }
+  const std::vector<int32_t>& row_neighbour() const { return row_neighbour_; }
+  const std::vector<int32_t>& link_slots() const { return link_slots_; }
 
  private:
   Eigen::VectorXd degree_;
-  std::vector<int32_t> free_links_;
+  std::vector<int32_t> free_links_, factor_row_, row_link_start_, row_neighbour_, link_slots_;
 };
 
 class VertexSystem : public IndexedSystem {

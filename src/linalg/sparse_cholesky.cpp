@@ -1,5 +1,6 @@
 #include "linalg/sparse_cholesky.h"
 
+#include <type_traits>
 #include <string>
 
 #include "core/error.h"
@@ -246,32 +247,33 @@ double SparseCholesky::analyzed_factor_nonzeros() const { return -1.0; }
 
 namespace {
 
-// y_j -= sum_q v_q y_{idx_q} over the entries of row/column j, for rows of K doubles.
+// y_j -= sum_q v_q y_{idx_q} over the entries of row/column j, for rows of K values of type S.
 // The first sweep may read its right-hand side from `src` (src == y: in place).
-template <int K>
+template <int K, class S>
 void gather_sweep(Eigen::Index n, Eigen::Index kk, const std::vector<int>& ptr, const std::vector<int>& idx,
-                  const std::vector<double>& val, double* y, bool forward, const double* src) {
+                  const std::vector<S>& val, S* y, bool forward, const S* src) {
   const Eigen::Index k = K > 0 ? K : kk;
   for (Eigen::Index step = 0; step < n; ++step) {
     const Eigen::Index j = forward ? step : n - 1 - step;
-    double* yj = y + j * k;
-    const double* sj = src + j * k;
+    S* yj = y + j * k;
+    const S* sj = src + j * k;
     const int q0 = ptr[static_cast<std::size_t>(j)], q1 = ptr[static_cast<std::size_t>(j) + 1];
     if constexpr (K > 0) {
-      double acc[K];
-      for (int c = 0; c < K; ++c) acc[c] = sj[c];
-      for (int q = q0; q < q1; ++q) {
-        const double* yi = y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * K;
-        const double v = val[static_cast<std::size_t>(q)];
-        for (int c = 0; c < K; ++c) acc[c] -= v * yi[c];
-      }
-      for (int c = 0; c < K; ++c) yj[c] = acc[c];
+      // Fixed-size Eigen rows: the row update is SIMD across the K values (left to itself the
+      // compiler may vectorize across q instead, with gathers, which is several times slower).
+      using Row = Eigen::Array<S, K, 1>;
+      Row acc = Eigen::Map<const Row>(sj);
+      for (int q = q0; q < q1; ++q)
+        acc -= val[static_cast<std::size_t>(q)] *
+               Eigen::Map<const Row>(y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * K);
+      Eigen::Map<Row> out(yj);
+      out = acc;
     } else {
       if (sj != yj)
         for (Eigen::Index c = 0; c < k; ++c) yj[c] = sj[c];
       for (int q = q0; q < q1; ++q) {
-        const double* yi = y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * k;
-        const double v = val[static_cast<std::size_t>(q)];
+        const S* yi = y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * k;
+        const S v = val[static_cast<std::size_t>(q)];
         for (Eigen::Index c = 0; c < k; ++c) yj[c] -= v * yi[c];
       }
     }
@@ -284,12 +286,12 @@ void ldlt_row_sweep(Eigen::Index n, Eigen::Index k, const std::vector<int>& rowp
                     const std::vector<double>& rvalues, const std::vector<int>& colptr,
                     const std::vector<int>& rowind, const std::vector<double>& values, const Eigen::VectorXd& d,
                     double* y, const double* src) {
-  gather_sweep<K>(n, k, rowptr, colind, rvalues, y, true, src);
+  gather_sweep<K, double>(n, k, rowptr, colind, rvalues, y, true, src);
   for (Eigen::Index j = 0; j < n; ++j) {
     const double inv = 1.0 / d[j];
     for (Eigen::Index c = 0; c < k; ++c) y[j * k + c] *= inv;
   }
-  gather_sweep<K>(n, k, colptr, rowind, values, y, false, y);
+  gather_sweep<K, double>(n, k, colptr, rowind, values, y, false, y);
 }
 
 }  // namespace
@@ -307,6 +309,40 @@ void LdltRowSolver::build_rows() {
       colind_[static_cast<std::size_t>(at)] = static_cast<int>(j);
       rvalues_[static_cast<std::size_t>(at)] = values_[static_cast<std::size_t>(q)];
     }
+  values_single_.assign(values_.begin(), values_.end());
+  rvalues_single_.assign(rvalues_.begin(), rvalues_.end());
+  dinv_single_.resize(static_cast<std::size_t>(n_));
+  for (Eigen::Index j = 0; j < n_; ++j) dinv_single_[static_cast<std::size_t>(j)] = static_cast<float>(1.0 / d_[j]);
+}
+
+void LdltRowSolver::solve_permuted_single_in_place(SingleRows& B) const {
+  if (B.rows != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
+  const Eigen::Index kp = B.stride();
+  float* y = B.values.data();
+  auto run = [&](auto K) {
+    constexpr int kK = decltype(K)::value;
+    gather_sweep<kK, float>(n_, kp, rowptr_, colind_, rvalues_single_, y, true, y);
+    for (Eigen::Index j = 0; j < n_; ++j) {
+      const float inv = dinv_single_[static_cast<std::size_t>(j)];
+      for (Eigen::Index c = 0; c < kp; ++c) y[j * kp + c] *= inv;
+    }
+    gather_sweep<kK, float>(n_, kp, colptr_, rowind_, values_single_, y, false, y);
+  };
+  if (kp == 12) run(std::integral_constant<int, 12>{});
+  else if (kp == 4) run(std::integral_constant<int, 4>{});
+  else run(std::integral_constant<int, 0>{});
+}
+
+void LdltRowSolver::solve_permuted_single(const RowMatrixXd& B, RowMatrixXd& X, SingleRows& y) const {
+  if (B.rows() != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
+  const Eigen::Index k = B.cols();
+  y.resize(n_, k);
+  for (Eigen::Index j = 0; j < n_; ++j)
+    for (Eigen::Index c = 0; c < k; ++c) y.row(j)[c] = static_cast<float>(B(j, c));
+  solve_permuted_single_in_place(y);
+  X.resize(n_, k);
+  for (Eigen::Index j = 0; j < n_; ++j)
+    for (Eigen::Index c = 0; c < k; ++c) X(j, c) = y.row(j)[c];
 }
 
 void LdltRowSolver::solve(const RowMatrixXd& B, RowMatrixXd& X, RowMatrixXd& Y) const {

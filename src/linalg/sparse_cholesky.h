@@ -30,6 +30,22 @@ class SolveWorkspace {
 
 using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// Row-major single-precision right-hand sides, rows padded to a multiple of 4 floats so that
+// every row update is whole SIMD vectors.
+struct SingleRows {
+  std::vector<float> values;
+  Eigen::Index rows = 0, cols = 0;
+  static Eigen::Index stride_for(Eigen::Index cols) { return (cols + 3) / 4 * 4; }
+  Eigen::Index stride() const { return stride_for(cols); }
+  void resize(Eigen::Index n, Eigen::Index k) {
+    rows = n;
+    cols = k;
+    values.assign(static_cast<std::size_t>(n * stride_for(k)), 0.0f);
+  }
+  float* row(Eigen::Index j) { return values.data() + j * stride(); }
+  const float* row(Eigen::Index j) const { return values.data() + j * stride(); }
+};
+
 // A factorization P A P^T = L D L^T copied out of a SparseCholesky into plain arrays, solved
 // against row-major right-hand sides: one pass over L serves all k columns with contiguous
 // k-wide row updates, which beats k column solves when k is around 4 to 16. Immutable, so solves
@@ -46,6 +62,12 @@ class LdltRowSolver {
   void solve_permuted_in_place(Eigen::Ref<RowMatrixXd> B) const;
   // X = A^{-1} B in the factor's order, into X (resized; must not alias B): no copy of B.
   void solve_permuted(const RowMatrixXd& B, RowMatrixXd& X) const;
+  // The same in single precision (a float copy of L and D, float sweeps): X = A^{-1} B to about
+  // 1e-6 relative, at roughly half the memory traffic. Meant for preconditioners, where that
+  // accuracy is plenty; `scratch` is reused between calls.
+  void solve_permuted_single(const RowMatrixXd& B, RowMatrixXd& X, SingleRows& scratch) const;
+  // In place on single-precision rows (B.cols columns, B.stride() floats per row).
+  void solve_permuted_single_in_place(SingleRows& B) const;
   const std::vector<int>& permutation() const { return perm_; }
   Eigen::Index rows() const { return n_; }
 
@@ -61,6 +83,7 @@ class LdltRowSolver {
   std::vector<int> colptr_, rowind_, rowptr_, colind_;
   std::vector<double> values_, rvalues_;
   Eigen::VectorXd d_;
+  std::vector<float> values_single_, rvalues_single_, dinv_single_;  // for solve_permuted_single
 };
 
 class SparseCholesky {

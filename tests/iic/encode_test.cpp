@@ -35,6 +35,17 @@ TEST(IicEncode, ConventionsHoldOnEveryInteriorEdge) {
   }
 }
 
+// Decoding builds T for in-plane axes (z exactly 0) by a closed form; it must equal eq. 4.4's
+// product of the two rotations.
+TEST(IicEncode, RelativeRotationOfAnInPlaneAxisIsTheProductOfItsRotations) {
+  for (int k = 0; k < 200; ++k) {
+    const double a = 0.0317 * k * k, theta = -M_PI + 0.0313 * k, phi = 0.0311 * k;
+    const Eigen::Vector3d e(std::cos(a), std::sin(a), 0.0);
+    const Eigen::Matrix3d expected = iic::rotation(e, theta) * iic::rotation(Eigen::Vector3d::UnitZ(), phi);
+    EXPECT_LE((iic::relative_rotation(e, theta, phi) - expected).norm(), 1e-14) << k;
+  }
+}
+
 TEST(IicEncode, ThetaIsNegativeWhereConvex) {
   const TriMesh m = icosphere(2);
   const Topology topo(m.F, m.V.rows());

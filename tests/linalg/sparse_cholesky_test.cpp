@@ -86,5 +86,26 @@ TEST(SparseCholesky, RowSolverMatchesColumnSolves) {
   EXPECT_THROW(rows.solve_in_place(wrong), InvalidInputError);
 }
 
+// The single-precision solve (a preconditioner) agrees with the double one to float accuracy,
+// for padded (3, 9 columns) and unpadded (4) rows.
+TEST(SparseCholesky, SinglePrecisionRowSolveIsAccurateToFloatPrecision) {
+  const SparseMatrix A = shifted_grid_laplacian(30, 0.05);
+  SparseCholesky chol;
+  chol.compute(A);
+  const LdltRowSolver rows = chol.row_solver();
+  SingleRows scratch;
+  for (int k : {3, 4, 9}) {
+    const RowMatrixXd B = RowMatrixXd::Random(A.rows(), k);
+    RowMatrixXd X, Xs;
+    rows.solve_permuted(B, X);
+    rows.solve_permuted_single(B, Xs, scratch);
+    EXPECT_LT((Xs - X).norm(), 1e-5 * X.norm()) << k << " columns";
+    EXPECT_GT((Xs - X).norm(), 0.0) << "the solve should really run in single precision";
+    EXPECT_EQ(scratch.stride(), (k + 3) / 4 * 4);
+  }
+  RowMatrixXd wrong = RowMatrixXd::Ones(5, 2), out;
+  EXPECT_THROW(rows.solve_permuted_single(wrong, out, scratch), InvalidInputError);
+}
+
 }  // namespace
 }  // namespace mnk::linalg
