@@ -1,6 +1,7 @@
 #include "iic/decode.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -56,6 +57,10 @@ Pattern make_pattern(const std::vector<Handle>& handles, Eigen::Index limit, con
 struct Decoder::Cache {
   linalg::SolveWorkspace ws;
   FrameScratch frame_scratch;
+  // Per-decode arrays of a few MB each, kept so that repeated decodes neither allocate nor
+  // touch fresh pages.
+  std::vector<std::array<Eigen::Vector3d, 3>> local;
+  std::vector<Eigen::Matrix3d> T, X;
   std::vector<std::unique_ptr<FaceSystem>> faces;
   std::vector<std::unique_ptr<VertexSystem>> vertices;
   DirectFrameSolver direct;
@@ -150,14 +155,16 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
 
   // Triangles from their lengths, and the relative rotations T_e of eq. 4.4.
   const MatrixX3i& FE = top.face_edges();
-  std::vector<std::array<Eigen::Vector3d, 3>> local(at(top.face_count()));
+  std::vector<std::array<Eigen::Vector3d, 3>>& local = cache_->local;
+  local.resize(at(top.face_count()));
   for (Eigen::Index f = 0; f < top.face_count(); ++f) {
     bool flat = false;
     local[at(f)] = local_edge_vectors(Eigen::Vector3d(x(FE(f, 0), 0), x(FE(f, 1), 0), x(FE(f, 2), 0)), &flat);
     rep.flat_triangles += flat ? 1 : 0;
   }
   const std::vector<DualEdge>& dual = topo.dual();
-  std::vector<Eigen::Matrix3d> T(dual.size());
+  std::vector<Eigen::Matrix3d>& T = cache_->T;
+  T.resize(dual.size());
   for (std::size_t d = 0; d < dual.size(); ++d) {
     const Eigen::Vector3d& r_edge = local[at(dual[d].R)][static_cast<std::size_t>(dual[d].kR)];
     const double len = r_edge.norm();
@@ -165,13 +172,13 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
     T[d] = relative_rotation(e_loc, x(dual[d].edge, 1), x(dual[d].edge, 2));
   }
 
-  auto solve_frames = [&](const FaceSystem& sys, const FrameTargets& targets, FrameSolveStats* st) {
+  auto solve_frames = [&](const FaceSystem& sys, const FrameTargets& targets, FrameSolveStats* st,
+                          std::vector<Eigen::Matrix3d>& X) {
     if (opt.solver == FrameSolver::Gauged) {
       FrameSolveStats local_st;
-      std::vector<Eigen::Matrix3d> X;
       solve_frames_gauged(topo, sys, T, targets, opt.gauged, cache_->frame_scratch, X, &local_st);
       if (st) *st = local_st;
-      if (local_st.converged) return X;
+      if (local_st.converged) return;
       if (!opt.direct_fallback)
         throw ConvergenceError("IIC frame solve: CG stopped at relative residual " +
                                std::to_string(local_st.relative_residual) + " after " +
@@ -180,13 +187,14 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
       throw InvalidInputError("unknown frame solver");
     }
     rep.used_direct = true;
-    return cache_->direct.solve(topo, sys, T, targets);
+    X = cache_->direct.solve(topo, sys, T, targets);
   };
   auto orthonormalize_all = [&](std::vector<Eigen::Matrix3d>& X) {
     for (auto& M : X) M = orthonormalize(M, opt.orthonormalization);
   };
 
-  std::vector<Eigen::Matrix3d> X = solve_frames(fsys, ft, &rep.frames);
+  std::vector<Eigen::Matrix3d>& X = cache_->X;
+  solve_frames(fsys, ft, &rep.frames, X);
   orthonormalize_all(X);
   for (std::size_t h = 0; h < fp.hard.size(); ++h) X[at(fp.hard[h])] = ft.hard[h];
   MatrixX3d V = solve_vertices(top, vsys, X, local, pt, cache_->ws);
@@ -208,7 +216,8 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
           current[at(f)] = X[at(f)];  // a collapsed face keeps its previous frame
         }
       }
-      std::vector<Eigen::Matrix3d> Xr = solve_frames(rsys, rt, nullptr);
+      std::vector<Eigen::Matrix3d> Xr;
+      solve_frames(rsys, rt, nullptr, Xr);
       orthonormalize_all(Xr);
       for (std::size_t h = 0; h < fp.hard.size(); ++h) Xr[at(fp.hard[h])] = ft.hard[h];
       MatrixX3d Vr = solve_vertices(top, vsys, Xr, local, pt, cache_->ws);
