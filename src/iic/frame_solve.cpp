@@ -56,16 +56,21 @@ using CMap3 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>;
 inline CMap3 get(const Block& Y, Eigen::Index i) { return CMap3(Y.data() + 9 * i); }
 inline Map3 ref(Block& Y, Eigen::Index i) { return Map3(Y.data() + 9 * i); }
 
-// acc -= Y C for row-major 3x3 arrays, written out so that it inlines.
-inline void subtract_product(double* acc, const double* Y, const double* C) {
+// acc -= Y (I + D) for row-major 3x3 arrays (Y double, D float), written out so that it inlines.
+inline void subtract_product(double* acc, const double* Y, const float* D) {
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) acc[3 * r + c] -= Y[3 * r] * C[c] + Y[3 * r + 1] * C[3 + c] + Y[3 * r + 2] * C[6 + c];
+    for (int c = 0; c < 3; ++c)
+      acc[3 * r + c] -= Y[3 * r + c] + Y[3 * r] * static_cast<double>(D[c]) +
+                        Y[3 * r + 1] * static_cast<double>(D[3 + c]) + Y[3 * r + 2] * static_cast<double>(D[6 + c]);
 }
 // The gauged system sum ||Y_L - Y_R C_k||^2 + sum w ||Y_f - B_f||^2 over free faces, applied
 // row by row (each row gathers its at most three neighbours: no scattered writes).
 struct GaugedSystem {
   const FaceSystem* sys = nullptr;
-  const double* blocks = nullptr;  // per slot (systems.h): C_k or C_k^T, row-major
+  // Per slot (systems.h): the block C_k or C_k^T as D = C - I, row-major. In the gauge C is
+  // close to I, so D is small and single precision stores it with an absolute error far below
+  // the CG's tolerance, at half the memory traffic of the operator's dominant stream.
+  const float* blocks = nullptr;
   Eigen::VectorXd diag;  // degree + soft weight, by row
 
   // out = A Y; returns <Y, A Y> (accumulated on the way, saving a pass over the vectors).
@@ -96,7 +101,7 @@ struct GaugedSystem {
       double* o = out.data() + 9 * j;
       o[0] = o[4] = o[8] = diag[j];
       for (int32_t q = start[at(static_cast<int32_t>(j))]; q < start[at(static_cast<int32_t>(j)) + 1]; ++q)
-        for (int c = 0; c < 9; ++c) o[c] -= blocks[9 * static_cast<Eigen::Index>(q) + c];
+        for (int c = 0; c < 9; ++c) o[c] -= (c % 4 == 0 ? 1.0 : 0.0) + static_cast<double>(blocks[9 * static_cast<Eigen::Index>(q) + c]);
     }
     return out;
   }
@@ -189,8 +194,10 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   for (std::size_t k = 0; k < free_links.size(); ++k) {
     const DualEdge& de = dual[at(free_links[k])];
     const Eigen::Matrix3d C = G[at(de.R)] * T[at(free_links[k])] * G[at(de.L)].transpose();
-    Map3(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * k])) = C;
-    Map3(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * k + 1])) = C.transpose();
+    const Eigen::Matrix3d D = C - Eigen::Matrix3d::Identity();
+    using Map3f = Eigen::Map<Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>;
+    Map3f(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * k])) = D.cast<float>();
+    Map3f(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * k + 1])) = D.transpose().cast<float>();
   }
   GaugedSystem gs;
   gs.sys = &sys;
@@ -216,12 +223,12 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   // solves it in place, and z stays in single precision.
   Block &y = sc.y, &res = sc.res, &dir = sc.dir, &Ad = sc.Ad;
   linalg::SingleRows& z = sc.single;
-  y.setZero(n, 9);
+  y.resize(n, 9);
+  for (Eigen::Index i = 0; i < n; ++i) ref(y, i).setIdentity();
   dir.resize(n, 9);
   Ad.resize(n, 9);
   z.resize(n, 9);
   const Eigen::Index zs = z.stride();
-  for (Eigen::Index i = 0; i < n; ++i) ref(y, i).setIdentity();
   res = b - gs.apply_to_identity(Ad);
   const double bnorm = b.norm();
   double rnorm = res.norm();

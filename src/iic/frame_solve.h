@@ -50,7 +50,7 @@ struct FrameSolveStats {
 struct FrameScratch {
   std::vector<Eigen::Matrix3d> gauge;
   std::vector<char> on_tree;  // dual edges of the propagation's spanning tree
-  std::vector<double> blocks;  // the operator's off-diagonal blocks, 9 values row-major each
+  std::vector<float> blocks;  // the operator's off-diagonal blocks minus I, 9 values row-major each
   linalg::RowMatrixXd y, res, dir, Ad, b, steps, steps_solved;
   linalg::SingleRows single;  // the preconditioner's single-precision rows
 };

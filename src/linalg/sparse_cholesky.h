@@ -37,7 +37,10 @@ struct SingleRows {
   Eigen::Index rows = 0, cols = 0;
   static Eigen::Index stride_for(Eigen::Index cols) { return (cols + 3) / 4 * 4; }
   Eigen::Index stride() const { return stride_for(cols); }
+  // Zeroes everything when the shape changes; a same-shape resize keeps the values (the
+  // padding stays zero: solves keep zero lanes zero).
   void resize(Eigen::Index n, Eigen::Index k) {
+    if (n == rows && k == cols && values.size() == static_cast<std::size_t>(n * stride_for(k))) return;
     rows = n;
     cols = k;
     values.assign(static_cast<std::size_t>(n * stride_for(k)), 0.0f);
