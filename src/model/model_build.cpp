@@ -150,7 +150,7 @@ ShapeModel build_shape_model(const population::PopulationFile& population, const
   // Every body in the body frame, and its body sizes measured with the tape.
   std::vector<Sample> samples;
   for (int g = 0; g < 2; ++g)
-    for (auto* r : chosen[g]) samples.push_back({r, MatrixX3d(), Eigen::VectorXd()});
+    for (auto* r : chosen[g]) samples.push_back({r, MatrixX3d(), Eigen::VectorXd(), std::string(), -1});
   const auto n_sizes = static_cast<Eigen::Index>(model.size_items.size());
   parallel_for(samples.size(), options.threads, progress, "measure", [&](std::size_t i) {
     Sample& s = samples[i];
