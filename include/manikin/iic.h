@@ -121,7 +121,7 @@ typedef struct mnk_iic_decode_options {
   uint32_t version;           /* MNK_IIC_DECODE_OPTIONS_VERSION */
   int orthonormalization;     /* mnk_iic_orthonormalization; default QR */
   int frame_solver;           /* mnk_iic_frame_solver; default GAUGED */
-  double cg_tolerance;        /* relative residual, in [1e-14, 1e-2]; default 1e-6 */
+  double cg_tolerance;        /* relative residual, in [1e-14, 1e-2]; default 1e-5 */
   int cg_max_iterations;      /* in [1, 100000]; default 300 */
   int gauge_steps;            /* Gauss-Newton gauge steps, in [0, 20]; default 1 */
   int direct_fallback;        /* non-zero: solve directly when CG does not converge, else fail
@@ -132,7 +132,7 @@ typedef struct mnk_iic_decode_options {
   double refine_weight;       /* pull of the current frames in the refinement, > 0; default 1 */
 } mnk_iic_decode_options;
 #define MNK_IIC_DECODE_OPTIONS_INIT \
-  { MNK_IIC_DECODE_OPTIONS_VERSION, MNK_IIC_ORTHO_QR, MNK_IIC_SOLVER_GAUGED, 1e-6, 300, 1, 1, 0, 1e-4, 1.0 }
+  { MNK_IIC_DECODE_OPTIONS_VERSION, MNK_IIC_ORTHO_QR, MNK_IIC_SOLVER_GAUGED, 1e-5, 300, 1, 1, 0, 1e-4, 1.0 }
 MNK_API int mnk_iic_decode_options_init(mnk_iic_decode_options *opts, uint32_t version);
 
 /* Handles (thesis 4.3.2). hard != 0: met exactly; else a soft handle adding

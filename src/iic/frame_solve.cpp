@@ -106,8 +106,8 @@ struct GaugedSystem {
     return out;
   }
   // z = P^-1 r, with r already in `single` (written there by the caller's pass over r).
-  // Single precision is plenty for a preconditioner (CG's tolerance is 1e-6 relative at the
-  // tightest default) and halves the memory traffic of the dominant sweeps.
+  // Single precision is plenty for a preconditioner (float's 6e-8 is far below the CG's default
+  // tolerance of 1e-5) and halves the memory traffic of the dominant sweeps.
   void precondition(linalg::SingleRows& single) const {
     sys->row_solver().solve_permuted_single_in_place(single);
   }

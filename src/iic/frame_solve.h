@@ -34,7 +34,10 @@ struct FrameTargets {
 
 struct FrameSolveSettings {
   int gauge_steps = 1;            // Gauss-Newton steps on the gauge before CG
-  double tolerance = 1e-6;        // CG stops at ||b - A y||_F <= tolerance * ||b||_F
+  // CG stops at ||b - A y||_F <= tolerance * ||b||_F. At 1e-5 the decoded vertices of a blend
+  // of 10 MakeHuman bodies are within 7.7e-7 of the bounding-box diagonal of the exact
+  // least-squares decode (1e-6: 1.9e-7, one CG iteration more); IicDecode tests hold 1e-6.
+  double tolerance = 1e-5;
   int max_iterations = 300;
 };
 

@@ -2,6 +2,8 @@
 // header, so they cannot refer to the core; this test keeps the two from drifting apart).
 #include <cstdio>
 
+#include "iic/decode.h"
+#include "manikin/iic.h"
 #include "manikin/model.h"
 #include "manikin/synth.h"
 #include "model/model_build.h"
@@ -39,6 +41,18 @@ int main() {
   expect_equal("extrapolation", r.extrapolation, q.extrapolation);
   expect_equal("refine_iterations", r.refine_iterations, q.refine_iterations);
   expect_equal("refine_tolerance", r.refine_tolerance, q.refine_tolerance);
+
+  const mnk_iic_decode_options d = MNK_IIC_DECODE_OPTIONS_INIT;
+  const mnk::iic::DecodeOptions o;
+  expect_equal("orthonormalization", d.orthonormalization, static_cast<int>(o.orthonormalization));
+  expect_equal("frame_solver", d.frame_solver, static_cast<int>(o.solver));
+  expect_equal("cg_tolerance", d.cg_tolerance, o.gauged.tolerance);
+  expect_equal("cg_max_iterations", d.cg_max_iterations, o.gauged.max_iterations);
+  expect_equal("gauge_steps", d.gauge_steps, o.gauged.gauge_steps);
+  expect_equal("direct_fallback", d.direct_fallback, o.direct_fallback ? 1 : 0);
+  expect_equal("refine_max_iterations", d.refine_max_iterations, o.refine_max_iterations);
+  expect_equal("refine_epsilon", d.refine_epsilon, o.refine_epsilon);
+  expect_equal("refine_weight", d.refine_weight, o.refine_weight);
   if (failures == 0) std::printf("C option defaults match the core's\n");
   return failures == 0 ? 0 : 1;
 }
