@@ -243,11 +243,17 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
     }
     return rz;
   };
-  auto update_direction = [&](double beta) {
+  // y += alpha dir (deferred from the step that computed alpha, so that it shares this pass over
+  // dir), then dir = z + beta dir.
+  auto step_and_update_direction = [&](double alpha, double beta) {
     for (Eigen::Index i = 0; i < n; ++i) {
+      double* yi = y.data() + 9 * i;
       double* d = dir.data() + 9 * i;
       const float* zi = z.values.data() + zs * i;
-      for (int c = 0; c < 9; ++c) d[c] = static_cast<double>(zi[c]) + beta * d[c];
+      for (int c = 0; c < 9; ++c) {
+        yi[c] += alpha * d[c];
+        d[c] = static_cast<double>(zi[c]) + beta * d[c];
+      }
     }
   };
   if (rnorm > goal) {
@@ -255,20 +261,18 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
       for (int c = 0; c < 9; ++c) z.values[static_cast<std::size_t>(zs * i + c)] = static_cast<float>(res(i, c));
     gs.precondition(z);
     double rz = rz_of();
-    update_direction(0.0);
+    dir.setZero();
+    step_and_update_direction(0.0, 0.0);
     while (st.iterations < settings.max_iterations) {
       const double dad = gs.apply(dir, Ad);
       const double alpha = rz / dad;
-      // One pass: y += alpha dir, res -= alpha Ad, |res|^2, and res into z for the solve.
+      // One pass: res -= alpha Ad, |res|^2, and res into z for the solve.
       double rr = 0;
       for (Eigen::Index i = 0; i < n; ++i) {
-        double* py = y.data() + 9 * i;
         double* pr = res.data() + 9 * i;
-        const double* pd = dir.data() + 9 * i;
         const double* pa = Ad.data() + 9 * i;
         float* zi = z.values.data() + zs * i;
         for (int c = 0; c < 9; ++c) {
-          py[c] += alpha * pd[c];
           pr[c] -= alpha * pa[c];
           rr += pr[c] * pr[c];
           zi[c] = static_cast<float>(pr[c]);
@@ -276,12 +280,15 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
       }
       ++st.iterations;
       rnorm = std::sqrt(rr);
-      if (rnorm <= goal) break;
+      if (rnorm <= goal || st.iterations == settings.max_iterations) {
+        y += alpha * dir;
+        break;
+      }
       gs.precondition(z);
       const double rz_new = rz_of();
       const double beta = rz_new / rz;
       rz = rz_new;
-      update_direction(beta);
+      step_and_update_direction(alpha, beta);
     }
   }
   st.relative_residual = rnorm / (bnorm > 0 ? bnorm : 1.0);
