@@ -47,8 +47,13 @@ Coordinates encode(const Topology& topology, const MatrixX3d& V) {
     const Eigen::Matrix3d& R = frames[static_cast<std::size_t>(EF(e, 1))];
     const Eigen::Vector3d axis = d / l;
     const Eigen::Vector3d nR = R.col(2), nL = L.col(2);
-    const double theta = wrap_pi(std::atan2(axis.dot(nR.cross(nL)), nR.dot(nL)));
-    const Eigen::Vector3d aL1 = rotation(axis, -theta) * L.col(0);
+    // Both normals are perpendicular to the axis, so (y, x) is (sin, cos) of theta up to a
+    // common scale: a_L turns back by theta with Rodrigues' formula and no further trig.
+    const double y = axis.dot(nR.cross(nL)), xc = nR.dot(nL), r = std::hypot(y, xc);
+    const double theta = wrap_pi(std::atan2(y, xc));
+    const double c = r > 0 ? xc / r : 1.0, sn = r > 0 ? y / r : 0.0;
+    const Eigen::Vector3d aL = L.col(0);
+    const Eigen::Vector3d aL1 = c * aL - sn * axis.cross(aL) + (1.0 - c) * axis.dot(aL) * axis;
     const Eigen::Vector3d aR = R.col(0);
     x(e, 1) = theta;
     x(e, 2) = wrap_2pi(std::atan2(nR.dot(aR.cross(aL1)), aR.dot(aL1)));
