@@ -9,7 +9,10 @@
 //    a spanning tree and then by Gauss-Newton steps of the linearized rotation problem, each one
 //    solve with the per-topology factorized face Laplacian; the exact eq. 4.5 system is then
 //    solved by conjugate gradients preconditioned with that same factorization. Nothing is
-//    factorized per body.
+//    factorized per body. The first gauge step visits only the edges off the propagation's
+//    tree (the others have no residual yet); the operator gathers each face's at most three
+//    neighbours with its blocks stored as single-precision C - I (small in the gauge), and the
+//    preconditioner runs in single precision: the CG's vectors and sums stay double.
 //  - solve_frames_direct: assembles and factorizes the full 3F x 3F system (the straightforward
 //    decoder, reference and fallback).
 #pragma once
