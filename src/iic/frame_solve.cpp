@@ -105,11 +105,11 @@ struct GaugedSystem {
     }
     return out;
   }
-  // z = P^-1 r, with r already in `single` (written there by the caller's pass over r).
-  // Single precision is plenty for a preconditioner (float's 6e-8 is far below the CG's default
-  // tolerance of 1e-5) and halves the memory traffic of the dominant sweeps.
-  void precondition(linalg::SingleRows& single) const {
-    sys->row_solver().solve_permuted_single_in_place(single);
+  // z = P^-1 r, with r already in `single` (written there by the caller's pass over r); returns
+  // <r, z>. Single precision is plenty for a preconditioner (float's 6e-8 is far below the CG's
+  // default tolerance of 1e-5) and halves the memory traffic of the dominant sweeps.
+  double precondition(linalg::SingleRows& single) const {
+    return sys->row_solver().solve_permuted_single_in_place(single);
   }
 };
 
@@ -233,16 +233,6 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   const double bnorm = b.norm();
   double rnorm = res.norm();
   const double goal = settings.tolerance * (bnorm > 0 ? bnorm : 1.0);
-  // rz = <r, z> and dir = z + beta dir in two passes over the rows.
-  auto rz_of = [&] {
-    double rz = 0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double* r = res.data() + 9 * i;
-      const float* zi = z.values.data() + zs * i;
-      for (int c = 0; c < 9; ++c) rz += r[c] * static_cast<double>(zi[c]);
-    }
-    return rz;
-  };
   // y += alpha dir (deferred from the step that computed alpha, so that it shares this pass over
   // dir), then dir = z + beta dir.
   auto step_and_update_direction = [&](double alpha, double beta) {
@@ -259,8 +249,7 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   if (rnorm > goal) {
     for (Eigen::Index i = 0; i < n; ++i)
       for (int c = 0; c < 9; ++c) z.values[static_cast<std::size_t>(zs * i + c)] = static_cast<float>(res(i, c));
-    gs.precondition(z);
-    double rz = rz_of();
+    double rz = gs.precondition(z);
     dir.setZero();
     step_and_update_direction(0.0, 0.0);
     while (st.iterations < settings.max_iterations) {
@@ -284,8 +273,7 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
         y += alpha * dir;
         break;
       }
-      gs.precondition(z);
-      const double rz_new = rz_of();
+      const double rz_new = gs.precondition(z);
       const double beta = rz_new / rz;
       rz = rz_new;
       step_and_update_direction(alpha, beta);

@@ -315,22 +315,29 @@ void LdltRowSolver::build_rows() {
   for (Eigen::Index j = 0; j < n_; ++j) dinv_single_[static_cast<std::size_t>(j)] = static_cast<float>(1.0 / d_[j]);
 }
 
-void LdltRowSolver::solve_permuted_single_in_place(SingleRows& B) const {
+double LdltRowSolver::solve_permuted_single_in_place(SingleRows& B) const {
   if (B.rows != n_) throw InvalidInputError("right-hand side has the wrong number of rows");
   const Eigen::Index kp = B.stride();
   float* y = B.values.data();
+  double quadratic = 0;
   auto run = [&](auto K) {
     constexpr int kK = decltype(K)::value;
     gather_sweep<kK, float>(n_, kp, rowptr_, colind_, rvalues_single_, y, true, y);
     for (Eigen::Index j = 0; j < n_; ++j) {
       const float inv = dinv_single_[static_cast<std::size_t>(j)];
-      for (Eigen::Index c = 0; c < kp; ++c) y[j * kp + c] *= inv;
+      float sq = 0;
+      for (Eigen::Index c = 0; c < kp; ++c) {
+        sq += y[j * kp + c] * y[j * kp + c];
+        y[j * kp + c] *= inv;
+      }
+      quadratic += static_cast<double>(sq) * static_cast<double>(inv);
     }
     gather_sweep<kK, float>(n_, kp, colptr_, rowind_, values_single_, y, false, y);
   };
   if (kp == 12) run(std::integral_constant<int, 12>{});
   else if (kp == 4) run(std::integral_constant<int, 4>{});
   else run(std::integral_constant<int, 0>{});
+  return quadratic;
 }
 
 void LdltRowSolver::solve_permuted_single(const RowMatrixXd& B, RowMatrixXd& X, SingleRows& y) const {

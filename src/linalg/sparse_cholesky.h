@@ -69,8 +69,10 @@ class LdltRowSolver {
   // 1e-6 relative, at roughly half the memory traffic. Meant for preconditioners, where that
   // accuracy is plenty; `scratch` is reused between calls.
   void solve_permuted_single(const RowMatrixXd& B, RowMatrixXd& X, SingleRows& scratch) const;
-  // In place on single-precision rows (B.cols columns, B.stride() floats per row).
-  void solve_permuted_single_in_place(SingleRows& B) const;
+  // In place on single-precision rows (B.cols columns, B.stride() floats per row). Returns
+  // sum over columns of b^T A^-1 b, which the diagonal pass gets for free as
+  // sum_j |(L^-1 b)_j|^2 / d_j: a preconditioned CG's <r, z> without a pass over r and z.
+  double solve_permuted_single_in_place(SingleRows& B) const;
   const std::vector<int>& permutation() const { return perm_; }
   Eigen::Index rows() const { return n_; }
 

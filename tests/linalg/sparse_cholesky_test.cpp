@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "core/error.h"
@@ -102,6 +103,16 @@ TEST(SparseCholesky, SinglePrecisionRowSolveIsAccurateToFloatPrecision) {
     EXPECT_LT((Xs - X).norm(), 1e-5 * X.norm()) << k << " columns";
     EXPECT_GT((Xs - X).norm(), 0.0) << "the solve should really run in single precision";
     EXPECT_EQ(scratch.stride(), (k + 3) / 4 * 4);
+    // In place, with the quadratic form sum b^T A^-1 b that a preconditioned CG needs.
+    SingleRows in_place;
+    in_place.resize(B.rows(), k);
+    for (Eigen::Index j = 0; j < B.rows(); ++j)
+      for (Eigen::Index c = 0; c < k; ++c) in_place.row(j)[c] = static_cast<float>(B(j, c));
+    const double quadratic = rows.solve_permuted_single_in_place(in_place);
+    const double expected = B.cwiseProduct(X).sum();
+    EXPECT_NEAR(quadratic, expected, 1e-5 * std::abs(expected)) << k << " columns";
+    for (Eigen::Index j = 0; j < B.rows(); ++j)
+      for (Eigen::Index c = 0; c < k; ++c) ASSERT_EQ(in_place.row(j)[c], static_cast<float>(Xs(j, c)));
   }
   RowMatrixXd wrong = RowMatrixXd::Ones(5, 2), out;
   EXPECT_THROW(rows.solve_permuted_single(wrong, out, scratch), InvalidInputError);
