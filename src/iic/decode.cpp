@@ -55,7 +55,6 @@ Pattern make_pattern(const std::vector<Handle>& handles, Eigen::Index limit, con
 }  // namespace
 
 struct Decoder::Cache {
-  linalg::SolveWorkspace ws;
   FrameScratch frame_scratch;
   // Per-decode arrays of a few MB each, kept so that repeated decodes neither allocate nor
   // touch fresh pages.
@@ -197,7 +196,7 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
   solve_frames(fsys, ft, &rep.frames, X);
   orthonormalize_all(X);
   for (std::size_t h = 0; h < fp.hard.size(); ++h) X[at(fp.hard[h])] = ft.hard[h];
-  MatrixX3d V = solve_vertices(top, vsys, X, local, pt, cache_->ws);
+  MatrixX3d V = solve_vertices(top, vsys, X, local, pt);
   double e = length_error(top, x, V);
 
   if (opt.refine_max_iterations > 0) {
@@ -220,7 +219,7 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
       solve_frames(rsys, rt, nullptr, Xr);
       orthonormalize_all(Xr);
       for (std::size_t h = 0; h < fp.hard.size(); ++h) Xr[at(fp.hard[h])] = ft.hard[h];
-      MatrixX3d Vr = solve_vertices(top, vsys, Xr, local, pt, cache_->ws);
+      MatrixX3d Vr = solve_vertices(top, vsys, Xr, local, pt);
       const double er = length_error(top, x, Vr);
       ++rep.refine_iterations;
       const bool stalled = std::abs(er - e) <= opt.refine_epsilon;

@@ -70,6 +70,9 @@ void IndexedSystem::factorize(std::vector<Eigen::Triplet<double>>& triplets) {
   try {
     factor_.compute(A);
     rows_ = factor_.row_solver();
+    const std::vector<int>& perm = rows_.permutation();
+    factor_row_.resize(perm.size());
+    for (std::size_t j = 0; j < perm.size(); ++j) factor_row_[static_cast<std::size_t>(perm[j])] = static_cast<int32_t>(j);
   } catch (const SolverError&) {
     throw SolverError("the constraints leave a part of the mesh free to move rigidly "
                       "(add a hard or soft constraint there, or check that the mesh is connected)");
@@ -89,10 +92,7 @@ FaceSystem::FaceSystem(const Topology& topology, const std::vector<DualEdge>& du
   }
   for (Eigen::Index i = 0; i < n_free_; ++i) t.emplace_back(i, i, degree_[i]);
   factorize(t);
-  const std::vector<int>& perm = rows_.permutation();
-  std::vector<int32_t>& pos = factor_row_;
-  pos.resize(perm.size());
-  for (std::size_t j = 0; j < perm.size(); ++j) pos[static_cast<std::size_t>(perm[j])] = static_cast<int32_t>(j);
+  const std::vector<int32_t>& pos = factor_row_;
   auto row_of = [&](int32_t face) { return pos[static_cast<std::size_t>(free_index_[static_cast<std::size_t>(face)])]; };
   std::vector<std::pair<int32_t, int32_t>> keyed;
   for (std::size_t d = 0; d < dual.size(); ++d) {

@@ -4,8 +4,8 @@
 //    problem and the preconditioner of the frame system (frame_solve.h).
 //  - VertexSystem: the matrix of eq. 4.6, the vertex graph Laplacian with each edge weighted by
 //    its number of faces, plus soft position weights.
-// Hard constraints remove their unknowns. Both are immutable after construction; solves take a
-// caller's workspace and so may run from several threads at once.
+// Hard constraints remove their unknowns. Both are immutable after construction; solves take
+// caller-owned memory and so may run from several threads at once.
 #pragma once
 
 #include <Eigen/Core>
@@ -45,16 +45,15 @@ class IndexedSystem {
   Eigen::Index unknowns() const { return n_free_; }
   // Soft weight per unknown (0 where none), uniform included.
   const Eigen::VectorXd& soft_weight() const { return soft_weight_; }
-  void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, linalg::SolveWorkspace& ws) const {
-    factor_.solve_in_place(B, ws);
-  }
-  // The same for row-major right-hand sides (one pass for all columns; thread-safe).
-  void solve_rows_in_place(Eigen::Ref<linalg::RowMatrixXd> B) const { rows_.solve_in_place(B); }
+  // Solves in the system's unknown order, row-major right-hand sides (one pass for all
+  // columns; thread-safe).
   void solve_rows(const linalg::RowMatrixXd& B, linalg::RowMatrixXd& X, linalg::RowMatrixXd& scratch) const {
     rows_.solve(B, X, scratch);
   }
   // Row solves in the factor's order (see LdltRowSolver::solve_permuted_in_place).
   const linalg::LdltRowSolver& row_solver() const { return rows_; }
+  // Row of each unknown in the factor's order.
+  const std::vector<int32_t>& factor_row() const { return factor_row_; }
 
  protected:
   // Validates the pattern against n elements and fills the index maps.
@@ -67,6 +66,7 @@ class IndexedSystem {
   Eigen::VectorXd soft_weight_;
   linalg::SparseCholesky factor_;
   linalg::LdltRowSolver rows_;
+  std::vector<int32_t> factor_row_;
 };
 
 class FaceSystem : public IndexedSystem {
@@ -77,9 +77,6 @@ class FaceSystem : public IndexedSystem {
   // Dual edges with both faces free, ordered by their L face's row in the factor's order, so
   // that a sweep over them touches the frame CG's vectors nearly in sequence.
   const std::vector<int32_t>& free_links() const { return free_links_; }
-  // Row of each unknown in the factor's order, where the frame CG keeps its vectors.
-  const std::vector<int32_t>& factor_row() const { return factor_row_; }
-
   // The off-diagonal blocks of the frame CG's operator, by row (factor order): row j's blocks
   // are the slots row_link_start()[j] .. row_link_start()[j + 1] - 1, and row_neighbour()[q]
   // is the row that slot q's block multiplies. Free link k (free_links()[k]) has two slots:
@@ -90,7 +87,7 @@ class FaceSystem : public IndexedSystem {
 
  private:
   Eigen::VectorXd degree_;
-  std::vector<int32_t> free_links_, factor_row_, row_link_start_, row_neighbour_, link_slots_;
+  std::vector<int32_t> free_links_, row_link_start_, row_neighbour_, link_slots_;
 };
 
 class VertexSystem : public IndexedSystem {

@@ -5,13 +5,17 @@ namespace mnk::iic {
 MatrixX3d solve_vertices(const Topology& topology, const VertexSystem& sys,
                          const std::vector<Eigen::Matrix3d>& frames,
                          const std::vector<std::array<Eigen::Vector3d, 3>>& local_edges,
-                         const PositionTargets& targets, linalg::SolveWorkspace& ws) {
+                         const PositionTargets& targets) {
   const Pattern& p = sys.pattern();
-  const std::vector<int32_t>& vi = sys.free_index();
+  // Unknowns are kept in the factor's row order, so that the row solve needs no permuting copies.
+  const std::vector<int32_t>& row = sys.factor_row();
+  std::vector<int32_t> vi = sys.free_index();
+  for (int32_t& i : vi)
+    if (i >= 0) i = row[static_cast<std::size_t>(i)];
   const MatrixX3i& F = topology.faces();
   MatrixX3d V = MatrixX3d::Zero(topology.vertex_count(), 3);
   for (std::size_t h = 0; h < p.hard.size(); ++h) V.row(p.hard[h]) = targets.hard[h].transpose();
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(sys.unknowns(), 3);
+  linalg::RowMatrixXd rhs = linalg::RowMatrixXd::Zero(sys.unknowns(), 3);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const Eigen::Matrix3d& X = frames[static_cast<std::size_t>(f)];
     const auto& le = local_edges[static_cast<std::size_t>(f)];
@@ -26,7 +30,7 @@ MatrixX3d solve_vertices(const Topology& topology, const VertexSystem& sys,
   }
   for (std::size_t s = 0; s < p.soft.size(); ++s)
     rhs.row(vi[static_cast<std::size_t>(p.soft[s])]) += p.soft_weights[s] * targets.soft[s].transpose();
-  sys.solve_in_place(rhs, ws);
+  sys.row_solver().solve_permuted_in_place(rhs);
   for (Eigen::Index v = 0; v < V.rows(); ++v) {
     const int32_t i = vi[static_cast<std::size_t>(v)];
     if (i >= 0) V.row(v) = rhs.row(i);

@@ -22,6 +22,6 @@ struct PositionTargets {
 MatrixX3d solve_vertices(const Topology& topology, const VertexSystem& system,
                          const std::vector<Eigen::Matrix3d>& frames,
                          const std::vector<std::array<Eigen::Vector3d, 3>>& local_edges,
-                         const PositionTargets& targets, linalg::SolveWorkspace& ws);
+                         const PositionTargets& targets);
 
 }  // namespace mnk::iic
