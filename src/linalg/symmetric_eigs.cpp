@@ -30,8 +30,8 @@ std::string arpack_message(const char* routine, int info) {
 // depend on its thread count). A fixed pseudo-random vector (splitmix64) makes every solve
 // depend on its problem only; random rather than constant, so that no symmetry class of
 // eigenvectors is missed.
-void fill_start(std::vector<double>& resid) {
-  SplitMix64 rng(0x6A09E667F3BCC909ull);
+void fill_start(std::vector<double>& resid, unsigned stream) {
+  SplitMix64 rng(0x6A09E667F3BCC909ull + 0xD1B54A32D192ED03ull * stream);
   for (double& x : resid) x = rng.centered_unit();
 }
 
@@ -54,7 +54,7 @@ EigsResult run(int n, int mode, double sigma, const LinearOp& op, const LinearOp
     if (o.start->size() != n) throw InvalidInputError("starting vector has the wrong length");
     std::copy(o.start->data(), o.start->data() + n, resid.begin());
   } else {
-    fill_start(resid);
+    fill_start(resid, o.start_stream);
   }
   std::vector<double> v(static_cast<std::size_t>(n) * ncv), workd(3 * static_cast<std::size_t>(n));
   const int lworkl = ncv * (ncv + 8);

@@ -21,6 +21,10 @@ struct EigsOptions {
   int max_restarts = 3000;
   bool want_vectors = false;
   const Eigen::VectorXd* start = nullptr;  // optional starting vector (warm start), length n
+  // Without `start`: the stream of the fixed pseudo-random starting vector. A solve depends on
+  // its problem and this number only; a retry that must be independent of a failed run (one
+  // that missed a copy of a multiplet) asks for another stream.
+  unsigned start_stream = 0;
 };
 
 struct EigsResult {

@@ -12,16 +12,50 @@ namespace mnk::spectrum {
 
 namespace {
 
-// Relative distance under which two eigenvalues count as one cluster (a multiplet).
-constexpr double kClusterTol = 1e-9;
-// Relative disagreement at which two slices' values of one global index count as different.
+// Relative distance under which two Ritz values (of one run or of two) count as one cluster:
+// one eigenvalue seen twice, or copies of a multiplet.
 constexpr double kMatchTol = 1e-7;
 
-struct Run {
-  Eigen::VectorXd values;  // ascending
-  Eigen::MatrixXd g;       // eigenvectors of A (orthonormal), when kept
-  int lo = 0;              // global index of values[0]
+// Eigenvalues of A found so far, ascending, with orthonormal eigenvectors when kept.
+struct Found {
+  std::vector<double> values;
+  std::vector<Eigen::VectorXd> vectors;
 };
+
+// The union of two Lanczos runs' results. Converged Ritz pairs (orthonormal vectors, small
+// residuals) never invent values, so m Ritz values in a cluster prove m eigenvalues there, but a
+// run may miss copies of an exact multiplet: from one start vector, exact arithmetic finds one
+// vector per eigenspace, and the other copies grow only from rounding. So each cluster is taken
+// whole from the run that found more copies of it (the older on ties); one run then supplies all
+// the vectors of an eigenspace, which stay orthogonal. Values below `floor` compare absolutely.
+Found merge_runs(const Found& a, const Found& b, double floor, bool with_vectors) {
+  struct Item {
+    double v;
+    int src, idx;
+  };
+  std::vector<Item> all;
+  all.reserve(a.values.size() + b.values.size());
+  for (std::size_t i = 0; i < a.values.size(); ++i) all.push_back({a.values[i], 0, static_cast<int>(i)});
+  for (std::size_t i = 0; i < b.values.size(); ++i) all.push_back({b.values[i], 1, static_cast<int>(i)});
+  std::stable_sort(all.begin(), all.end(), [](const Item& x, const Item& y) { return x.v < y.v; });
+  Found out;
+  for (std::size_t first = 0; first < all.size();) {
+    std::size_t last = first + 1;
+    while (last < all.size() && all[last].v - all[last - 1].v <= kMatchTol * std::max(std::abs(all[last].v), floor))
+      ++last;
+    int count[2] = {0, 0};
+    for (std::size_t q = first; q < last; ++q) ++count[all[q].src];
+    const int take = count[1] > count[0] ? 1 : 0;
+    const Found& from = take == 0 ? a : b;
+    for (std::size_t q = first; q < last; ++q)
+      if (all[q].src == take) {
+        out.values.push_back(all[q].v);
+        if (with_vectors) out.vectors.push_back(from.vectors[static_cast<std::size_t>(all[q].idx)]);
+      }
+    first = last;
+  }
+  return out;
+}
 
 std::string at_shift(int slice, double sigma) {
   return "spectrum slice " + std::to_string(slice) + " (shift " + std::to_string(sigma) + "): ";
@@ -88,7 +122,10 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
     ldlt_.solve_in_place(ym);
     ym.array() *= sqrt_m.array();
   };
-  auto run_arpack = [&](int slice, double sigma, int nev, int ncv, const Eigen::VectorXd* start) {
+  // `stream`: retries start from other pseudo-random vectors, so that a rerun is independent of
+  // the run it checks (from one start, exact arithmetic finds one vector per eigenspace; the
+  // other copies of a multiplet grow from rounding, so the same start tends to miss them again).
+  auto run_arpack = [&](int slice, double sigma, int nev, int ncv, const Eigen::VectorXd* start, unsigned stream) {
     linalg::EigsOptions eo;
     eo.nev = nev;
     eo.ncv = ncv;
@@ -96,6 +133,7 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
     eo.max_restarts = o.max_restarts;
     eo.want_vectors = keep_vectors;
     eo.start = start;
+    eo.start_stream = stream;
     try {
       linalg::EigsResult r = linalg::eigs_shift_invert(n, sigma, op, linalg::LinearOp(), eo);
       ++st.slices;
@@ -107,155 +145,156 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
     }
   };
 
-  std::vector<double> vals(static_cast<std::size_t>(target), 0.0);
-  Eigen::MatrixXd G;
-  if (keep_vectors) G.resize(n, target);
-  int covered = 0;
+  Found found;                        // ascending; complete below the last accepted shift
+  const double floor = 1e-6 * scale;    // below it, values compare absolutely (lambda_1 = 0)
   const double sigma0 = -1e-8 * scale;  // below lambda_1 = 0, close enough to make it dominant
   const int s = o.slicing ? o.slice_size : target;
-  int round = 0;  // re-slicing rounds after a failed verification
+  double sigma_accepted = sigma0;  // the last shift below which `found` is complete
+  int nu_accepted = 0;             // its inertia
+  int rounds = 0;       // repairs after a failed final verification
+
+  // One window of the spectrum around sigma (inertia nu): ARPACK runs, each merged into `found`,
+  // until the values below sigma are exactly the nu that Sylvester's law counts there. A run
+  // that does not reach back to the values already found is rerun wider. When values are still
+  // missing (copies of a multiplet that a run did not find), they lie above the last accepted
+  // shift: a run from another start, centred in that interval and asking for all its values,
+  // adds them (the merge keeps every copy any run found). `repair` starts with such a run.
+  auto solve_window = [&](int slice, double sigma, int nu, int nev, const Eigen::VectorXd* start, bool repair) {
+    const int have = static_cast<int>(found.values.size());
+    const double top = have > 0 ? found.values.back() : 0.0;
+    int ncv = 0;  // ARPACK's default, max(2 nev + 1, nev + 20): measured best for slices
+    bool at_sigma = !repair;
+    for (int attempt = 0;; ++attempt) {
+      double shift = sigma;
+      int want = nev;
+      if (!at_sigma) {
+        shift = 0.5 * (sigma_accepted + sigma);
+        factor_at(shift);
+        const int inside = nu - nu_accepted;
+        want = inside + 4 + inside / 8;
+        start = nullptr;
+      }
+      want = std::min(want, n - 1);
+      if (ncv > 0) ncv = std::min(std::max(ncv, want + 1), n);
+      linalg::EigsResult r = run_arpack(slice, shift, want, ncv, start, static_cast<unsigned>(attempt));
+      Found run;
+      run.values.assign(r.values.data(), r.values.data() + r.values.size());
+      if (keep_vectors)
+        for (Eigen::Index c = 0; c < r.vectors.cols(); ++c) run.vectors.push_back(r.vectors.col(c));
+      found = merge_runs(found, run, floor, keep_vectors);
+      const int below =
+          static_cast<int>(std::lower_bound(found.values.begin(), found.values.end(), sigma) - found.values.begin());
+      if (below == nu) {
+        if (keep_plan && !repair && at_sigma) {
+          out.plan.shifts.push_back(sigma);
+          out.plan.starts.push_back(r.vectors.rowwise().sum());
+        }
+        sigma_accepted = sigma;
+        nu_accepted = nu;
+        return;
+      }
+      if (below > nu || attempt >= 3 || want == n - 1)
+        throw ConvergenceError(at_shift(slice, sigma) + std::to_string(below) + " values found below the shift, " +
+                               "but its inertia is " + std::to_string(nu) +
+                               (below > nu ? " (a run returned spurious values)" : "") + "; " +
+                               std::to_string(std::min(below, nu)) + " of " + std::to_string(count) +
+                               " eigenvalues converged");
+      ++st.repairs;
+      start = nullptr;
+      if (at_sigma && have > 0 && r.values[0] > top) {
+        // Count exactly the values within reach: those in [top, sigma + (sigma - top)].
+        double far = sigma + (sigma - top) * (1 + 1e-6);
+        const int nu_far = factor_at(far);
+        nev = std::max(nev + 2, nu_far - (have - 1) + 2);
+        factor_at(sigma);  // restore the factorization at sigma
+      } else {
+        if (!at_sigma) ncv = 3 * want;
+        at_sigma = false;
+      }
+    }
+  };
 
   for (int slice = 0;; ++slice) {
-    if (covered >= target) {
+    const int have = static_cast<int>(found.values.size());
+    if (have >= target) {
       if (!verify) break;
       // Sylvester's count just above the computed range must equal the number of values in it.
+      const auto& v = found.values;
       int j = count;
-      while (j > 1 && vals[j] - vals[j - 1] <= kClusterTol * std::abs(vals[j])) --j;
-      double tau = 0.5 * (vals[j - 1] + vals[j]);
+      while (j > 1 && v[j] - v[j - 1] <= kMatchTol * std::max(std::abs(v[j]), floor)) --j;
+      double tau = 0.5 * (v[j - 1] + v[j]);
       const int nu = factor_at(tau);
       if (nu == j) break;
-      if (++round > 2)
+      if (++rounds > 3)
         throw ConvergenceError("spectrum verification: " + std::to_string(nu) + " eigenvalues lie below " +
-                               std::to_string(tau) + " but the slices found " + std::to_string(j) +
-                               " after " + std::to_string(round - 1) + " repairs; " +
-                               std::to_string(std::min(nu, j)) + " of " + std::to_string(count) +
-                               " eigenvalues converged");
-      // A Lanczos run missed a value (a copy of a multiplet) above the last shift. Solve the top
-      // of the range again from fresh random starts; the overlap check heals the list.
-      covered = std::max(1, std::min(j, nu) - std::max(2, s / 2));
+                               std::to_string(tau) + " but the slices found " + std::to_string(j) + " after " +
+                               std::to_string(rounds - 1) + " repairs; " + std::to_string(std::min(nu, j)) +
+                               " of " + std::to_string(count) + " eigenvalues converged");
+      // A run missed copies of a multiplet above the last accepted shift: a window around tau
+      // reaching back to that shift, from fresh starts, adds them.
       ++st.repairs;
+      solve_window(-1, tau, nu, 0, nullptr, /*repair=*/true);
       continue;
     }
-    const int c = std::min(s, target - covered);
-    const double top = covered > 0 ? vals[covered - 1] : 0.0;
-    const bool warm_ok = warm && round == 0 && slice < static_cast<int>(warm->shifts.size());
+    const int c = std::min(s, target - have);
+    const double top = have > 0 ? found.values.back() : 0.0;
+    const bool warm_ok = warm && slice < static_cast<int>(warm->shifts.size());
     double sigma;
-    if (covered == 0) {
+    if (have == 0) {
       sigma = sigma0;
     } else if (warm_ok && warm->shifts[slice] > top) {
       sigma = warm->shifts[slice];
     } else {
       // Eigenvalue counts grow about linearly on a surface (Weyl): extrapolate the spacing.
-      const int w = std::min(covered - 1, s);
-      double spacing = w > 0 ? (top - vals[covered - 1 - w]) / w : 0.0;
+      const int w = std::min(have - 1, s);
+      double spacing = w > 0 ? (top - found.values[have - 1 - w]) / w : 0.0;
       if (!(spacing > 0)) spacing = 1e-6 * scale;
       sigma = top + spacing * (0.5 * c + 0.5);
     }
     int nu = factor_at(sigma);
-    int below_new = nu - covered;
-    if (covered > 0) {
+    int below_new = nu - have;
+    if (have > 0) {
       // A shift far past the wanted range (a jump in density) would ask for too many values;
       // one in a gap of the spectrum (no new value below it) would find nothing new.
+      // A dense cluster right after a gap may leave no shift with 1..2s new values below it:
+      // the nearest shift with some new values below it is kept then.
+      double good_sigma = 0.0;
+      int good_nu = -1;
       for (int step = 0; step < 60 && (below_new > 2 * s || below_new <= 0); ++step) {
+        if (below_new > 0) {
+          good_sigma = sigma;
+          good_nu = nu;
+        } else if (good_nu >= 0) {
+          break;
+        }
         sigma = top + (below_new > 2 * s ? 0.5 : 2.0) * (sigma - top);
         nu = factor_at(sigma);
-        below_new = nu - covered;
+        below_new = nu - have;
       }
-      if (below_new < 0)
-        throw ConvergenceError(at_shift(slice, sigma) + "inertia " + std::to_string(nu) +
-                               " is below the " + std::to_string(covered) +
-                               " eigenvalues already found: an earlier slice returned spurious values");
+      if (below_new <= 0 && good_nu >= 0) {
+        sigma = good_sigma;
+        nu = factor_at(sigma);
+        below_new = nu - have;
+      }
+      if (below_new <= 0)
+        throw ConvergenceError(at_shift(slice, sigma) + "inertia " + std::to_string(nu) + " does not exceed the " +
+                               std::to_string(have) + " eigenvalues already found: an earlier slice " +
+                               "returned spurious values or the spectrum has a gap the shifts cannot cross");
     }
     // The nev values nearest sigma form a contiguous run of the spectrum. Reaching back to the
     // known top needs the below_new + 1 values beneath sigma and about as many above it.
-    int nev = covered == 0 ? c : 2 * (below_new + 1) + 2 + (below_new + 1) / 4;
-    int ncv = 0;  // ARPACK's default, max(2 nev + 1, nev + 20): measured best for slices
+    const int nev = have == 0 ? c : 2 * (below_new + 1) + 2 + (below_new + 1) / 4;
     const Eigen::VectorXd* start =
         warm_ok && static_cast<int>(warm->starts.size()) > slice && warm->starts[slice].size() == n
             ? &warm->starts[slice] : nullptr;
-    Eigen::VectorXd first_try;  // values of a run whose overlap disagreed, and its first index
-    int first_lo = -1;
-
-    for (int attempt = 0;; ++attempt) {
-      nev = std::min(nev, n - 1);
-      if (ncv > 0) ncv = std::min(ncv, n);
-      linalg::EigsResult r = run_arpack(slice, sigma, nev, ncv, start);
-      const int b = static_cast<int>((r.values.array() < sigma).count());
-      const int lo = nu - b;
-      std::string problem;
-      int mismatch = -1;
-      if (lo < 0) {
-        problem = "more values below the shift than its inertia " + std::to_string(nu);
-      } else if (covered > 0 && lo > covered - 1) {
-        problem = "the slice does not reach back to the values already found";
-      } else if (lo + nev <= covered) {
-        problem = "the slice found nothing new";
-      } else {
-        for (int idx = lo; idx < covered && mismatch < 0; ++idx) {
-          const double a = vals[idx], v = r.values[idx - lo];
-          if (std::abs(a - v) > kMatchTol * std::max({std::abs(a), std::abs(v), top})) mismatch = idx;
-        }
-      }
-      int seam = covered;
-      if (mismatch >= 0) {
-        // Either run may have missed a copy of a multiplet. A second, freshly started run that
-        // reproduces this one outvotes the older list, which is then replaced from `mismatch` on.
-        const bool confirmed = first_lo == lo && first_try.size() == r.values.size() &&
-                               ((first_try - r.values).array().abs() <=
-                                kMatchTol * std::max(std::abs(top), r.values.cwiseAbs().maxCoeff())).all();
-        if (confirmed) {
-          seam = mismatch;
-        } else if (attempt < 3) {
-          first_try = r.values;
-          first_lo = lo;
-          ncv = 3 * nev;
-          start = nullptr;
-          continue;
-        } else {
-          problem = "slices disagree at eigenvalue " + std::to_string(mismatch) + " (" +
-                    std::to_string(vals[mismatch]) + " vs " + std::to_string(r.values[mismatch - lo]) + ")";
-        }
-      }
-      if (!problem.empty()) {
-        if (attempt >= 3 || nev == n - 1)
-          throw ConvergenceError(at_shift(slice, sigma) + problem + "; " + std::to_string(covered) + " of " +
-                                 std::to_string(count) + " eigenvalues converged");
-        if (covered > 0 && lo > covered - 1) {
-          // Count exactly the values within reach: those in [top, sigma + (sigma - top)].
-          double far = sigma + (sigma - top) * (1 + 1e-6);
-          const int nu_far = factor_at(far);
-          nev = nu_far - (covered - 1) + 2;
-          nu = factor_at(sigma);  // restore the factorization at sigma
-        } else {
-          nev = nev * 3 / 2 + 2;
-        }
-        start = nullptr;
-        continue;
-      }
-      // Take the new values from the seam on; when vectors matter, move the seam down to the
-      // start of a multiplet that straddles it so that one run supplies the whole eigenspace.
-      if (keep_vectors)
-        while (seam > lo && seam < lo + nev &&
-               r.values[seam - lo] - r.values[seam - 1 - lo] <=
-                   kClusterTol * std::max(std::abs(r.values[seam - lo]), scale * 1e-12))
-          --seam;
-      const int end = std::min(lo + nev, target);
-      for (int idx = seam; idx < end; ++idx) {
-        vals[idx] = r.values[idx - lo];
-        if (keep_vectors) G.col(idx) = r.vectors.col(idx - lo);
-      }
-      covered = end;
-      if (keep_plan && round == 0) {
-        out.plan.shifts.push_back(sigma);
-        out.plan.starts.push_back(r.vectors.rowwise().sum());
-      }
-      break;
-    }
+    solve_window(slice, sigma, nu, nev, start, /*repair=*/false);
   }
 
-  out.values = Eigen::Map<const Eigen::VectorXd>(vals.data(), count);
-  if (o.want_vectors) out.vectors = sqrt_m.cwiseInverse().asDiagonal() * G.leftCols(count);
+  if (o.want_vectors) {
+    out.vectors.resize(n, count);
+    for (int c = 0; c < count; ++c) out.vectors.col(c) = found.vectors[c].cwiseQuotient(sqrt_m);
+  }
+  out.values = Eigen::Map<const Eigen::VectorXd>(found.values.data(), count);
   return out;
 }
-
 }  // namespace mnk::spectrum

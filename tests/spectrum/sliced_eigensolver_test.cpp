@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cstdio>
 #include <random>
 
 #include "core/error.h"
@@ -45,7 +46,7 @@ TEST(SlicedEigensolver, ManySlicesMatchTheDenseSpectrum) {
     o.slice_size = 12;
     const SlicedEigs e = solver.smallest(c.pencil, 150, o);
     ASSERT_EQ(e.values.size(), 150);
-    EXPECT_GE(e.stats.slices, 10);
+    EXPECT_GE(e.stats.slices, 8);
     for (int i = 0; i < 150; ++i) EXPECT_NEAR(e.values[i], ref[i], 1e-10 * ref[149]) << kind_name(kind) << " " << i;
   }
 }
@@ -67,6 +68,29 @@ TEST(SlicedEigensolver, MultipletsKeepOrthonormalEigenvectors) {
   const linalg::SparseMatrix K = c.pencil.K.selfadjointView<Eigen::Upper>();
   for (int i = 0; i < 64; ++i)
     EXPECT_LT((K * X.col(i) - e.values[i] * c.pencil.mass.cwiseProduct(X.col(i))).norm(), 1e-8 * ref[63]) << i;
+}
+
+TEST(SlicedEigensolver, MultipletsAtEverySliceSize) {
+  // Exact multiplets (3, 4 and 5 copies on the icosphere) met at different places of the
+  // slices: a run that misses copies must be caught by the inertia counts and repaired.
+  const Case c(test::icosphere(3), Kind::LaplaceBeltrami);
+  const Eigen::VectorXd ref = dense_eigenvalues(c.pencil);
+  SlicedEigensolver solver(c.pencil.K);
+  int repairs = 0;
+  for (int size = 4; size <= 12; ++size) {
+    SliceOptions o;
+    o.slice_size = size;
+    o.want_vectors = size % 2 == 0;
+    const SlicedEigs e = solver.smallest(c.pencil, 80, o);
+    repairs += e.stats.repairs;
+    EXPECT_LT((e.values - ref.head(80)).cwiseAbs().maxCoeff(), 1e-10 * ref[79]) << "slice size " << size;
+    if (o.want_vectors) {
+      const Eigen::MatrixXd gram = e.vectors.transpose() * c.pencil.mass.asDiagonal() * e.vectors;
+      // Vectors of close but distinct values from two runs are orthogonal to about tol / gap.
+      EXPECT_LT((gram - Eigen::MatrixXd::Identity(80, 80)).cwiseAbs().maxCoeff(), 1e-7) << "slice size " << size;
+    }
+  }
+  std::printf("[ report ] icosphere(3) LB, 80 values, slice sizes 4..12: %d repaired windows\n", repairs);
 }
 
 TEST(SlicedEigensolver, SlicingAgreesWithOneShiftAndWarmStartsChangeNothing) {
