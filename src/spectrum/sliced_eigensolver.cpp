@@ -15,10 +15,13 @@ namespace {
 // Relative distance under which two Ritz values (of one run or of two) count as one cluster:
 // one eigenvalue seen twice, or copies of a multiplet.
 constexpr double kMatchTol = 1e-7;
+// ARPACK tolerance of the runs that repair a window which missed copies of a multiplet.
+constexpr double kRepairTol = 1e-9;
 
 // Eigenvalues of A found so far, ascending, with orthonormal eigenvectors when kept.
 struct Found {
   std::vector<double> values;
+  std::vector<double> reach;  // per value: its distance from the shift of the run that found it
   std::vector<Eigen::VectorXd> vectors;
 };
 
@@ -26,8 +29,10 @@ struct Found {
 // residuals) never invent values, so m Ritz values in a cluster prove m eigenvalues there, but a
 // run may miss copies of an exact multiplet: from one start vector, exact arithmetic finds one
 // vector per eigenspace, and the other copies grow only from rounding. So each cluster is taken
-// whole from the run that found more copies of it (the older on ties); one run then supplies all
-// the vectors of an eigenspace, which stay orthogonal. Values below `floor` compare absolutely.
+// whole from the run that found more copies of it; one run then supplies all the vectors of an
+// eigenspace, which stay orthogonal. On ties the run whose shift lies nearer wins: shift-invert
+// Ritz values converge fastest near the shift, those at a window's edge are the least accurate.
+// Values below `floor` compare absolutely.
 Found merge_runs(const Found& a, const Found& b, double floor, bool with_vectors) {
   struct Item {
     double v;
@@ -44,12 +49,18 @@ Found merge_runs(const Found& a, const Found& b, double floor, bool with_vectors
     while (last < all.size() && all[last].v - all[last - 1].v <= kMatchTol * std::max(std::abs(all[last].v), floor))
       ++last;
     int count[2] = {0, 0};
-    for (std::size_t q = first; q < last; ++q) ++count[all[q].src];
-    const int take = count[1] > count[0] ? 1 : 0;
+    double reach[2] = {0.0, 0.0};
+    for (std::size_t q = first; q < last; ++q) {
+      const Item& it = all[q];
+      ++count[it.src];
+      reach[it.src] = std::max(reach[it.src], (it.src == 0 ? a : b).reach[static_cast<std::size_t>(it.idx)]);
+    }
+    const int take = count[1] != count[0] ? (count[1] > count[0] ? 1 : 0) : (reach[1] < reach[0] ? 1 : 0);
     const Found& from = take == 0 ? a : b;
     for (std::size_t q = first; q < last; ++q)
       if (all[q].src == take) {
         out.values.push_back(all[q].v);
+        out.reach.push_back(from.reach[static_cast<std::size_t>(all[q].idx)]);
         if (with_vectors) out.vectors.push_back(from.vectors[static_cast<std::size_t>(all[q].idx)]);
       }
     first = last;
@@ -125,17 +136,30 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
   // `stream`: retries start from other pseudo-random vectors, so that a rerun is independent of
   // the run it checks (from one start, exact arithmetic finds one vector per eigenspace; the
   // other copies of a multiplet grow from rounding, so the same start tends to miss them again).
-  auto run_arpack = [&](int slice, double sigma, int nev, int ncv, const Eigen::VectorXd* start, unsigned stream) {
+  // `deflate` (orthonormal columns, or empty): vectors the run must not find again; the operator
+  // is then (I - Q Q') OP (I - Q Q'), whose spectrum is OP's on the complement of Q.
+  auto run_arpack = [&](int slice, double sigma, int nev, int ncv, const Eigen::VectorXd* start, unsigned stream,
+                        double tol, const Eigen::MatrixXd& deflate, bool vectors) {
     linalg::EigsOptions eo;
     eo.nev = nev;
     eo.ncv = ncv;
-    eo.tol = o.tol;
+    eo.tol = tol;
     eo.max_restarts = o.max_restarts;
-    eo.want_vectors = keep_vectors;
+    eo.want_vectors = vectors;
     eo.start = start;
     eo.start_stream = stream;
+    Eigen::VectorXd t(deflate.cols() > 0 ? n : 0);
+    auto deflated = [&](const double* x, double* y) {
+      t = Eigen::Map<const Eigen::VectorXd>(x, n);
+      t -= deflate * (deflate.transpose() * t);
+      op(t.data(), y);
+      Eigen::Map<Eigen::VectorXd> ym(y, n);
+      ym -= deflate * (deflate.transpose() * ym);
+    };
     try {
-      linalg::EigsResult r = linalg::eigs_shift_invert(n, sigma, op, linalg::LinearOp(), eo);
+      linalg::EigsResult r = deflate.cols() > 0
+                                 ? linalg::eigs_shift_invert(n, sigma, deflated, linalg::LinearOp(), eo)
+                                 : linalg::eigs_shift_invert(n, sigma, op, linalg::LinearOp(), eo);
       ++st.slices;
       st.op_applications += r.op_applications;
       st.restarts += r.restarts;
@@ -159,11 +183,14 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
   // missing (copies of a multiplet that a run did not find), they lie above the last accepted
   // shift: a run from another start, centred in that interval and asking for all its values,
   // adds them (the merge keeps every copy any run found). `repair` starts with such a run.
-  auto solve_window = [&](int slice, double sigma, int nu, int nev, const Eigen::VectorXd* start, bool repair) {
+  auto solve_window = [&](int slice, double& sigma, int& nu, int nev, const Eigen::VectorXd* start, bool repair) {
     const int have = static_cast<int>(found.values.size());
     const double top = have > 0 ? found.values.back() : 0.0;
     int ncv = 0;  // ARPACK's default, max(2 nev + 1, nev + 20): measured best for slices
     bool at_sigma = !repair;
+    int moves = 0;
+    Found repaired;          // the repair runs of this window together: orthonormal vectors
+    Eigen::MatrixXd spanned;  // their vectors, deflated from the next repair run
     for (int attempt = 0;; ++attempt) {
       double shift = sigma;
       int want = nev;
@@ -176,14 +203,43 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
       }
       want = std::min(want, n - 1);
       if (ncv > 0) ncv = std::min(std::max(ncv, want + 1), n);
-      linalg::EigsResult r = run_arpack(slice, shift, want, ncv, start, static_cast<unsigned>(attempt));
+      // Repairs run at a tight tolerance (copies of an exact multiplet grow from rounding, over
+      // more iterations than a loose tolerance allows) and each is deflated by the vectors of
+      // the repairs before it, so it must find eigenvectors they did not: the copies they missed.
+      const double tol = at_sigma ? o.tol : (o.tol > 0 ? std::min(o.tol, kRepairTol) : 0.0);
+      linalg::EigsResult r = run_arpack(slice, shift, want, ncv, start, static_cast<unsigned>(attempt), tol,
+                                        at_sigma ? Eigen::MatrixXd() : spanned, keep_vectors || !at_sigma);
       Found run;
       run.values.assign(r.values.data(), r.values.data() + r.values.size());
-      if (keep_vectors)
+      for (double v : run.values) run.reach.push_back(std::abs(v - shift));
+      if (keep_vectors || !at_sigma)
         for (Eigen::Index c = 0; c < r.vectors.cols(); ++c) run.vectors.push_back(r.vectors.col(c));
+      if (!at_sigma) {
+        // Orthogonal to the earlier repairs by construction: their union is one orthonormal set.
+        Found joined = repaired;
+        for (std::size_t q = 0; q < run.values.size(); ++q) {
+          const auto at = std::upper_bound(joined.values.begin(), joined.values.end(), run.values[q]) - joined.values.begin();
+          joined.values.insert(joined.values.begin() + at, run.values[q]);
+          joined.reach.insert(joined.reach.begin() + at, run.reach[q]);
+          joined.vectors.insert(joined.vectors.begin() + at, run.vectors[q]);
+        }
+        repaired = std::move(joined);
+        spanned.resize(n, static_cast<Eigen::Index>(repaired.vectors.size()));
+        for (std::size_t q = 0; q < repaired.vectors.size(); ++q) spanned.col(static_cast<Eigen::Index>(q)) = repaired.vectors[q];
+        run = repaired;
+        if (!keep_vectors) run.vectors.clear();
+      }
       found = merge_runs(found, run, floor, keep_vectors);
-      const int below =
+      int below =
           static_cast<int>(std::lower_bound(found.values.begin(), found.values.end(), sigma) - found.values.begin());
+      // A shift on an eigenvalue (to rounding) makes the count below it ambiguous: step off.
+      for (int step = 0; step < 4 && std::any_of(found.values.begin(), found.values.end(), [&](double v) {
+             return std::abs(v - sigma) <= 1e-9 * std::max(std::abs(sigma), floor);
+           }); ++step) {
+        sigma -= 1e-4 * (sigma - (have > 0 ? top : sigma0)) + 1e-9 * std::max(std::abs(sigma), floor);
+        nu = factor_at(sigma);
+        below = static_cast<int>(std::lower_bound(found.values.begin(), found.values.end(), sigma) - found.values.begin());
+      }
       if (below == nu) {
         if (keep_plan && !repair && at_sigma) {
           out.plan.shifts.push_back(sigma);
@@ -199,8 +255,20 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
                                (below > nu ? " (a run returned spurious values)" : "") + "; " +
                                std::to_string(std::min(below, nu)) + " of " + std::to_string(count) +
                                " eigenvalues converged");
-      ++st.repairs;
       start = nullptr;
+      if (at_sigma && have > 0 && r.values[0] > top && moves < 3) {
+        // The shift went past a gap: move it halfway back to the known top, so that the values
+        // beyond the gap do not end up at the edge of a widened window (Ritz values are accurate
+        // to about tol times their distance from the shift).
+        ++moves;
+        --attempt;
+        sigma = top + 0.5 * (sigma - top);
+        nu = factor_at(sigma);
+        const int below_new = std::max(0, nu - have);
+        nev = 2 * (below_new + 1) + 2 + (below_new + 1) / 4;
+        continue;
+      }
+      ++st.repairs;
       if (at_sigma && have > 0 && r.values[0] > top) {
         // Count exactly the values within reach: those in [top, sigma + (sigma - top)].
         double far = sigma + (sigma - top) * (1 + 1e-6);
@@ -223,7 +291,7 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
       int j = count;
       while (j > 1 && v[j] - v[j - 1] <= kMatchTol * std::max(std::abs(v[j]), floor)) --j;
       double tau = 0.5 * (v[j - 1] + v[j]);
-      const int nu = factor_at(tau);
+      int nu = factor_at(tau);
       if (nu == j) break;
       if (++rounds > 3)
         throw ConvergenceError("spectrum verification: " + std::to_string(nu) + " eigenvalues lie below " +
@@ -236,7 +304,10 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
       solve_window(-1, tau, nu, 0, nullptr, /*repair=*/true);
       continue;
     }
-    const int c = std::min(s, target - have);
+    // The bottom window is one-sided (nothing below it to reach back to, no wasted half), and
+    // shift-invert at 0 separates the low eigenvalues well: it takes 5/3 of a slice (measured
+    // on the body: ~2.0 solves per value there against ~2.2 in the interior).
+    const int c = std::min(have == 0 && o.slicing ? s + 2 * s / 3 : s, target - have);
     const double top = have > 0 ? found.values.back() : 0.0;
     const bool warm_ok = warm && slice < static_cast<int>(warm->shifts.size());
     double sigma;

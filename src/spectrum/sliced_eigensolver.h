@@ -18,12 +18,13 @@ namespace mnk::spectrum {
 
 struct SliceOptions {
   bool slicing = true;      // false: one shift below zero asking for all `count` values at once
-  int slice_size = 32;      // eigenvalues aimed at per slice (slicing only), >= 4
+  int slice_size = 32;      // eigenvalues aimed at per slice (slicing only; the first, 5/3 of it), >= 4
   bool want_vectors = false;
   bool verify = true;       // final inertia count at the top of the computed range
   // ARPACK's residual tolerance (relative). Ritz values are accurate to about tol^2 / (relative
-  // gap), so 1e-9 gives eigenvalues to ~1e-15 at a fraction of the cost of tol = 0 (machine
-  // precision).
+  // gap), Ritz vectors only to about tol, so 1e-9 gives eigenvalues to ~1e-15 and vectors to
+  // ~1e-9. (Eigenvalues alone need less: see SpectrumOptions::tol.) Windows that missed copies
+  // of a multiplet are repaired at 1e-9 whatever this is.
   double tol = 1e-9;
   int max_restarts = 3000;  // per ARPACK run
 };

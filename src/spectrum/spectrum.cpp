@@ -1,5 +1,6 @@
 #include "spectrum/spectrum.h"
 
+#include <algorithm>
 #include <string>
 
 #include "core/error.h"
@@ -22,7 +23,7 @@ SliceOptions slice_options(const SpectrumOptions& o) {
   s.slice_size = o.slice_size;
   s.want_vectors = o.want_vectors;
   s.verify = o.verify;
-  s.tol = o.tol;
+  s.tol = o.want_vectors ? std::min(o.tol, 1e-9) : o.tol;
   return s;
 }
 

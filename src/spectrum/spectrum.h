@@ -20,7 +20,11 @@ struct SpectrumOptions {
   bool slicing = true;        // false: one shift-invert run for all k + 2 values (slow baseline)
   int slice_size = 32;        // eigenvalues per slice, >= 4 (24-40 measured best on the body)
   bool verify = true;         // inertia check that no eigenvalue below lambda_{k+2} was missed
-  double tol = 1e-9;          // ARPACK residual tolerance (see SliceOptions::tol); 0 = machine precision
+  // ARPACK residual tolerance (see SliceOptions::tol); 0 = machine precision. Measured on the
+  // MakeHuman body (k = 100 and 500), 1e-5 leaves eigenvalues within ~2e-12 (relative) of a
+  // machine-precision solve and saves ~10% of the solves of 1e-9; 1e-4 gives ~1e-9, 1e-3 ~3e-8.
+  // Eigenvectors are only about tol accurate: with want_vectors, min(tol, 1e-9) is used.
+  double tol = 1e-5;
 };
 
 struct Spectrum {
