@@ -1,8 +1,11 @@
 // The smallest eigenvalues of a pencil K f = lambda diag(m) f (K symmetric PSD, m > 0) by
 // ARPACK shift-invert Lanczos, either in one shift (the straightforward solve) or by spectrum
-// slicing: several shifts, each asking for a few dozen eigenvalues around it, indexed globally
-// by the inertia of K - sigma M (Sylvester) so that slices join without gaps, with overlaps
-// compared and a final inertia count proving that no eigenvalue was missed.
+// slicing: several shifts, each asking for a few dozen eigenvalues around it. The runs are
+// merged cluster by cluster (a run may miss copies of a multiplet, never invents values), and a
+// shift is accepted only when the values found below it are exactly the count that the inertia
+// of K - sigma M gives there (Sylvester); a final inertia count above the range proves that no
+// eigenvalue was missed. Windows that come up short are rerun from other starts, deflated by
+// the vectors of the reruns before them.
 //
 // The diagonal mass is folded into a standard problem, A = M^-1/2 K M^-1/2, so that ARPACK
 // runs with B = I; eigenvectors are mapped back to M-orthonormal f.
@@ -18,7 +21,9 @@ namespace mnk::spectrum {
 
 struct SliceOptions {
   bool slicing = true;      // false: one shift below zero asking for all `count` values at once
-  int slice_size = 32;      // eigenvalues aimed at per slice (slicing only; the first, 5/3 of it), >= 4
+  // Eigenvalues aimed at per slice (slicing only; the first slice 5/3 of it), >= 4. Keep it
+  // above the largest multiplicity (symmetric meshes): smaller slices may fail to repair.
+  int slice_size = 32;
   bool want_vectors = false;
   bool verify = true;       // final inertia count at the top of the computed range
   // ARPACK's residual tolerance (relative). Ritz values are accurate to about tol^2 / (relative
@@ -42,7 +47,7 @@ struct SliceStats {
   int factorizations = 0;    // numeric LDL' factorizations (shifts tried + verification)
   int op_applications = 0;   // shift-invert solves
   int restarts = 0;
-  int repairs = 0;           // re-sliced tops after a failed inertia verification
+  int repairs = 0;           // windows rerun: wider, or for copies of a multiplet a run missed
 };
 
 struct SlicedEigs {
