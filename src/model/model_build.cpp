@@ -217,6 +217,9 @@ ShapeModel build_shape_model(const population::PopulationFile& population, const
   spectrum::SpectrumOptions so;
   so.kind = spectrum::Kind::MDS;
   so.k = options.spectrum_k;
+  // The tolerance the committed default model was built with (builder revision 2); the
+  // library's default of 1e-5 gives the same values to ~1e-12 but not the same bits.
+  so.tol = 1e-9;
   RowMatrix descriptors(static_cast<Eigen::Index>(samples.size()), options.spectrum_k);
   std::vector<std::unique_ptr<spectrum::SpectrumBatch>> batches(static_cast<std::size_t>(options.threads));
   std::mutex batch_mutex;
