@@ -72,7 +72,17 @@ void encode_float16_array(const float* in, std::size_t n, std::uint16_t* out) {
 }
 
 void decode_float16_array(const std::uint16_t* in, std::size_t n, float* out) noexcept {
-  for (std::size_t i = 0; i < n; ++i) out[i] = half_to_float(in[i]);
+  // Branch-free so that the loop vectorizes (a model's basis has millions of values): the
+  // magnitude bits shifted into a float's place are the value times 2^-112, exactly, for
+  // normal and subnormal halves alike; multiplying by 2^112 is exact. Infinity and NaN (half
+  // exponent 31) come out >= 2^16 and get the all-ones exponent instead.
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t h = in[i];
+    const float scaled = float_of((h & 0x7FFFu) << 13) * 0x1p112f;
+    std::uint32_t u = bits_of(scaled);
+    u = scaled >= 65536.0f ? (u | 0x7F800000u) : u;
+    out[i] = float_of(u | ((h & 0x8000u) << 16));
+  }
 }
 
 }  // namespace mnk::model

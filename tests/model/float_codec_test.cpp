@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -23,6 +24,21 @@ TEST(Float16, EveryHalfSurvivesARoundTrip) {
       continue;
     }
     EXPECT_EQ(float_to_half(f), half) << "half 0x" << std::hex << h;
+  }
+}
+
+// The array decoder (branch-free) gives the same bits as the scalar one for every half.
+TEST(Float16, ArrayDecodeEqualsScalarDecodeForEveryHalf) {
+  std::vector<std::uint16_t> all(65536);
+  for (std::uint32_t h = 0; h < 65536; ++h) all[h] = static_cast<std::uint16_t>(h);
+  std::vector<float> out(all.size());
+  decode_float16_array(all.data(), all.size(), out.data());
+  for (std::uint32_t h = 0; h < 65536; ++h) {
+    const float a = out[h], b = half_to_float(static_cast<std::uint16_t>(h));
+    std::uint32_t ua, ub;
+    std::memcpy(&ua, &a, 4);
+    std::memcpy(&ub, &b, 4);
+    ASSERT_EQ(ua, ub) << "half 0x" << std::hex << h;
   }
 }
 
