@@ -485,6 +485,16 @@ Tape::Tape(const MatrixX3i& F, Eigen::Index n_vertices, LandmarkSet landmarks, s
     throw InvalidInputError("density must be a positive number of kg per litre");
 }
 
+Tape::Tape(std::unique_ptr<detail::TapeImpl> impl) : impl_(std::move(impl)) {}
+
+Tape Tape::with_density(DensityModel density) const {
+  if (!(density.kg_per_litre > 0) || !std::isfinite(density.kg_per_litre))
+    throw InvalidInputError("density must be a positive number of kg per litre");
+  auto impl = std::make_unique<detail::TapeImpl>(*impl_);
+  impl->density = density;
+  return Tape(std::move(impl));
+}
+
 Tape::~Tape() = default;
 Tape::Tape(Tape&&) noexcept = default;
 Tape& Tape::operator=(Tape&&) noexcept = default;

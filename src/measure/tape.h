@@ -63,6 +63,10 @@ class Tape {
   Tape(Tape&&) noexcept;
   Tape& operator=(Tape&&) noexcept;
 
+  // The same tape with another weight model: copies the per-topology precomputation instead of
+  // redoing it (a model file's two genders share one template).
+  Tape with_density(DensityModel density) const;
+
   const std::vector<ItemDef>& items() const;
   const LandmarkSet& landmarks() const;
   // Index of item `id`, or -1.
@@ -78,6 +82,7 @@ class Tape {
   MatrixX3d landmark_positions(const MatrixX3d& V) const;
 
  private:
+  explicit Tape(std::unique_ptr<detail::TapeImpl> impl);
   std::unique_ptr<detail::TapeImpl> impl_;
 };
 

@@ -184,8 +184,11 @@ std::shared_ptr<const ShapeModel> load_shape_model(const ModelFile& f) {
   }
   const auto prov = read_key_values(f, kProvenanceSection);
   m->provenance.assign(prov.begin(), prov.end());
-  for (GenderModel& gm : m->genders)
-    gm.tape = std::make_shared<measure::Tape>(m->faces, m->samples.vertex_count(), m->landmarks, m->items, gm.density);
+  // One tape's precomputation serves both genders (their tapes differ only in density).
+  m->genders[0].tape = std::make_shared<measure::Tape>(m->faces, m->samples.vertex_count(), m->landmarks, m->items,
+                                                       m->genders[0].density);
+  for (std::size_t g = 1; g < m->genders.size(); ++g)
+    m->genders[g].tape = std::make_shared<measure::Tape>(m->genders[0].tape->with_density(m->genders[g].density));
   return m;
 }
 

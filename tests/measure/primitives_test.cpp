@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/error.h"
 #include "measure/hull.h"
 #include "measure/tape.h"
 #include "measure/volume.h"
@@ -162,6 +163,13 @@ TEST(Volume, SphereAndWeightThroughTheTape) {
   ASSERT_EQ(r.results[0].status, ItemStatus::Ok);
   EXPECT_NEAR(r.results[0].value, exact * 1e-6, 0.002 * exact * 1e-6);  // inscribed polyhedron
   EXPECT_NEAR(r.results[1].value, 1.05 * r.results[0].value, 1e-12);
+  // The same tape with another density: same volume, weight scaled; the original is untouched.
+  const Tape other = tape.with_density(DensityModel{0.98});
+  const auto q = other.measure(m.V);
+  EXPECT_EQ(q.results[0].value, r.results[0].value);
+  EXPECT_NEAR(q.results[1].value, 0.98 * r.results[0].value, 1e-12);
+  EXPECT_EQ(tape.measure(m.V).results[1].value, r.results[1].value);
+  EXPECT_THROW(tape.with_density(DensityModel{0}), mnk::InvalidInputError);
 }
 
 TEST(Hull, SquareAndDegenerateInputs) {
