@@ -5,8 +5,10 @@
 #include "iic/decode.h"
 #include "manikin/iic.h"
 #include "manikin/model.h"
+#include "manikin/spectrum.h"
 #include "manikin/synth.h"
 #include "model/model_build.h"
+#include "spectrum/spectrum.h"
 #include "synth/synthesizer.h"
 
 namespace {
@@ -53,6 +55,13 @@ int main() {
   expect_equal("refine_max_iterations", d.refine_max_iterations, o.refine_max_iterations);
   expect_equal("refine_epsilon", d.refine_epsilon, o.refine_epsilon);
   expect_equal("refine_weight", d.refine_weight, o.refine_weight);
+
+  const mnk_spectrum_options sp = MNK_SPECTRUM_OPTIONS_INIT;
+  const mnk::spectrum::SpectrumOptions so;
+  expect_equal("spectrum kind", sp.kind, static_cast<int>(so.kind));
+  expect_equal("spectrum k", sp.k, so.k);
+  expect_equal("slice_size", sp.slice_size, so.slice_size);
+  expect_equal("spectrum tol", sp.tol, so.tol);
   if (failures == 0) std::printf("C option defaults match the core's\n");
   return failures == 0 ? 0 : 1;
 }
