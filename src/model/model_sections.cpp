@@ -77,20 +77,24 @@ void require_type(const ModelFile& file, const SectionInfo& s, DType type, int r
                       "), rank " + std::to_string(rank) + " was expected");
 }
 
-std::vector<float> read_floats(const ModelFile& file, std::string_view name, std::vector<std::uint64_t>* dims) {
-  const SectionInfo& s = file.section(name);
-  const std::string_view bytes = file.payload(name);
-  if (dims) dims->assign(s.dims.begin(), s.dims.begin() + s.rank);
+namespace {
+
+std::uint64_t element_count(const SectionInfo& s) {
   std::uint64_t count = 1;
   for (std::uint16_t k = 0; k < s.rank; ++k) count *= s.dims[k];  // validated at open: no overflow
-  std::vector<float> out(static_cast<std::size_t>(count));
+  return count;
+}
+
+// Decodes section `s` (element_count(s) values) into out.
+void decode_floats(const ModelFile& file, const SectionInfo& s, std::string_view bytes, float* out) {
+  const std::uint64_t count = element_count(s);
   switch (s.known_type() ? s.type() : DType::Bytes) {
     case DType::F32:
-      if (count) std::memcpy(out.data(), bytes.data(), bytes.size());
-      return out;
+      if (count) std::memcpy(out, bytes.data(), bytes.size());
+      return;
     case DType::F16:
-      decode_float16_array(reinterpret_cast<const std::uint16_t*>(bytes.data()), out.size(), out.data());
-      return out;
+      decode_float16_array(reinterpret_cast<const std::uint16_t*>(bytes.data()), static_cast<std::size_t>(count), out);
+      return;
     case DType::Q16: {
       const auto rows = static_cast<std::size_t>(s.dims[0]);
       const auto cols = static_cast<std::size_t>(s.dims[1]);
@@ -98,13 +102,34 @@ std::vector<float> read_floats(const ModelFile& file, std::string_view name, std
       std::vector<Quant16Row> params(rows);
       if (rows) std::memcpy(params.data(), bytes.data(), rows * sizeof(Quant16Row));
       const auto* codes = reinterpret_cast<const std::int16_t*>(bytes.data() + rows * sizeof(Quant16Row));
-      dequantize16(params.data(), codes, rows, cols, out.data());
-      return out;
+      dequantize16(params.data(), codes, rows, cols, out);
+      return;
     }
     default:
       throw FormatError(section_where(file, s) + " holds " + dtype_name(s.dtype) +
                         " data, which does not decode to float32 (f32, f16 or q16 expected)");
   }
+}
+
+}  // namespace
+
+std::vector<float> read_floats(const ModelFile& file, std::string_view name, std::vector<std::uint64_t>* dims) {
+  const SectionInfo& s = file.section(name);
+  if (dims) dims->assign(s.dims.begin(), s.dims.begin() + s.rank);
+  std::vector<float> out(static_cast<std::size_t>(element_count(s)));
+  decode_floats(file, s, file.payload(name), out.data());
+  return out;
+}
+
+Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> read_float_matrix(const ModelFile& file,
+                                                                                         std::string_view name) {
+  const SectionInfo& s = file.section(name);
+  if (s.rank != 2)
+    throw FormatError(section_where(file, s) + " has shape " + s.shape_string() + ", a matrix (rank 2) was expected");
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out(static_cast<Eigen::Index>(s.dims[0]),
+                                                                             static_cast<Eigen::Index>(s.dims[1]));
+  decode_floats(file, s, file.payload(name), out.data());
+  return out;
 }
 
 std::string_view read_text(const ModelFile& file, std::string_view name) {

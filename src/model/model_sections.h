@@ -76,6 +76,10 @@ RowMajorMap<T> matrix_view(const ModelFile& file, std::string_view name) {
 // The values of an f32, f16 or q16 section as float32 (a copy; f32 is copied as is), with its
 // shape in *dims when dims is not NULL.
 std::vector<float> read_floats(const ModelFile& file, std::string_view name, std::vector<std::uint64_t>* dims = nullptr);
+// The same for a matrix (rank 2) section, decoded straight into the matrix: no intermediate
+// copy, which matters for the tens of MB of a sample basis.
+Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> read_float_matrix(const ModelFile& file,
+                                                                                         std::string_view name);
 
 // A text section (valid UTF-8, no NUL).
 std::string_view read_text(const ModelFile& file, std::string_view name);

@@ -124,10 +124,9 @@ std::shared_ptr<const ShapeModel> load_shape_model(const ModelFile& f) {
   const Eigen::Index dim = m->samples.mean.size();
   if (dim % 3 != 0 || dim / 3 <= m->faces.maxCoeff()) bad(f, "samples.mean", "does not match template.faces");
   {
-    std::vector<std::uint64_t> dims;
-    const std::vector<float> basis = read_floats(f, "samples.basis", &dims);
-    if (dims.size() != 2 || dims[1] != static_cast<std::uint64_t>(dim)) bad(f, "samples.basis", "does not match samples.mean");
-    m->samples.basis = Eigen::Map<const RowMatrixXf>(basis.data(), static_cast<Eigen::Index>(dims[0]), dim);
+    const auto& s = f.section("samples.basis");
+    if (s.rank != 2 || s.dims[1] != static_cast<std::uint64_t>(dim)) bad(f, "samples.basis", "does not match samples.mean");
+    m->samples.basis = read_float_matrix(f, "samples.basis");
   }
   m->samples.coefficients = load_matrix<float>(f, "samples.coefficients", -1, m->samples.rank());
   m->subject_ids = load_vector<std::int64_t>(f, "samples.subject_ids", static_cast<std::size_t>(m->samples.sample_count()));
