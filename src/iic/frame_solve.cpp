@@ -124,10 +124,8 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   const std::vector<DualEdge>& dual = topo.dual();
   const Eigen::Index nf = topo.topology().face_count();
   const Eigen::Index n = sys.unknowns();
-  auto slot = [&](int32_t face) {
-    const int32_t i = fi[at(face)];
-    return i < 0 ? -1 : row[at(i)];
-  };
+  const std::vector<int32_t>& element_row = sys.element_row();
+  auto slot = [&](int32_t face) { return element_row[at(face)]; };
   FrameSolveStats st;
 
   // 1. Initial gauge by propagation from a constrained face (or face 0 with the identity).

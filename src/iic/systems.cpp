@@ -73,6 +73,9 @@ void IndexedSystem::factorize(std::vector<Eigen::Triplet<double>>& triplets) {
     const std::vector<int>& perm = rows_.permutation();
     factor_row_.resize(perm.size());
     for (std::size_t j = 0; j < perm.size(); ++j) factor_row_[static_cast<std::size_t>(perm[j])] = static_cast<int32_t>(j);
+    element_row_ = free_index_;
+    for (int32_t& i : element_row_)
+      if (i >= 0) i = factor_row_[static_cast<std::size_t>(i)];
   } catch (const SolverError&) {
     throw SolverError("the constraints leave a part of the mesh free to move rigidly "
                       "(add a hard or soft constraint there, or check that the mesh is connected)");
@@ -92,12 +95,11 @@ FaceSystem::FaceSystem(const Topology& topology, const std::vector<DualEdge>& du
   }
   for (Eigen::Index i = 0; i < n_free_; ++i) t.emplace_back(i, i, degree_[i]);
   factorize(t);
-  const std::vector<int32_t>& pos = factor_row_;
-  auto row_of = [&](int32_t face) { return pos[static_cast<std::size_t>(free_index_[static_cast<std::size_t>(face)])]; };
+  auto row_of = [&](int32_t face) { return element_row_[static_cast<std::size_t>(face)]; };
   std::vector<std::pair<int32_t, int32_t>> keyed;
   for (std::size_t d = 0; d < dual.size(); ++d) {
-    const int32_t r = free_index_[static_cast<std::size_t>(dual[d].R)], l = free_index_[static_cast<std::size_t>(dual[d].L)];
-    if (r >= 0 && l >= 0) keyed.emplace_back(pos[static_cast<std::size_t>(l)], static_cast<int32_t>(d));
+    const int32_t r = row_of(dual[d].R), l = row_of(dual[d].L);
+    if (r >= 0 && l >= 0) keyed.emplace_back(l, static_cast<int32_t>(d));
   }
   std::sort(keyed.begin(), keyed.end());
   free_links_.reserve(keyed.size());

@@ -54,6 +54,8 @@ class IndexedSystem {
   const linalg::LdltRowSolver& row_solver() const { return rows_; }
   // Row of each unknown in the factor's order.
   const std::vector<int32_t>& factor_row() const { return factor_row_; }
+  // Row in the factor's order of each element (face or vertex), -1 where it is hard.
+  const std::vector<int32_t>& element_row() const { return element_row_; }
 
  protected:
   // Validates the pattern against n elements and fills the index maps.
@@ -66,7 +68,7 @@ class IndexedSystem {
   Eigen::VectorXd soft_weight_;
   linalg::SparseCholesky factor_;
   linalg::LdltRowSolver rows_;
-  std::vector<int32_t> factor_row_;
+  std::vector<int32_t> factor_row_, element_row_;
 };
 
 class FaceSystem : public IndexedSystem {

@@ -8,10 +8,7 @@ MatrixX3d solve_vertices(const Topology& topology, const VertexSystem& sys,
                          const PositionTargets& targets) {
   const Pattern& p = sys.pattern();
   // Unknowns are kept in the factor's row order, so that the row solve needs no permuting copies.
-  const std::vector<int32_t>& row = sys.factor_row();
-  std::vector<int32_t> vi = sys.free_index();
-  for (int32_t& i : vi)
-    if (i >= 0) i = row[static_cast<std::size_t>(i)];
+  const std::vector<int32_t>& vi = sys.element_row();
   const MatrixX3i& F = topology.faces();
   MatrixX3d V = MatrixX3d::Zero(topology.vertex_count(), 3);
   for (std::size_t h = 0; h < p.hard.size(); ++h) V.row(p.hard[h]) = targets.hard[h].transpose();
