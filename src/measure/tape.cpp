@@ -476,22 +476,24 @@ ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r) {
   return fail(ItemStatus::NotMeasured, "unknown kind");
 }
 
+const DensityModel& checked(const DensityModel& density) {
+  if (!(density.kg_per_litre > 0) || !std::isfinite(density.kg_per_litre))
+    throw InvalidInputError("density must be a positive number of kg per litre");
+  return density;
+}
+
 }  // namespace
 
 Tape::Tape(const MatrixX3i& F, Eigen::Index n_vertices, LandmarkSet landmarks, std::vector<ItemDef> items,
            DensityModel density)
-    : impl_(std::make_unique<detail::TapeImpl>(F, n_vertices, std::move(landmarks), std::move(items), density)) {
-  if (!(density.kg_per_litre > 0) || !std::isfinite(density.kg_per_litre))
-    throw InvalidInputError("density must be a positive number of kg per litre");
-}
+    : impl_(std::make_unique<detail::TapeImpl>(F, n_vertices, std::move(landmarks), std::move(items),
+                                               checked(density))) {}
 
 Tape::Tape(std::unique_ptr<detail::TapeImpl> impl) : impl_(std::move(impl)) {}
 
 Tape Tape::with_density(DensityModel density) const {
-  if (!(density.kg_per_litre > 0) || !std::isfinite(density.kg_per_litre))
-    throw InvalidInputError("density must be a positive number of kg per litre");
   auto impl = std::make_unique<detail::TapeImpl>(*impl_);
-  impl->density = density;
+  impl->density = checked(density);
   return Tape(std::move(impl));
 }
 
