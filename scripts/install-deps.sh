@@ -8,6 +8,7 @@ packages=(
   build-essential cmake pkg-config git ca-certificates
   libeigen3-dev libsuitesparse-dev libarpack2-dev libnanoflann-dev libpng-dev zlib1g-dev
   libopenblas0-serial
+  libcli11-dev nlohmann-json3-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcmocka-dev abigail-tools
   clang
 )

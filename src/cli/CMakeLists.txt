@@ -1,5 +1,8 @@
 # The `manikin` command-line tool. It uses the public C API only (no src/ includes), and links
-# the shared library as a CAD host would.
+# the shared library as a CAD host would. Options are parsed by CLI11 and JSON is written with
+# nlohmann/json (both header-only Debian packages).
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 add_executable(manikin_cli
   main.cpp
   build_command.cpp
@@ -18,7 +21,7 @@ add_executable(manikin_cli
   template_command.cpp
 )
 set_target_properties(manikin_cli PROPERTIES OUTPUT_NAME manikin)
-target_link_libraries(manikin_cli PRIVATE manikin manikin_warnings)
+target_link_libraries(manikin_cli PRIVATE manikin manikin_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(manikin_cli PRIVATE MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}"
                            MANIKIN_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.mnk")
 target_include_directories(manikin_cli PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
