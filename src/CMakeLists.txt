@@ -34,6 +34,7 @@ add_subdirectory(makehuman)
 add_subdirectory(fit)
 add_subdirectory(population)
 add_subdirectory(eval)
+add_subdirectory(adjust)
 add_subdirectory(synth)
 add_subdirectory(capi)
 

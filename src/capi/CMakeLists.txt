@@ -10,6 +10,7 @@ target_sources(manikin_obj PRIVATE
   population_capi.cpp
   render_capi.cpp
   reparam_capi.cpp
+  adjust_capi.cpp
   spectrum_capi.cpp
   synth_capi.cpp
 )

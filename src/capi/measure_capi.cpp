@@ -88,7 +88,7 @@ int mnk_tape_new(mnk_tape** out, const mnk_template* tmpl, const mnk_tape_option
       density.kg_per_litre = opts->density_kg_per_l;
     }
     auto h = std::make_unique<mnk_tape>();
-    h->tape = std::make_unique<mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(), tmpl->t.landmarks,
+    h->tape = std::make_shared<const mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(), tmpl->t.landmarks,
                                                    mnk::measure::standard_items(), density);
     *out = h.release();
   });

@@ -11,6 +11,6 @@ struct mnk_template {
 };
 
 struct mnk_tape {
-  std::unique_ptr<mnk::measure::Tape> tape;
+  std::shared_ptr<const mnk::measure::Tape> tape;  // shared with the adjusters made from it
   std::vector<std::string> iso_names;  // per item, so that item_info can lend C strings
 };

@@ -5,6 +5,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(manikin_cli
   main.cpp
+  adjust_command.cpp
   build_command.cpp
   cli_common.cpp
   convert_command.cpp

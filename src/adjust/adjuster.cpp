@@ -1,0 +1,366 @@
+#include "adjust/adjuster.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/error.h"
+#include "io/text_scan.h"
+#include "mesh/self_intersection.h"
+
+namespace mnk::adjust {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// A hard constraint's variance in the dual system, as a fraction of its tolerance: small enough
+// that the linearized step lands within ~1e-4 of the tolerance, large enough to keep the system
+// solvable when two constraints coincide (then their common value is a compromise, reported).
+constexpr double kHardSigma = 1e-2;
+// Two items whose gradients in the space correlate this much move as one: a miss on one of them
+// names the other as the likely conflict.
+constexpr double kConflictCorrelation = 0.9;
+constexpr int kLineSearchHalvings = 4;
+constexpr int kMaxRefreshes = 2;
+
+std::string fmt(double v) { return io::format_double(std::round(v * 100) / 100); }
+
+// One item taking part in the solve.
+struct Active {
+  int item;        // measurer index
+  bool hard;       // Target with weight 0, or Keep
+  double target;
+  double scale;    // tolerance (hard) or tolerance / weight (soft): the residual's unit
+  double tolerance;
+};
+
+}  // namespace
+
+const char* item_mode_name(ItemMode m) {
+  switch (m) {
+    case ItemMode::Keep:
+      return "keep";
+    case ItemMode::Free:
+      return "free";
+    case ItemMode::Target:
+      return "target";
+  }
+  return "?";
+}
+
+Adjuster::Adjuster(std::shared_ptr<const ItemMeasurer> measurer, std::shared_ptr<const DeformationBasis> basis,
+                   const TriMesh& reference, AdjusterOptions options)
+    : measurer_(std::move(measurer)), basis_(std::move(basis)), options_(options), faces_(reference.F) {
+  const Eigen::Index nv = reference.V.rows();
+  if (measurer_->vertex_count() != nv || basis_->vertex_count() != nv)
+    throw TopologyError("the measurer has " + std::to_string(measurer_->vertex_count()) + " vertices, the basis " +
+                        std::to_string(basis_->vertex_count()) + ", the reference body " + std::to_string(nv));
+  if (!(options_.max_energy > 0) || !(options_.fd_step > 0))
+    throw InvalidInputError("max_energy and fd_step must be positive");
+  const auto& items = measurer_->items();
+  std::vector<int> measured;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i].measurable) measured.push_back(static_cast<int>(i));
+  const auto m0 = measurer_->measure(reference.V, measured);
+  for (std::size_t k = 0; k < measured.size(); ++k)
+    if (!std::isfinite(m0[k].value))
+      throw MeshError("the tape cannot take " + items[static_cast<std::size_t>(measured[k])].id +
+                      " on the reference body: " + m0[k].why);
+  const Eigen::MatrixXd Jm = jacobian_at(reference.V, measured, m0);
+  jacobian_ = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(items.size()), basis_->mode_count());
+  for (std::size_t k = 0; k < measured.size(); ++k) jacobian_.row(measured[k]) = Jm.row(static_cast<Eigen::Index>(k));
+}
+
+Eigen::MatrixXd Adjuster::jacobian_at(const MatrixX3d& V0, const std::vector<int>& items,
+                                      const std::vector<ItemValue>& m0) const {
+  // Forward differences, one measurement per mode: mode j moves one axis by one function.
+  const Eigen::Index n = basis_->mode_count();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(items.size()), n);
+  MatrixX3d V = V0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const int a = basis_->axis(j);
+    const auto f = basis_->functions(a).col(j - basis_->first_mode(a));
+    V.col(a) += options_.fd_step * f;
+    const auto m1 = measurer_->measure(V, items);
+    V.col(a) = V0.col(a);
+    for (std::size_t k = 0; k < items.size(); ++k)
+      // An item the step loses keeps a zero derivative along this mode (Broyden corrects it).
+      if (std::isfinite(m1[k].value) && std::isfinite(m0[k].value))
+        J(static_cast<Eigen::Index>(k), j) = (m1[k].value - m0[k].value) / options_.fd_step;
+  }
+  return J;
+}
+
+AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request) const {
+  const auto& items = measurer_->items();
+  const Eigen::Index nv = basis_->vertex_count();
+  if (V0.rows() != nv)
+    throw TopologyError("the body has " + std::to_string(V0.rows()) + " vertices, the template topology " +
+                        std::to_string(nv));
+  if (!V0.allFinite()) throw InvalidInputError("the body has non-finite coordinates");
+  if (!(request.tolerance_fraction >= kMinToleranceFraction && request.tolerance_fraction <= kMaxToleranceFraction))
+    throw InvalidInputError("tolerance_fraction must be in [" + io::format_double(kMinToleranceFraction) + ", " +
+                            io::format_double(kMaxToleranceFraction) + "]");
+  if (request.max_iterations < 1 || request.max_iterations > kMaxIterations)
+    throw InvalidInputError("max_iterations must be in [1, " + std::to_string(kMaxIterations) + "]");
+  if (request.unnamed == ItemMode::Target)
+    throw InvalidInputError("items not named can only be kept or left free, not targeted");
+
+  // Every item's mode, from the request (checked) or the default for unnamed ones.
+  std::vector<ItemMode> mode(items.size(), request.unnamed);
+  std::vector<const ItemRequest*> asked(items.size(), nullptr);
+  for (const auto& r : request.items) {
+    const int i = measurer_->find(r.id);
+    if (i < 0) throw NotFoundError("unknown item '" + r.id + "' (manikin measure --list shows the items)");
+    if (asked[static_cast<std::size_t>(i)]) throw InvalidInputError("item '" + r.id + "' is named twice");
+    if (r.mode == ItemMode::Target && !std::isfinite(r.value))
+      throw InvalidInputError("item '" + r.id + "' has a non-finite target");
+    if (!(r.weight >= 0) || !std::isfinite(r.weight))
+      throw InvalidInputError("item '" + r.id + "' has a negative or non-finite weight");
+    if (!(r.tolerance >= 0) || !std::isfinite(r.tolerance))
+      throw InvalidInputError("item '" + r.id + "' has a negative or non-finite tolerance");
+    if (!items[static_cast<std::size_t>(i)].measurable && r.mode != ItemMode::Free)
+      throw InvalidInputError("item '" + r.id + "' is not measured on a body (a model input): it cannot be " +
+                              item_mode_name(r.mode) + (r.mode == ItemMode::Keep ? "ed" : "ed"));
+    asked[static_cast<std::size_t>(i)] = &r;
+    mode[static_cast<std::size_t>(i)] = r.mode;
+  }
+  std::vector<int> measured;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i].measurable) measured.push_back(static_cast<int>(i));
+  else mode[i] = ItemMode::Free;
+
+  AdjustResult out;
+  const auto before = measurer_->measure(V0, measured);
+  std::vector<double> before_value(items.size(), kNaN);
+  std::vector<Active> active;
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    const auto i = static_cast<std::size_t>(measured[k]);
+    before_value[i] = before[k].value;
+    if (mode[i] == ItemMode::Free) continue;
+    if (!std::isfinite(before[k].value))
+      throw MeshError("the tape cannot take " + items[i].id + " on the input body (" + before[k].why +
+                      "): it can only be left free");
+    const ItemRequest* r = asked[i];
+    const double limit = items[i].iso_limit > 0 ? items[i].iso_limit : 1.0;
+    const double tol = r && r->tolerance > 0 ? r->tolerance : request.tolerance_fraction * limit;
+    Active a;
+    a.item = measured[k];
+    a.tolerance = tol;
+    a.hard = mode[i] == ItemMode::Keep || r->weight == 0;
+    a.target = mode[i] == ItemMode::Keep ? before[k].value : r->value;
+    a.scale = a.hard ? tol : tol / r->weight;
+    active.push_back(a);
+  }
+
+  const auto na = static_cast<Eigen::Index>(active.size());
+  const Eigen::Index n = basis_->mode_count();
+  const Eigen::VectorXd Winv = basis_->weights().cwiseInverse();
+  Eigen::MatrixXd J(na, n);
+  std::vector<int> active_items;
+  Eigen::VectorXd target(na), sigma2(na), scale(na);
+  for (Eigen::Index a = 0; a < na; ++a) active_items.push_back(active[static_cast<std::size_t>(a)].item);
+  if (request.refresh_jacobian && na > 0) {
+    std::vector<ItemValue> m0;
+    for (int i : active_items) m0.push_back({before_value[static_cast<std::size_t>(i)], ""});
+    J = jacobian_at(V0, active_items, m0);
+  }
+  for (Eigen::Index a = 0; a < na; ++a) {
+    const Active& ac = active[static_cast<std::size_t>(a)];
+    if (!request.refresh_jacobian) J.row(a) = jacobian_.row(ac.item);
+    target[a] = ac.target;
+    scale[a] = ac.scale;
+    sigma2[a] = ac.hard ? std::pow(kHardSigma * ac.tolerance, 2) : ac.scale * ac.scale;
+  }
+  auto measure_active = [&](const MatrixX3d& V, Eigen::VectorXd& m) {
+    const auto r = measurer_->measure(V, active_items);
+    m.resize(na);
+    for (Eigen::Index a = 0; a < na; ++a) m[a] = r[static_cast<std::size_t>(a)].value;
+    return m.allFinite();
+  };
+  auto merit = [&](const Eigen::VectorXd& m) { return ((m - target).cwiseQuotient(scale)).squaredNorm(); };
+  auto body_at = [&](const Eigen::VectorXd& c) {
+    MatrixX3d V = V0 + basis_->displacement(c);
+    V.col(1).array() += V0.col(1).minCoeff() - V.col(1).minCoeff();
+    return V;
+  };
+  auto done = [&](const Eigen::VectorXd& m) {
+    for (Eigen::Index a = 0; a < na; ++a)
+      if (active[static_cast<std::size_t>(a)].hard && std::abs(m[a] - target[a]) > active[static_cast<std::size_t>(a)].tolerance)
+        return false;
+    return true;
+  };
+
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(n), m(na);
+  for (Eigen::Index a = 0; a < na; ++a) m[a] = before_value[static_cast<std::size_t>(active[static_cast<std::size_t>(a)].item)];
+  MatrixX3d V = V0;
+  Eigen::MatrixXd G;  // J W^-1 J^T of the last step
+  int refreshes = 0;
+  Eigen::VectorXd energy_share;  // per active item, when the bound was hit
+  bool soft = false;
+  for (const Active& ac : active) soft = soft || !ac.hard;
+  double last_gain = 1.0;  // relative merit decrease of the last step
+  for (int it = 0; it < request.max_iterations && na > 0; ++it) {
+    // Hard constraints within tolerance; soft ones pulled until a step gains little.
+    if (done(m) && (!soft || (it > 0 && last_gain < 1e-3))) break;
+    // The linearized problem from the input body: c' = W^-1 J^T y, (J W^-1 J^T + S) y = t - m + J c.
+    const Eigen::MatrixXd JW = J * Winv.asDiagonal();
+    G = JW * J.transpose();
+    const Eigen::VectorXd rhs = target - m + J * c;
+    auto solve = [&](double mu) {
+      Eigen::MatrixXd A = G;
+      A.diagonal() += sigma2 + mu * scale.cwiseProduct(scale);
+      return Eigen::VectorXd(A.ldlt().solve(rhs));
+    };
+    Eigen::VectorXd y = solve(0.0);
+    Eigen::VectorXd c_new = JW.transpose() * y;
+    // Bound the change: when the exact step needs more energy than allowed, soften every
+    // constraint alike (mu x its tolerance^2) until the step fits, so that the misses are the
+    // tolerance-weighted least-squares compromise rather than a cut-off that breaks the kept items.
+    if (basis_->energy(c_new) > options_.max_energy) {
+      out.energy_bounded = true;
+      // Where the energy goes: item a's own part of the step, W^-1 J_a^T y_a, has energy
+      // y_a^2 G_aa; the shares of their sum name the items that ask for the most.
+      energy_share = y.cwiseProduct(y).cwiseProduct(G.diagonal());
+      energy_share /= std::max(energy_share.sum(), 1e-300);
+      double lo = 0, hi = 1e-6;
+      while (basis_->energy(JW.transpose() * solve(hi)) > options_.max_energy && hi < 1e12) lo = hi, hi *= 10;
+      for (int b = 0; b < 40; ++b) {
+        const double mid = std::sqrt(std::max(lo, 1e-12) * hi);
+        (basis_->energy(JW.transpose() * solve(mid)) > options_.max_energy ? lo : hi) = mid;
+      }
+      y = solve(hi);
+      c_new = JW.transpose() * y;
+    }
+    // Backtracking: take the longest of 1, 1/2, 1/4, ... that the tape can measure and that
+    // lowers the merit.
+    const double f0 = merit(m);
+    Eigen::VectorXd step = c_new - c, m_try;
+    double t = 1.0;
+    bool accepted = false;
+    MatrixX3d V_try;
+    for (int h = 0; h <= kLineSearchHalvings; ++h, t *= 0.5) {
+      V_try = body_at(c + t * step);
+      if (measure_active(V_try, m_try) && merit(m_try) < f0) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      // The Jacobian carried over from the reference (and Broyden's updates) no longer
+      // describes this body: take it afresh here, once per kMaxRefreshes, and try again.
+      if (refreshes >= kMaxRefreshes) break;
+      ++refreshes;
+      std::vector<ItemValue> m0(static_cast<std::size_t>(na));
+      for (Eigen::Index a = 0; a < na; ++a) m0[static_cast<std::size_t>(a)].value = m[a];
+      J = jacobian_at(V, active_items, m0);
+      --it;
+      continue;
+    }
+    last_gain = (f0 - merit(m_try)) / std::max(f0, 1e-300);
+    const Eigen::VectorXd dc = t * step;
+    // Broyden's update: the Jacobian along the step becomes what the tape just saw.
+    J += ((m_try - m) - J * dc) * dc.transpose() / dc.squaredNorm();
+    c += dc;
+    m = m_try;
+    V = std::move(V_try);
+    out.iterations = it + 1;
+  }
+  out.jacobian_refreshes = refreshes;
+
+  out.V = std::move(V);
+  out.energy = basis_->energy(c);
+  const MatrixX3d D = out.V - V0;
+  out.max_displacement = D.rowwise().norm().maxCoeff();
+  out.rms_displacement = std::sqrt(D.squaredNorm() / static_cast<double>(nv));
+
+  // The report: every item measured on the result.
+  const auto after = measurer_->measure(out.V, measured);
+  out.items.resize(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    ItemReport& r = out.items[i];
+    r.id = items[i].id;
+    r.mode = mode[i];
+    r.target = kNaN;
+    r.before = before_value[i];
+    r.after = kNaN;
+    r.tolerance = 0;
+  }
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    ItemReport& r = out.items[static_cast<std::size_t>(measured[k])];
+    r.after = after[k].value;
+    if (!std::isfinite(r.after)) r.note = "the tape cannot take it on the result: " + after[k].why;
+  }
+  out.reached = true;
+  std::vector<std::pair<double, std::string>> kept_misses;  // (miss in tolerances, "id +miss")
+  for (Eigen::Index a = 0; a < na; ++a) {
+    const Active& ac = active[static_cast<std::size_t>(a)];
+    ItemReport& r = out.items[static_cast<std::size_t>(ac.item)];
+    r.target = ac.target;
+    r.tolerance = ac.tolerance;
+    r.weight = ac.hard ? 0 : ac.tolerance / ac.scale;
+    if (!ac.hard) continue;
+    const double miss = r.after - r.target;
+    r.reached = std::isfinite(miss) && std::abs(miss) <= ac.tolerance;
+    if (r.reached) continue;
+    out.reached = false;
+    std::string note = std::string(ac.item >= 0 && r.mode == ItemMode::Keep ? "kept at " : "asked for ") +
+                       fmt(r.target) + " " + items[static_cast<std::size_t>(ac.item)].unit + ", got " +
+                       fmt(r.after) + " (" + (miss > 0 ? "+" : "") + fmt(miss) + ", tolerance " + fmt(ac.tolerance) + ")";
+    // The items whose gradients in the space move with this one's: the likely conflicts.
+    std::vector<std::string> with;
+    if (G.rows() == na)
+      for (Eigen::Index b = 0; b < na; ++b) {
+        if (b == a || !(G(a, a) > 0 && G(b, b) > 0)) continue;
+        if (std::abs(G(a, b)) / std::sqrt(G(a, a) * G(b, b)) >= kConflictCorrelation)
+          with.push_back(items[static_cast<std::size_t>(active[static_cast<std::size_t>(b)].item)].id);
+      }
+    if (!with.empty()) {
+      note += "; moves with";
+      for (const auto& w : with) note += " " + w;
+    }
+    r.note = note;
+    if (r.mode == ItemMode::Target) {
+      out.problems.push_back(r.id + ": " + note);
+    } else {
+      kept_misses.emplace_back(std::abs(miss) / ac.tolerance, r.id + " " + (miss > 0 ? "+" : "") + fmt(miss));
+    }
+  }
+  if (!kept_misses.empty()) {
+    std::sort(kept_misses.rbegin(), kept_misses.rend());
+    std::string line = std::to_string(kept_misses.size()) + " kept item" + (kept_misses.size() > 1 ? "s" : "") +
+                       " moved beyond tolerance, the most:";
+    for (std::size_t q = 0; q < std::min<std::size_t>(3, kept_misses.size()); ++q) line += " " + kept_misses[q].second;
+    out.problems.push_back(line);
+  }
+  if (!out.reached && out.energy_bounded && energy_share.size() == na) {
+    // The items that need most of the energy the bound refused: the conflict's parties.
+    std::vector<std::pair<double, Eigen::Index>> shares;
+    for (Eigen::Index b = 0; b < na; ++b) shares.emplace_back(energy_share[b], b);
+    std::sort(shares.rbegin(), shares.rend());
+    std::string line = "the change needs more than its bound (max_energy " + fmt(options_.max_energy) +
+                       "), most of it for";
+    for (std::size_t q = 0; q < std::min<std::size_t>(3, shares.size()); ++q)
+      if (shares[q].first >= 0.05)
+        line += " " + items[static_cast<std::size_t>(active[static_cast<std::size_t>(shares[q].second)].item)].id +
+                " (" + std::to_string(static_cast<int>(std::lround(100 * shares[q].first))) + "%)";
+    out.problems.push_back(line);
+  }
+  if (request.check_intersections) {
+    // Only a result that crosses itself needs the input's crossings (to tell the new ones).
+    const auto after_pairs = self_intersections(out.V, faces_);
+    const auto introduced =
+        after_pairs.empty() ? after_pairs : introduced_intersections(self_intersections(V0, faces_), after_pairs);
+    out.intersections_introduced = static_cast<int>(introduced.size());
+    if (!introduced.empty()) {
+      out.reached = false;
+      out.problems.push_back("the change makes the body cross itself (" + std::to_string(introduced.size()) +
+                             " pairs of triangles, e.g. faces " + std::to_string(introduced[0].first) + " and " +
+                             std::to_string(introduced[0].second) + ")");
+    }
+  }
+  return out;
+}
+
+}  // namespace mnk::adjust

@@ -1,0 +1,70 @@
+// The one thing the adjustment needs from a tape: the values of a set of items on a body in
+// rest pose (template topology). Kept this narrow so that any tape plugs in: the standing
+// 29-item tape of src/measure today (TapeMeasurer), a posture-aware tape that poses the rest
+// body before it measures (its measure() does the posing; the finite-difference Jacobian of
+// adjuster.h then differentiates through the posing as well).
+//
+// Analytic derivatives, where a tape has them, come through vertex_gradients(): the gradient
+// of each item with respect to the rest vertex positions. A posed tape computes its gradient G_p
+// on the posed body and maps it back through the fixed blended joint transforms of linear blend
+// skinning, G_rest(v) = sum_j w_vj R_j^T G_p(v) (posing is linear in the rest vertices for fixed
+// transforms). The default says "none" and the adjuster differentiates numerically.
+//
+// Thread-safety: implementations are immutable; measure() may be called from several threads.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "measure/tape.h"
+#include "mesh/tri_mesh.h"
+
+namespace mnk::adjust {
+
+struct ItemInfo {
+  std::string id;           // "waist_circumference"
+  std::string unit;         // "mm", "kg"
+  double iso_limit = 0;     // ISO 20685 maximum allowable error in `unit`; 0 when none
+  bool measurable = true;   // false for model inputs such as gender and age
+};
+
+struct ItemValue {
+  double value = 0;     // NaN when the tape could not take the item
+  std::string why;      // empty when the value is finite
+};
+
+class ItemMeasurer {
+ public:
+  virtual ~ItemMeasurer() = default;
+  virtual const std::vector<ItemInfo>& items() const = 0;
+  virtual Eigen::Index vertex_count() const = 0;
+  // Values of items[k] (indices into items()) on the rest body V (#V by 3, mm, body frame).
+  virtual std::vector<ItemValue> measure(const MatrixX3d& V, const std::vector<int>& items) const = 0;
+  // Analytic hook (see the header comment): one #V by 3 gradient per item, or false when this
+  // measurer has none (the default).
+  virtual bool vertex_gradients(const MatrixX3d& V, const std::vector<int>& items,
+                                std::vector<MatrixX3d>& gradients) const {
+    (void)V, (void)items, (void)gradients;
+    return false;
+  }
+  // Index of item `id`, or -1.
+  int find(const std::string& id) const;
+};
+
+// The standing tape of src/measure.
+class TapeMeasurer final : public ItemMeasurer {
+ public:
+  TapeMeasurer(std::shared_ptr<const measure::Tape> tape, Eigen::Index n_vertices);
+  const std::vector<ItemInfo>& items() const override { return items_; }
+  Eigen::Index vertex_count() const override { return n_vertices_; }
+  std::vector<ItemValue> measure(const MatrixX3d& V, const std::vector<int>& items) const override;
+
+ private:
+  std::shared_ptr<const measure::Tape> tape_;
+  Eigen::Index n_vertices_;
+  std::vector<ItemInfo> items_;
+};
+
+}  // namespace mnk::adjust
