@@ -157,10 +157,10 @@ void BM_AdjusterSetup(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(make_adjuster().get());
 }
 
-BENCHMARK(BM_SynthesizeUnadjustedBaseline)->Unit(benchmark::kMillisecond)->Iterations(12);
-BENCHMARK(BM_AdjustTypical)->Unit(benchmark::kMillisecond)->Iterations(12);
-BENCHMARK(BM_AdjustTypicalNoIntersectionCheck)->Unit(benchmark::kMillisecond)->Iterations(12);
-BENCHMARK(BM_AdjustAllItems)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SynthesizeUnadjustedBaseline)->Unit(benchmark::kMillisecond)->Iterations(6);
+BENCHMARK(BM_AdjustTypical)->Unit(benchmark::kMillisecond)->Iterations(6);
+BENCHMARK(BM_AdjustTypicalNoIntersectionCheck)->Unit(benchmark::kMillisecond)->Iterations(6);
+BENCHMARK(BM_AdjustAllItems)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_AdjusterSetup)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -53,7 +53,8 @@ MNK_API void mnk_adjuster_free(mnk_adjuster *adjuster);
 
 /* What an item does during an adjustment. Values are pinned. */
 typedef enum mnk_adjust_mode {
-  MNK_ADJUST_KEEP = 0,  /* stays at its value on the input body, within its tolerance */
+  MNK_ADJUST_KEEP = 0,  /* stays at its value on the input body, within its tolerance (default:
+                           its ISO limit, keep_tolerance_fraction) */
   MNK_ADJUST_FREE = 1,  /* may change */
   MNK_ADJUST_TARGET = 2 /* onto `value` */
 } mnk_adjust_mode;
@@ -78,8 +79,10 @@ typedef struct mnk_adjust_request {
   int max_iterations;           /* Gauss-Newton steps, 1..50; default 10 */
   int check_intersections;      /* 1 (default): refuse a change that makes the body cross itself */
   int allow_partial;            /* 1: mnk_adjustment_mesh hands out an unreached result too */
+  double keep_tolerance_fraction; /* kept items count as unchanged within this fraction of their
+                                     ISO limit; 0.01..2, default 1 */
 } mnk_adjust_request;
-#define MNK_ADJUST_REQUEST_INIT { MNK_ADJUST_REQUEST_VERSION, NULL, 0, MNK_ADJUST_KEEP, 0.25, 10, 1, 0 }
+#define MNK_ADJUST_REQUEST_INIT { MNK_ADJUST_REQUEST_VERSION, NULL, 0, MNK_ADJUST_KEEP, 0.25, 10, 1, 0, 1.0 }
 MNK_API int mnk_adjust_request_init(mnk_adjust_request *req, uint32_t version);
 
 /* Adjusts `body` (template topology, mm, body frame). Errors: MNK_ETOPOLOGY for a body of

@@ -102,6 +102,10 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
   if (!(request.tolerance_fraction >= kMinToleranceFraction && request.tolerance_fraction <= kMaxToleranceFraction))
     throw InvalidInputError("tolerance_fraction must be in [" + io::format_double(kMinToleranceFraction) + ", " +
                             io::format_double(kMaxToleranceFraction) + "]");
+  if (!(request.keep_tolerance_fraction >= kMinToleranceFraction &&
+        request.keep_tolerance_fraction <= kMaxToleranceFraction))
+    throw InvalidInputError("keep_tolerance_fraction must be in [" + io::format_double(kMinToleranceFraction) + ", " +
+                            io::format_double(kMaxToleranceFraction) + "]");
   if (request.max_iterations < 1 || request.max_iterations > kMaxIterations)
     throw InvalidInputError("max_iterations must be in [1, " + std::to_string(kMaxIterations) + "]");
   if (request.unnamed == ItemMode::Target)
@@ -144,7 +148,8 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
                       "): it can only be left free");
     const ItemRequest* r = asked[i];
     const double limit = items[i].iso_limit > 0 ? items[i].iso_limit : 1.0;
-    const double tol = r && r->tolerance > 0 ? r->tolerance : request.tolerance_fraction * limit;
+    const double fraction = mode[i] == ItemMode::Keep ? request.keep_tolerance_fraction : request.tolerance_fraction;
+    const double tol = r && r->tolerance > 0 ? r->tolerance : fraction * limit;
     Active a;
     a.item = measured[k];
     a.tolerance = tol;

@@ -42,7 +42,8 @@ struct ItemRequest {
   ItemMode mode = ItemMode::Target;
   double value = std::numeric_limits<double>::quiet_NaN();  // Target: in the item's unit
   double weight = 0;  // Target: 0 = must be reached; > 0 = soft, residual costs (weight r / tol)^2
-  double tolerance = 0;  // in the item's unit; 0 = tolerance_fraction x the item's ISO limit
+  double tolerance = 0;  // in the item's unit; 0 = tolerance_fraction (keep_tolerance_fraction for
+                         // Keep) x the item's ISO limit
 };
 
 // Bounds of the knobs (checked by adjust()).
@@ -55,6 +56,9 @@ struct AdjustRequest {
   // Default tolerance: this fraction of the item's ISO 20685 limit (of 1 kg for weight, which
   // has none). [kMinToleranceFraction, kMaxToleranceFraction].
   double tolerance_fraction = 0.25;
+  // Kept items count as unchanged within this fraction of their ISO limit (1: what a measurer
+  // can tell apart); the solve still aims at their exact values. Same bounds.
+  double keep_tolerance_fraction = 1.0;
   int max_iterations = 10;             // Gauss-Newton steps, [1, kMaxIterations]
   bool check_intersections = true;     // refuse a result that crosses itself where the input did not
   // Take the Jacobian by finite differences on this body (one measurement of the active items

@@ -119,6 +119,7 @@ int mnk_adjust_mesh(mnk_adjustment** out, const mnk_adjuster* adjuster, const mn
     }
     ar.unnamed = to_mode(r.unnamed, "unnamed");
     ar.tolerance_fraction = r.tolerance_fraction;
+    ar.keep_tolerance_fraction = r.keep_tolerance_fraction;
     ar.max_iterations = r.max_iterations;
     ar.check_intersections = r.check_intersections != 0;
     auto h = std::make_unique<mnk_adjustment>();
