@@ -1,6 +1,7 @@
 #include "cli_common.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -14,25 +15,77 @@ int report_failure(const std::string& context) {
   return kFailure;
 }
 
-int usage_error(const std::string& command, const std::string& message, const std::string& usage) {
-  std::fprintf(stderr, "manikin %s: %s\nusage: %s\n", command.c_str(), message.c_str(), usage.c_str());
+int usage_error(const std::string& command, const std::string& message) {
+  std::fprintf(stderr, "manikin %s: %s\n'manikin %s --help' describes the options\n", command.c_str(), message.c_str(),
+               command.c_str());
   return kUsage;
 }
 
-std::string json_string(const char* s) {
-  std::string out = "\"";
-  for (; *s; ++s) {
-    const unsigned char c = static_cast<unsigned char>(*s);
-    if (c == '"' || c == '\\')
-      out += '\\', out += static_cast<char>(c);
-    else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else
-      out += static_cast<char>(c);
+CLI::App command_app(const std::string& command, const std::string& description) {
+  return CLI::App(description, "manikin " + command);
+}
+
+std::optional<int> parse_options(CLI::App& app, const Args& args) {
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes the arguments last first
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return kOk;
+  } catch (const CLI::ParseError& e) {
+    return usage_error(app.get_name().substr(app.get_name().find(' ') + 1), e.what());
   }
-  return out + "\"";
+  return std::nullopt;
+}
+
+CLI::Option* add_number(CLI::App& app, const std::string& name, double& out, const std::string& help) {
+  return app
+      .add_option_function<std::string>(
+          name,
+          [name, &out](const std::string& text) {
+            if (!parse_double(text, out)) throw CLI::ValidationError(name + " needs a number, not '" + text + "'");
+          },
+          help)
+      ->type_name("NUMBER");
+}
+
+CLI::Option* add_count(CLI::App& app, const std::string& name, uint32_t& out, const std::string& help, uint32_t min,
+                       uint32_t max) {
+  return app
+      .add_option_function<std::string>(
+          name,
+          [name, &out, min, max](const std::string& text) {
+            uint32_t v = 0;
+            if (!parse_uint(text, v) || v < min || v > max)
+              throw CLI::ValidationError(name + " needs a count" +
+                                         (min > 0 || max < UINT32_MAX
+                                              ? " in [" + std::to_string(min) + ", " + std::to_string(max) + "]"
+                                              : std::string()) +
+                                         ", not '" + text + "'");
+            out = v;
+          },
+          help)
+      ->type_name("N");
+}
+
+CLI::Option* add_count(CLI::App& app, const std::string& name, uint64_t& out, const std::string& help) {
+  return app
+      .add_option_function<std::string>(
+          name,
+          [name, &out](const std::string& text) {
+            if (!parse_uint64(text, out))
+              throw CLI::ValidationError(name + " needs a non-negative integer, not '" + text + "'");
+          },
+          help)
+      ->type_name("N");
+}
+
+nlohmann::ordered_json json_number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
+
+void print_json(const nlohmann::ordered_json& doc) {
+  std::printf("%s\n", doc.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
 }
 
 bool parse_double(const std::string& s, double& out) {

@@ -8,34 +8,20 @@
 namespace cli {
 
 int convert_command(const Args& args) {
-  const std::string usage = "manikin convert IN OUT [--ascii | --binary | --big-endian] [--group NAME]";
   std::string in, out, group;
   int encoding = MNK_ENCODING_DEFAULT;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help") {
-      std::printf("usage: %s\nFormats follow the file extensions (.obj .ply .stl .off).\n", usage.c_str());
-      return kOk;
-    } else if (a == "--ascii") {
-      encoding = MNK_ENCODING_ASCII;
-    } else if (a == "--binary") {
-      encoding = MNK_ENCODING_BINARY_LE;
-    } else if (a == "--big-endian") {
-      encoding = MNK_ENCODING_BINARY_BE;
-    } else if (a == "--group") {
-      if (++i == args.size()) return usage_error("convert", "--group needs a name", usage);
-      group = args[i];
-    } else if (a.rfind("--", 0) == 0) {
-      return usage_error("convert", "unknown option '" + a + "'", usage);
-    } else if (in.empty()) {
-      in = a;
-    } else if (out.empty()) {
-      out = a;
-    } else {
-      return usage_error("convert", "unexpected argument '" + a + "'", usage);
-    }
-  }
-  if (out.empty()) return usage_error("convert", "needs an input and an output file", usage);
+  CLI::App app = command_app("convert", "Converts a mesh file; the formats follow the file extensions (.obj .ply .stl .off).");
+  app.add_option("input", in, "the mesh file to read")->required();
+  app.add_option("output", out, "the mesh file to write")->required();
+  auto* ascii = app.add_flag_callback("--ascii", [&] { encoding = MNK_ENCODING_ASCII; }, "write ASCII (PLY, STL)");
+  auto* binary = app.add_flag_callback("--binary", [&] { encoding = MNK_ENCODING_BINARY_LE; },
+                                       "write binary, little-endian (PLY, STL)");
+  auto* big = app.add_flag_callback("--big-endian", [&] { encoding = MNK_ENCODING_BINARY_BE; }, "write big-endian PLY");
+  ascii->excludes(binary)->excludes(big);
+  binary->excludes(big);
+  app.add_option("--group", group, "read only this OBJ face group");
+  if (const auto exit = parse_options(app, args)) return *exit;
+
   mnk_read_options ro = MNK_READ_OPTIONS_INIT;
   if (!group.empty()) ro.group = group.c_str();
   mnk_mesh* mesh = nullptr;

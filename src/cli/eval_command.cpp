@@ -1,5 +1,5 @@
 // manikin eval --ansur DIR --out DIR [--population FILE] [--shared DIR] [--subjects N] [--gender female|male|both] [--seed N]
-//              [--scenarios a,b,c,d] [--pca-rank N] [--pca-bodies N]
+//              [--scenarios a,b,c,d] [--pca-rank N] [--pca-bodies N] [--model FILE [--ablations]]
 #include <cstdio>
 #include <string>
 
@@ -28,68 +28,45 @@ bool parse_scenarios(const std::string& s, uint32_t& bits) {
 }  // namespace
 
 int eval_command(const Args& args) {
-  const std::string usage =
-      "manikin eval --ansur DIR --out DIR [--population FILE] [--shared DIR] [--subjects N] [--gender female|male|both] [--seed N] "
-      "[--scenarios a,b,c,d] [--pca-rank N] [--pca-bodies N] [--model FILE [--ablations]]";
   std::string ansur, out, population, shared, model;
   mnk_eval_options o = MNK_EVAL_OPTIONS_INIT;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    std::string v;
-    auto value = [&](std::string& dst) {
-      if (++i == args.size()) return false;
-      dst = args[i];
-      return true;
-    };
-    if (a == "--help") {
-      std::printf("usage: %s\n\nEvaluates the baselines on the ANSUR II test split: scenarios (a) all 27 items, (b) gender +\n"
-                  "stature + weight, (c) + age, chest, waist, hip, (d) 5 items drawn per person from --seed. Writes\n"
-                  "eval_metrics.csv, eval_latency.csv and eval_summary.md into --out. Without --population only\n"
-                  "the OLS baseline runs. --shared defaults to DIR/../.. of --ansur. --model adds the synthesis of that\n"
-                  "model file (\"manikin\"); --ablations adds its local-average completion, unrefined and linear-blend\n"
-                  "variants.\n", usage.c_str());
-      return kOk;
-    } else if (a == "--ansur") {
-      if (!value(ansur)) return usage_error("eval", "--ansur needs a folder", usage);
-    } else if (a == "--out") {
-      if (!value(out)) return usage_error("eval", "--out needs a folder", usage);
-    } else if (a == "--population") {
-      if (!value(population)) return usage_error("eval", "--population needs a file", usage);
-    } else if (a == "--shared") {
-      if (!value(shared)) return usage_error("eval", "--shared needs a folder", usage);
-    } else if (a == "--subjects") {
-      if (!value(v) || !parse_uint(v, o.subjects)) return usage_error("eval", "--subjects needs a count", usage);
-    } else if (a == "--gender") {
-      if (!value(v)) return usage_error("eval", "--gender needs female, male or both", usage);
-      if (v == "female") o.genders = MNK_EVAL_GENDERS_FEMALE;
-      else if (v == "male") o.genders = MNK_EVAL_GENDERS_MALE;
-      else if (v == "both") o.genders = MNK_EVAL_GENDERS_BOTH;
-      else return usage_error("eval", "--gender must be female, male or both, not '" + v + "'", usage);
-    } else if (a == "--seed") {
-      if (!value(v) || !parse_uint64(v, o.seed)) return usage_error("eval", "--seed needs a non-negative integer", usage);
-    } else if (a == "--scenarios") {
-      if (!value(v) || !parse_scenarios(v, o.scenarios))
-        return usage_error("eval", "--scenarios needs a comma-separated list of a, b, c, d", usage);
-    } else if (a == "--pca-rank") {
-      if (!value(v) || !parse_uint(v, o.pca_rank) || o.pca_rank == 0)
-        return usage_error("eval", "--pca-rank needs a count >= 1", usage);
-    } else if (a == "--model") {
-      if (!value(model)) return usage_error("eval", "--model needs a file", usage);
-    } else if (a == "--ablations") {
-      o.synth_ablations = 1;
-    } else if (a == "--pca-bodies") {
-      if (!value(v) || !parse_uint(v, o.pca_max_bodies)) return usage_error("eval", "--pca-bodies needs a count", usage);
-    } else {
-      return usage_error("eval", "unexpected argument '" + a + "'", usage);
-    }
-  }
-  if (ansur.empty() || out.empty()) return usage_error("eval", "needs --ansur and --out", usage);
+  bool ablations = false;
+  CLI::App app = command_app(
+      "eval",
+      "Evaluates the baselines on the ANSUR II test split: scenarios (a) all 27 items, (b) gender +\n"
+      "stature + weight, (c) + age, chest, waist, hip, (d) 5 items drawn per person from --seed. Writes\n"
+      "eval_metrics.csv, eval_latency.csv and eval_summary.md into --out. Without --population only\n"
+      "the OLS baseline runs. --model adds the synthesis of that model file (\"manikin\").");
+  app.add_option("--ansur", ansur, "the ANSUR II folder")->required();
+  app.add_option("--out", out, "the folder for the result files")->required();
+  app.add_option("--population", population, "population file: adds the population baselines");
+  app.add_option("--shared", shared, "the shared data folder (default: DIR/../.. of --ansur)");
+  add_count(app, "--subjects", o.subjects, "test people (default: all)");
+  add_choice<int>(app, "--gender", o.genders,
+                       {{"female", MNK_EVAL_GENDERS_FEMALE}, {"male", MNK_EVAL_GENDERS_MALE}, {"both", MNK_EVAL_GENDERS_BOTH}},
+                       "who is evaluated (default both)");
+  add_count(app, "--seed", o.seed, "seed of scenario (d)'s item draw");
+  app.add_option_function<std::string>(
+         "--scenarios",
+         [&](const std::string& v) {
+           if (!parse_scenarios(v, o.scenarios))
+             throw CLI::ValidationError("--scenarios needs a comma-separated list of a, b, c, d, not '" + v + "'");
+         },
+         "the scenarios to run (default a,b,c,d)")
+      ->type_name("LIST");
+  add_count(app, "--pca-rank", o.pca_rank, "rank of the PCA baseline", 1);
+  add_count(app, "--pca-bodies", o.pca_max_bodies, "bodies the PCA baseline learns from");
+  auto* model_opt = app.add_option("--model", model, "a model file: adds its synthesis (\"manikin\")");
+  app.add_flag("--ablations", ablations, "adds the model's local-average completion, unrefined and linear-blend variants")
+      ->needs(model_opt);
+  if (const auto exit = parse_options(app, args)) return *exit;
+
   o.ansur_dir = ansur.c_str();
   o.out_dir = out.c_str();
   if (!population.empty()) o.population_path = population.c_str();
   if (!shared.empty()) o.shared_dir = shared.c_str();
   if (!model.empty()) o.model_path = model.c_str();
-  if (o.synth_ablations && model.empty()) return usage_error("eval", "--ablations needs --model", usage);
+  o.synth_ablations = ablations ? 1 : 0;
   ProgressBar bar;
   bar.unit = "people";
   o.progress = draw_progress;

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "cli_common.h"
@@ -19,11 +18,6 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
                    const std::string& ext);
 
 namespace {
-
-const char* const kUsageText =
-    "manikin generate --gender female|male [--ITEM VALUE ...] [-o BODY] [--json] [--model PATH] "
-    "[--completion gaussian|local] [--blend iic|linear] [--extrapolate FRACTION] [--no-refine] | "
-    "manikin generate --batch PEOPLE.csv --out-dir DIR [--format stl|ply|obj|off] [...] | manikin generate --list";
 
 int list_items(const mnk_model* model) {
   std::printf("%-30s %-6s %21s %21s\n", "item (flag: dashes)", "unit", "female range", "male range");
@@ -60,113 +54,83 @@ int generate_one(mnk_model* model, const std::string& path, mnk_synth_request re
 }  // namespace
 
 int generate_command(const Args& args) {
-  std::string model_option, output, batch, out_dir, format, gender_text;
+  std::string model_option, output, batch, out_dir, format;
   bool json = false, list = false;
   mnk_synth_request req = MNK_SYNTH_REQUEST_INIT;
-  std::vector<std::pair<std::string, std::string>> item_flags;  // flag (without --), value text
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& v) {
-      if (++i == args.size()) return false;
-      v = args[i];
-      return true;
-    };
-    std::string v;
-    if (a == "--help") {
-      std::printf("usage: %s\n\nMakes a body from body sizes with a shape model (default: the built-in model; see\n"
-                  "'manikin build'). Every size item of the model is a flag with dashes, e.g. --stature 1640\n"
-                  "--hip-circumference 1010 (mm, kg, years); 'manikin generate --list' lists them with their\n"
-                  "ranges. Items not given are completed from the population. The body is written in the\n"
-                  "format of BODY's extension (mm, Y up), and the requested, target and achieved value of\n"
-                  "every item is printed (--json for machines). --batch reads a CSV with a 'gender' column\n"
-                  "and item columns (an empty cell leaves the item out) and writes DIR/<row>.<format> per\n"
-                  "row plus DIR/summary.csv of the achieved values.\n", kUsageText);
-      return kOk;
-    } else if (a == "--model") {
-      if (!value(model_option)) return usage_error("generate", "--model needs a file", kUsageText);
-    } else if (a == "-o" || a == "--output") {
-      if (!value(output)) return usage_error("generate", "-o needs a file", kUsageText);
-    } else if (a == "--gender") {
-      if (!value(gender_text)) return usage_error("generate", "--gender needs female or male", kUsageText);
-      if ((req.gender = parse_gender(gender_text)) < 0)
-        return usage_error("generate", "--gender must be female or male, not '" + gender_text + "'", kUsageText);
-    } else if (a == "--json") {
-      json = true;
-    } else if (a == "--list") {
-      list = true;
-    } else if (a == "--no-refine") {
-      req.refine_iterations = 0;
-    } else if (a == "--completion") {
-      if (!value(v)) return usage_error("generate", "--completion needs gaussian or local", kUsageText);
-      if (v == "gaussian") req.completion = MNK_COMPLETION_GAUSSIAN;
-      else if (v == "local") req.completion = MNK_COMPLETION_LOCAL_AVERAGE;
-      else return usage_error("generate", "--completion must be gaussian or local, not '" + v + "'", kUsageText);
-    } else if (a == "--blend") {
-      if (!value(v)) return usage_error("generate", "--blend needs iic or linear", kUsageText);
-      if (v == "iic") req.blend = MNK_BLEND_IIC;
-      else if (v == "linear") req.blend = MNK_BLEND_LINEAR;
-      else return usage_error("generate", "--blend must be iic or linear, not '" + v + "'", kUsageText);
-    } else if (a == "--extrapolate") {
-      if (!value(v) || !parse_double(v, req.extrapolation))
-        return usage_error("generate", "--extrapolate needs a fraction of the population range", kUsageText);
-    } else if (a == "--batch") {
-      if (!value(batch)) return usage_error("generate", "--batch needs a CSV file", kUsageText);
-    } else if (a == "--out-dir") {
-      if (!value(out_dir)) return usage_error("generate", "--out-dir needs a folder", kUsageText);
-    } else if (a == "--format") {
-      if (!value(format) || (format != "stl" && format != "ply" && format != "obj" && format != "off"))
-        return usage_error("generate", "--format must be stl, ply, obj or off", kUsageText);
-    } else if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
-      // A size item; checked against the model's items once it is open.
-      if (!value(v)) return usage_error("generate", a + " needs a value", kUsageText);
-      item_flags.emplace_back(a.substr(2), v);
-    } else {
-      return usage_error("generate", "unexpected argument '" + a + "'", kUsageText);
-    }
-  }
-  const bool batch_mode = !batch.empty() || !out_dir.empty();
-  if (!list) {
-    if (batch_mode) {
-      if (batch.empty() || out_dir.empty()) return usage_error("generate", "--batch and --out-dir go together", kUsageText);
-      if (!gender_text.empty() || !item_flags.empty() || !output.empty() || json)
-        return usage_error("generate", "--batch takes gender and items from the CSV: no --gender, item flags, -o or --json",
-                           kUsageText);
-    } else {
-      if (!format.empty()) return usage_error("generate", "--format applies to --batch; -o BODY's extension sets it", kUsageText);
-      if (gender_text.empty()) return usage_error("generate", "needs --gender female or male", kUsageText);
-    }
-  }
+  CLI::App app = command_app(
+      "generate",
+      "Makes a body from body sizes with a shape model (default: the built-in model; see\n"
+      "'manikin build'). Every size item of the model is a flag with dashes, e.g. --stature 1640\n"
+      "--hip-circumference 1010 (mm, kg, years); 'manikin generate --list' lists them with their\n"
+      "ranges. Items not given are completed from the population. The body is written in the\n"
+      "format of BODY's extension (mm, Y up), and the requested, target and achieved value of\n"
+      "every item is printed (--json for machines). --batch reads a CSV with a 'gender' column\n"
+      "and item columns (an empty cell leaves the item out) and writes DIR/<row>.<format> per\n"
+      "row plus DIR/summary.csv of the achieved values and of each refused row's reason.");
+  app.add_option("--model", model_option, "the model file (default: $MANIKIN_MODEL, then the built-in model)");
+  auto* gender = add_choice<int>(app, "--gender", req.gender, {{"female", MNK_GENDER_FEMALE}, {"male", MNK_GENDER_MALE}},
+                                 "the body's gender");
+  auto* output_opt = app.add_option("-o,--output", output, "the body's mesh file (.stl .ply .obj .off)")->type_name("BODY");
+  auto* json_opt = app.add_flag("--json", json, "print the item table as JSON");
+  auto* list_opt = app.add_flag("--list", list, "list the model's size items with each gender's range");
+  app.add_flag_callback("--no-refine", [&] { req.refine_iterations = 0; }, "skip the final refinement");
+  add_choice<int>(app, "--completion", req.completion,
+                  {{"gaussian", MNK_COMPLETION_GAUSSIAN}, {"local", MNK_COMPLETION_LOCAL_AVERAGE}},
+                  "how missing items are completed (default gaussian)");
+  add_choice<int>(app, "--blend", req.blend, {{"iic", MNK_BLEND_IIC}, {"linear", MNK_BLEND_LINEAR}},
+                  "how the samples are blended (default iic)");
+  add_number(app, "--extrapolate", req.extrapolation, "allow values beyond the population range by this share of it")
+      ->type_name("FRACTION");
+  auto* batch_opt = app.add_option("--batch", batch, "one body per row of this CSV file")->type_name("PEOPLE.csv");
+  auto* dir_opt = app.add_option("--out-dir", out_dir, "the folder of the batch bodies and summary.csv")->type_name("DIR");
+  auto* format_opt = app.add_option("--format", format, "the batch bodies' format (default stl)")
+                         ->check(CLI::IsMember({"stl", "ply", "obj", "off"}));
+  batch_opt->needs(dir_opt)->excludes(gender)->excludes(output_opt)->excludes(json_opt);
+  dir_opt->needs(batch_opt);
+  format_opt->needs(batch_opt);
+  list_opt->excludes(batch_opt);
+  app.footer("Size items: --ITEM VALUE for every item of 'manikin generate --list' (e.g. --stature 1640).");
+  // The size items are options too, but the model that names them is known only after parsing:
+  // the first pass keeps unknown arguments, the second adds the model's items and parses again.
+  app.allow_extras();
+  if (const auto exit = parse_options(app, args)) return *exit;
+  const bool with_items = !app.remaining().empty();
+  if (!list && batch.empty() && gender->count() == 0) return usage_error("generate", "needs --gender female or male");
+  if (!batch.empty() && with_items)
+    return usage_error("generate", "--batch takes the items from the CSV, not '" + app.remaining().front() + "'");
 
   const std::string path = model_path(model_option);
   mnk_model* model = open_shape_model(path);
   if (!model) return kFailure;
-  int result = kOk;
   const std::vector<std::string> ids = size_items(model);
-  std::vector<std::string> names;  // keeps the ids of req.items alive
-  std::vector<mnk_synth_item> items;
-  for (const auto& [flag, text] : item_flags) {
-    const std::string id = dashes_to_underscores(flag);
-    if (std::find(ids.begin(), ids.end(), id) == ids.end()) {
-      result = usage_error("generate", "unknown option or size item '--" + flag +
-                                           "' ('manikin generate --list' lists the model's items)", kUsageText);
-      break;
+  std::vector<mnk_synth_item> items(ids.size());  // ids point into `ids`
+  std::vector<const CLI::Option*> given(ids.size());
+  int result = kOk;
+  if (with_items) {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      std::string flag = "--" + ids[k];
+      std::replace(flag.begin(), flag.end(), '_', '-');
+      items[k].id = ids[k].c_str();
+      given[k] = add_number(app, flag, items[k].value, "size item");
     }
-    double x = 0;
-    if (!parse_double(text, x)) {
-      result = usage_error("generate", "--" + flag + " needs a number, not '" + text + "'", kUsageText);
-      break;
+    if (const auto exit = parse_options(app, args)) {
+      result = *exit;
+    } else if (!app.remaining().empty()) {
+      result = usage_error("generate", "unknown option or size item '" + app.remaining().front() +
+                                           "' ('manikin generate --list' lists the model's items)");
     }
-    names.push_back(id);
-    items.push_back({nullptr, x});
   }
-  for (std::size_t k = 0; k < items.size(); ++k) items[k].id = names[k].c_str();
+  std::size_t n = 0;  // keep the given items, in the model's order
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (given[k] && given[k]->count()) items[n++] = items[k];
+  items.resize(n);
   req.items = items.data();
   req.item_count = items.size();
 
   if (result != kOk) {
   } else if (list) {
     result = list_items(model);
-  } else if (batch_mode) {
+  } else if (!batch.empty()) {
     result = generate_batch(model, req, batch, out_dir, format.empty() ? "stl" : format);
   } else {
     result = generate_one(model, path, req, output, json);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "cli_common.h"
 
@@ -17,13 +18,6 @@ std::string cell(double v, bool sign = false) {
   if (std::isnan(v)) return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, sign ? "%+.1f" : "%.1f", v);
-  return buf;
-}
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
   return buf;
 }
 
@@ -106,22 +100,25 @@ void print_item_table(const mnk_body* body, const std::string& model, const std:
 }
 
 void print_item_json(const mnk_body* body, const std::string& model, const std::string& output) {
-  std::printf("{\n  \"model\": %s,\n  \"gender\": \"%s\",\n  \"output\": %s,\n  \"items\": [\n",
-              json_string(model.c_str()).c_str(), gender_string(mnk_body_gender(body)),
-              output.empty() ? "null" : json_string(output.c_str()).c_str());
-  const size_t n = mnk_body_item_count(body);
-  for (size_t k = 0; k < n; ++k) {
+  nlohmann::ordered_json items = nlohmann::ordered_json::array();
+  for (size_t k = 0; k < mnk_body_item_count(body); ++k) {
     mnk_body_item_info i = MNK_BODY_ITEM_INFO_INIT;
     mnk_body_item(body, k, &i);
-    std::printf("    {\"id\": %s, \"unit\": %s, \"requested\": %s, \"requested_value\": %s, \"target\": %s, "
-                "\"achieved\": %s, \"deviation\": %s, \"status\": %s, \"message\": %s}%s\n",
-                json_string(i.id).c_str(), json_string(i.unit).c_str(), i.requested ? "true" : "false",
-                json_number(i.requested ? i.requested_value : NAN).c_str(), json_number(i.target).c_str(),
-                json_number(i.achieved).c_str(), json_number(i.achieved - i.target).c_str(),
-                json_string(mnk_item_status_string(i.status)).c_str(), json_string(i.message).c_str(),
-                k + 1 < n ? "," : "");
+    items.push_back({{"id", i.id},
+                     {"unit", i.unit},
+                     {"requested", i.requested != 0},
+                     {"requested_value", json_number(i.requested ? i.requested_value : NAN)},
+                     {"target", json_number(i.target)},
+                     {"achieved", json_number(i.achieved)},
+                     {"deviation", json_number(i.achieved - i.target)},
+                     {"status", mnk_item_status_string(i.status)},
+                     {"message", i.message}});
   }
-  std::printf("  ]\n}\n");
+  const nlohmann::ordered_json doc = {{"model", model},
+                                      {"gender", gender_string(mnk_body_gender(body))},
+                                      {"output", output.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(output)},
+                                      {"items", std::move(items)}};
+  print_json(doc);
 }
 
 }  // namespace cli

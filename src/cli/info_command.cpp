@@ -1,4 +1,6 @@
-// manikin info FILE [--group NAME]: what a mesh file holds and what is wrong with it.
+// manikin info FILE [--group NAME]: what a mesh file holds and what is wrong with it; for a model
+// file (.mnk), what `manikin model-info` says of it.
+#include <cctype>
 #include <cinttypes>
 #include <cstdio>
 #include <string>
@@ -8,23 +10,31 @@
 
 namespace cli {
 
+namespace {
+
+bool is_model_path(const std::string& path) {
+  const std::size_t dot = path.rfind('.');
+  if (dot == std::string::npos) return false;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == "mnk";
+}
+
+}  // namespace
+
 int info_command(const Args& args) {
-  const std::string usage = "manikin info FILE [--group NAME]";
   std::string path, group;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--help") {
-      std::printf("usage: %s\nPrints counts, bounding box, genus, watertightness and problems.\n", usage.c_str());
-      return kOk;
-    } else if (args[i] == "--group") {
-      if (++i == args.size()) return usage_error("info", "--group needs a name", usage);
-      group = args[i];
-    } else if (path.empty() && args[i].rfind("--", 0) != 0) {
-      path = args[i];
-    } else {
-      return usage_error("info", "unexpected argument '" + args[i] + "'", usage);
-    }
+  CLI::App app = command_app("info",
+                             "Prints counts, bounding box, genus, watertightness and problems of a mesh file, or\n"
+                             "verifies a model file (.mnk) and says what it holds, as 'manikin model-info' does.");
+  app.add_option("file", path, "the mesh file (.obj .ply .stl .off) or model file (.mnk)")->required();
+  auto* group_opt = app.add_option("--group", group, "only this OBJ face group");
+  if (const auto exit = parse_options(app, args)) return *exit;
+  if (is_model_path(path)) {
+    if (group_opt->count()) return usage_error("info", "--group applies to OBJ meshes, not to the model file " + path);
+    mnk_model_options o = MNK_MODEL_OPTIONS_INIT;
+    return print_model_info(path, o);
   }
-  if (path.empty()) return usage_error("info", "no mesh file given", usage);
 
   mnk_read_options ro = MNK_READ_OPTIONS_INIT;
   if (!group.empty()) ro.group = group.c_str();

@@ -2,7 +2,6 @@
 // manikin measure --list [--shared DIR]: the items (id, unit, ANSUR II column, ISO class, how)
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -36,39 +35,23 @@ int list_items(const std::string& shared) {
 }  // namespace
 
 int measure_command(const Args& args) {
-  const std::string usage =
-      "manikin measure BODY [--json] [--items ID,ID,...] [--density KG_PER_L] [--shared DIR] | manikin measure --list";
-  std::string in, shared, item_list;
+  std::string in, shared;
+  std::vector<std::string> item_ids;
   bool json = false, list = false;
   mnk_tape_options to = MNK_TAPE_OPTIONS_INIT;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help") {
-      std::printf(
-          "usage: %s\nMeasures the 29 body-size items on a body with the template's topology (mm, Y up,\n"
-          "e.g. written by 'manikin template'). Each item has a status; failed items have no value.\n",
-          usage.c_str());
-      return kOk;
-    } else if (a == "--list") {
-      list = true;
-    } else if (a == "--json") {
-      json = true;
-    } else if ((a == "--items" || a == "--density" || a == "--shared") && i + 1 == args.size()) {
-      return usage_error("measure", a + " needs a value", usage);
-    } else if (a == "--items") {
-      item_list = args[++i];
-    } else if (a == "--density") {
-      to.density_kg_per_l = std::atof(args[++i].c_str());
-    } else if (a == "--shared") {
-      shared = args[++i];
-    } else if (a.rfind("-", 0) != 0 && in.empty()) {
-      in = a;
-    } else {
-      return usage_error("measure", "unexpected argument '" + a + "'", usage);
-    }
-  }
+  CLI::App app = command_app("measure",
+                             "Measures the 29 body-size items on a body with the template's topology (mm, Y up,\n"
+                             "e.g. written by 'manikin template'). Each item has a status; failed items have no value.");
+  auto* body = app.add_option("body", in, "the body's mesh file");
+  auto* list_flag = app.add_flag("--list", list, "list the items (id, unit, ANSUR II column, ISO class, how) instead");
+  body->excludes(list_flag);
+  app.add_flag("--json", json, "print JSON");
+  app.add_option("--items", item_ids, "only these items")->delimiter(',')->type_name("ID,ID,...");
+  add_number(app, "--density", to.density_kg_per_l, "body density for the weight, kg per litre");
+  add_shared_dir_option(app, shared);
+  if (const auto exit = parse_options(app, args)) return *exit;
   if (list) return list_items(shared);
-  if (in.empty()) return usage_error("measure", "no mesh file given", usage);
+  if (in.empty()) return usage_error("measure", "no mesh file given");
 
   mnk_mesh* mesh = nullptr;
   mnk_template* t = nullptr;
@@ -79,49 +62,46 @@ int measure_command(const Args& args) {
     result = report_failure("cannot make the tape");
   } else {
     std::vector<size_t> items;
-    for (std::size_t b = 0; b < item_list.size();) {
-      std::size_t e = item_list.find(',', b);
-      if (e == std::string::npos) e = item_list.size();
+    for (const std::string& id : item_ids) {
       size_t idx = 0;
-      if (mnk_tape_find_item(tape, item_list.substr(b, e - b).c_str(), &idx) != MNK_OK) {
+      if (mnk_tape_find_item(tape, id.c_str(), &idx) != MNK_OK) {
         result = report_failure("--items");
         break;
       }
       items.push_back(idx);
-      b = e + 1;
     }
     if (items.empty() && result == kOk)
       for (size_t k = 0; k < mnk_tape_item_count(tape); ++k) items.push_back(k);
     std::vector<mnk_item_value> values(items.size());
     if (result == kOk && mnk_tape_measure(tape, mesh, items.data(), items.size(), values.data()) != MNK_OK)
       result = report_failure("cannot measure " + in);
-    if (result == kOk) {
-      if (json)
-        std::printf("{\n  \"file\": %s,\n  \"items\": [\n", json_string(in.c_str()).c_str());
-      else
-        std::printf("%-30s %10s %-5s  %-48s %-15s %s\n", "item", "value", "unit", "ANSUR II", "ISO class", "status");
+    if (result == kOk && json) {
+      nlohmann::ordered_json entries = nlohmann::ordered_json::array();
       for (size_t k = 0; k < items.size(); ++k) {
         mnk_item_info info;
         mnk_tape_item_info(tape, items[k], &info);
         const mnk_item_value& v = values[k];
-        if (json) {
-          std::printf("    {\"id\": %s, \"name\": %s, \"unit\": %s, \"ansur\": %s, \"iso_class\": %s, \"value\": ",
-                      json_string(info.id).c_str(), json_string(info.name).c_str(), json_string(info.unit).c_str(),
-                      json_string(info.ansur_column).c_str(), json_string(info.iso_class).c_str());
-          if (v.status == MNK_ITEM_OK)
-            std::printf("%.3f", v.value);
-          else
-            std::printf("null");
-          std::printf(", \"status\": %s, \"message\": %s}%s\n", json_string(mnk_item_status_string(v.status)).c_str(),
-                      json_string(v.message).c_str(), k + 1 < items.size() ? "," : "");
-        } else {
-          char value[32] = "-";
-          if (v.status == MNK_ITEM_OK) std::snprintf(value, sizeof value, "%.1f", v.value);
-          std::printf("%-30s %10s %-5s  %-48s %-15s %s%s%s\n", info.id, value, info.unit, info.ansur_column,
-                      info.iso_class, mnk_item_status_string(v.status), v.message[0] ? ": " : "", v.message);
-        }
+        entries.push_back({{"id", info.id},
+                           {"name", info.name},
+                           {"unit", info.unit},
+                           {"ansur", info.ansur_column},
+                           {"iso_class", info.iso_class},
+                           {"value", json_number(v.status == MNK_ITEM_OK ? v.value : NAN)},
+                           {"status", mnk_item_status_string(v.status)},
+                           {"message", v.message}});
       }
-      if (json) std::printf("  ]\n}\n");
+      print_json({{"file", in}, {"items", std::move(entries)}});
+    } else if (result == kOk) {
+      std::printf("%-30s %10s %-5s  %-48s %-15s %s\n", "item", "value", "unit", "ANSUR II", "ISO class", "status");
+      for (size_t k = 0; k < items.size(); ++k) {
+        mnk_item_info info;
+        mnk_tape_item_info(tape, items[k], &info);
+        const mnk_item_value& v = values[k];
+        char value[32] = "-";
+        if (v.status == MNK_ITEM_OK) std::snprintf(value, sizeof value, "%.1f", v.value);
+        std::printf("%-30s %10s %-5s  %-48s %-15s %s%s%s\n", info.id, value, info.unit, info.ansur_column,
+                    info.iso_class, mnk_item_status_string(v.status), v.message[0] ? ": " : "", v.message);
+      }
     }
   }
   mnk_tape_free(tape);

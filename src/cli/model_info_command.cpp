@@ -30,29 +30,7 @@ std::string value_of(const mnk_model* m, const std::string& key) {
 
 }  // namespace
 
-int model_info_command(const Args& args) {
-  const std::string usage = "manikin model-info FILE [--lazy] [--read]";
-  std::string path;
-  mnk_model_options o = MNK_MODEL_OPTIONS_INIT;
-  for (const std::string& a : args) {
-    if (a == "--help") {
-      std::printf("usage: %s\nVerifies a model file and prints its format version, sections and provenance.\n"
-                  "  --lazy  open without hashing the sections (structure only), then verify them one by one\n"
-                  "  --read  read the file into memory instead of mapping it\n",
-                  usage.c_str());
-      return kOk;
-    } else if (a == "--lazy") {
-      o.verify = MNK_MODEL_VERIFY_ON_ACCESS;
-    } else if (a == "--read") {
-      o.load = MNK_MODEL_LOAD_READ;
-    } else if (path.empty() && a.rfind("--", 0) != 0) {
-      path = a;
-    } else {
-      return usage_error("model-info", "unexpected argument '" + a + "'", usage);
-    }
-  }
-  if (path.empty()) return usage_error("model-info", "no model file given", usage);
-
+int print_model_info(const std::string& path, const mnk_model_options& o) {
   mnk_model* m = nullptr;
   if (mnk_model_open(&m, path.c_str(), &o) != MNK_OK) return report_failure("cannot open " + path);
   uint32_t major = 0, minor = 0;
@@ -60,6 +38,11 @@ int model_info_command(const Args& args) {
   const int verified = mnk_model_verify(m);
   std::printf("file        %s\nformat      %u.%u\nchecksums   %s\n", path.c_str(), major, minor,
               verified == MNK_OK ? "ok" : mnk_error_last()->message);
+  if (mnk_model_has_shape(m))
+    std::printf("holds       a shape model: %zu size items, bodies with 'manikin generate --model %s'\n",
+                mnk_model_item_count(m), path.c_str());
+  else
+    std::printf("holds       no shape model (sections only)\n");
   const size_t n = mnk_model_section_count(m);
   std::printf("sections    %zu\n", n);
   for (size_t i = 0; i < n; ++i) {
@@ -79,6 +62,18 @@ int model_info_command(const Args& args) {
   }
   mnk_model_free(m);
   return verified == MNK_OK ? kOk : kFailure;
+}
+
+int model_info_command(const Args& args) {
+  std::string path;
+  mnk_model_options o = MNK_MODEL_OPTIONS_INIT;
+  CLI::App app = command_app("model-info", "Verifies a model file and prints its format version, sections and provenance.");
+  app.add_option("file", path, "the model file (.mnk)")->required();
+  app.add_flag_callback("--lazy", [&] { o.verify = MNK_MODEL_VERIFY_ON_ACCESS; },
+                        "open without hashing the sections (structure only), then verify them one by one");
+  app.add_flag_callback("--read", [&] { o.load = MNK_MODEL_LOAD_READ; }, "read the file into memory instead of mapping it");
+  if (const auto exit = parse_options(app, args)) return *exit;
+  return print_model_info(path, o);
 }
 
 }  // namespace cli

@@ -10,52 +10,22 @@
 namespace cli {
 
 int population_command(const Args& args) {
-  const std::string usage =
-      "manikin population --shared DIR -o FILE [--split train|test|all] [--limit N] [--threads N] [--restart] "
-      "[--density KG_PER_L] [--report PREFIX]";
   std::string shared, output, report;
   mnk_population_options o = MNK_POPULATION_OPTIONS_INIT;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& v) {
-      if (++i == args.size()) return false;
-      v = args[i];
-      return true;
-    };
-    std::string v;
-    if (a == "--help") {
-      std::printf("usage: %s\n\nFits every chosen ANSUR II subject and writes the population file. An existing FILE\n"
-                  "is resumed (subjects already in it are skipped) unless --restart. --report PREFIX writes\n"
-                  "PREFIX.csv and PREFIX.md, the fit report of the file.\n", usage.c_str());
-      return kOk;
-    } else if (a == "--shared") {
-      if (!value(shared)) return usage_error("population", "--shared needs a folder", usage);
-    } else if (a == "-o" || a == "--output") {
-      if (!value(output)) return usage_error("population", "-o needs a file", usage);
-    } else if (a == "--report") {
-      if (!value(report)) return usage_error("population", "--report needs a path prefix", usage);
-    } else if (a == "--split") {
-      if (!value(v)) return usage_error("population", "--split needs train, test or all", usage);
-      if (v == "train") o.split = MNK_SPLIT_TRAIN;
-      else if (v == "test") o.split = MNK_SPLIT_TEST;
-      else if (v == "all") o.split = MNK_SPLIT_ALL;
-      else return usage_error("population", "--split must be train, test or all, not '" + v + "'", usage);
-    } else if (a == "--limit") {
-      if (!value(v) || !parse_uint(v, o.limit)) return usage_error("population", "--limit needs a count", usage);
-    } else if (a == "--threads") {
-      if (!value(v) || !parse_uint(v, o.threads) || o.threads == 0)
-        return usage_error("population", "--threads needs a count >= 1", usage);
-    } else if (a == "--density") {
-      char* end = nullptr;
-      if (!value(v) || (o.density_kg_per_litre = std::strtod(v.c_str(), &end), *end) || v.empty())
-        return usage_error("population", "--density needs a number (kg per litre)", usage);
-    } else if (a == "--restart") {
-      o.resume = 0;
-    } else {
-      return usage_error("population", "unexpected argument '" + a + "'", usage);
-    }
-  }
-  if (shared.empty() || output.empty()) return usage_error("population", "needs --shared and -o", usage);
+  CLI::App app = command_app("population",
+                             "Fits every chosen ANSUR II subject and writes the population file. An existing FILE\n"
+                             "is resumed (subjects already in it are skipped) unless --restart.");
+  app.add_option("--shared", shared, "the shared data folder (ANSUR II and MakeHuman)")->required();
+  app.add_option("-o,--output", output, "the population file to write or resume")->required();
+  add_choice<int>(app, "--split", o.split, {{"train", MNK_SPLIT_TRAIN}, {"test", MNK_SPLIT_TEST}, {"all", MNK_SPLIT_ALL}},
+                  "which subjects (default all)");
+  add_count(app, "--limit", o.limit, "at most this many subjects (default 0 = all)");
+  add_count(app, "--threads", o.threads, "worker threads", 1);
+  add_number(app, "--density", o.density_kg_per_litre, "body density for the weight, kg per litre");
+  app.add_flag_callback("--restart", [&] { o.resume = 0; }, "start over instead of resuming FILE");
+  app.add_option("--report", report, "also write PREFIX.csv and PREFIX.md, the fit report of the file")->type_name("PREFIX");
+  if (const auto exit = parse_options(app, args)) return *exit;
+
   ProgressBar bar;
   o.progress = draw_progress;
   o.payload = &bar;

@@ -1,6 +1,5 @@
 // manikin render BODY -o OUT.png [--landmarks] [--view front|side] [--height PX] [--shared DIR]
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -11,40 +10,21 @@
 namespace cli {
 
 int render_command(const Args& args) {
-  const std::string usage =
-      "manikin render BODY -o OUT.png [--landmarks] [--view front|side] [--height PX] [--shared DIR]";
   std::string in, out, shared;
   bool landmarks = false;
   mnk_render_options ro = MNK_RENDER_OPTIONS_INIT;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help") {
-      std::printf(
-          "usage: %s\nRenders a Y-up mesh to PNG. --landmarks draws the template's landmarks (the body must\n"
-          "have the template's topology); hidden ones are drawn smaller and darker.\n",
-          usage.c_str());
-      return kOk;
-    } else if (a == "--landmarks") {
-      landmarks = true;
-    } else if ((a == "-o" || a == "--view" || a == "--height" || a == "--shared") && i + 1 == args.size()) {
-      return usage_error("render", a + " needs a value", usage);
-    } else if (a == "-o") {
-      out = args[++i];
-    } else if (a == "--view") {
-      const std::string v = args[++i];
-      if (v != "front" && v != "side") return usage_error("render", "--view is front or side", usage);
-      ro.view = v == "side" ? MNK_VIEW_SIDE : MNK_VIEW_FRONT;
-    } else if (a == "--height") {
-      ro.height = std::atoi(args[++i].c_str());
-    } else if (a == "--shared") {
-      shared = args[++i];
-    } else if (a.rfind("-", 0) != 0 && in.empty()) {
-      in = a;
-    } else {
-      return usage_error("render", "unexpected argument '" + a + "'", usage);
-    }
-  }
-  if (in.empty() || out.empty()) return usage_error("render", "needs a mesh file and -o OUT.png", usage);
+  uint32_t height = static_cast<uint32_t>(ro.height);
+  CLI::App app = command_app("render",
+                             "Renders a Y-up mesh to PNG. --landmarks draws the template's landmarks (the body must\n"
+                             "have the template's topology); hidden ones are drawn smaller and darker.");
+  app.add_option("body", in, "the body's mesh file")->required();
+  app.add_option("-o,--output", out, "the PNG file to write")->required();
+  app.add_flag("--landmarks", landmarks, "draw the template's landmarks");
+  add_choice<int>(app, "--view", ro.view, {{"front", MNK_VIEW_FRONT}, {"side", MNK_VIEW_SIDE}}, "the view (default front)");
+  add_count(app, "--height", height, "image height in pixels (default " + std::to_string(ro.height) + ")", 1, 1u << 15);
+  add_shared_dir_option(app, shared);
+  if (const auto exit = parse_options(app, args)) return *exit;
+  ro.height = static_cast<int>(height);
   mnk_mesh* mesh = nullptr;
   if (mnk_mesh_read(&mesh, in.c_str(), nullptr) != MNK_OK) return report_failure("cannot read " + in);
   std::vector<double> points;

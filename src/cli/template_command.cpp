@@ -9,30 +9,15 @@
 namespace cli {
 
 int template_command(const Args& args) {
-  const std::string usage = "manikin template -o OUT [--up y|z] [--shared DIR]";
   std::string out, shared;
   int up = MNK_UP_Y;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help") {
-      std::printf("usage: %s\nWrites the template body: MakeHuman hm08 base.obj group body, triangulated, in mm,\n"
-                  "floor at 0, facing +Z (Y up) or -Y (--up z).\n", usage.c_str());
-      return kOk;
-    } else if ((a == "-o" || a == "--up" || a == "--shared") && i + 1 == args.size()) {
-      return usage_error("template", a + " needs a value", usage);
-    } else if (a == "-o") {
-      out = args[++i];
-    } else if (a == "--up") {
-      const std::string v = args[++i];
-      if (v != "y" && v != "z") return usage_error("template", "--up is y or z", usage);
-      up = v == "z" ? MNK_UP_Z : MNK_UP_Y;
-    } else if (a == "--shared") {
-      shared = args[++i];
-    } else {
-      return usage_error("template", "unexpected argument '" + a + "'", usage);
-    }
-  }
-  if (out.empty()) return usage_error("template", "no output file (-o)", usage);
+  CLI::App app = command_app("template",
+                             "Writes the template body: MakeHuman hm08 base.obj group body, triangulated, in mm,\n"
+                             "floor at 0, facing +Z (Y up) or -Y (--up z).");
+  app.add_option("-o,--output", out, "the mesh file to write")->required();
+  add_choice<int>(app, "--up", up, {{"y", MNK_UP_Y}, {"z", MNK_UP_Z}}, "the up axis (default y)");
+  add_shared_dir_option(app, shared);
+  if (const auto exit = parse_options(app, args)) return *exit;
   mnk_template* t = nullptr;
   if (mnk_template_load(&t, shared_dir(shared).c_str()) != MNK_OK) return report_failure("cannot load the template");
   mnk_mesh* m = nullptr;

@@ -21,3 +21,12 @@ manikin_add_gtest(shape_model_tests shape_model_test.cpp small_model_fixture.cpp
 # options, data fingerprint).
 manikin_add_gtest(default_model_tests default_model_test.cpp)
 target_compile_definitions(default_model_tests PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `manikin info` on model files says what they are (the small model: sections only; the committed
+# default model: a shape model with its 28 size items), verified.
+add_test(NAME cli_info_model COMMAND manikin_cli info ${MANIKIN_TEST_MODEL})
+set_tests_properties(cli_info_model PROPERTIES FIXTURES_REQUIRED model_file
+  PASS_REGULAR_EXPRESSION "format +1\\.0\nchecksums +ok\nholds +no shape model.*template\\.vertices +f64")
+add_test(NAME cli_info_default_model COMMAND manikin_cli info ${PROJECT_SOURCE_DIR}/models/default.mnk)
+set_tests_properties(cli_info_default_model PROPERTIES
+  PASS_REGULAR_EXPRESSION "checksums +ok\nholds +a shape model: 28 size items.*provenance\n.*build\\.revision = ")
