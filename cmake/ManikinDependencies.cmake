@@ -16,6 +16,9 @@ manikin_require(PKG_CONFIG_FOUND "pkg-config" pkg-config)
 pkg_check_modules(ARPACK QUIET IMPORTED_TARGET arpack)
 manikin_require(ARPACK_FOUND "ARPACK-ng (pkg-config arpack)" libarpack2-dev)
 
+pkg_check_modules(XXHASH QUIET IMPORTED_TARGET libxxhash)
+manikin_require(XXHASH_FOUND "xxHash (pkg-config libxxhash)" libxxhash-dev)
+
 find_package(nanoflann QUIET)
 manikin_require(nanoflann_FOUND "nanoflann (CMake package nanoflann)" libnanoflann-dev)
 

@@ -16,7 +16,7 @@ install(TARGETS manikin_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The static library needs its third-party libraries at the consumer's link step. They are
 # recorded as plain link items (not build-tree targets) so that the exported target is usable
 # without the project's find modules.
-set(MANIKIN_STATIC_LINK_LIBS "${ARPACK_LINK_LIBRARIES};${PNG_LIBRARIES};${ZLIB_LIBRARIES}")
+set(MANIKIN_STATIC_LINK_LIBS "${ARPACK_LINK_LIBRARIES};${XXHASH_LINK_LIBRARIES};${PNG_LIBRARIES};${ZLIB_LIBRARIES}")
 if(MANIKIN_SPARSE_BACKEND STREQUAL "CHOLMOD")
   list(APPEND MANIKIN_STATIC_LINK_LIBS ${CHOLMOD_LIBRARY})
 endif()
@@ -32,7 +32,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/manikinConfigVersion.cmak
 install(FILES ${PROJECT_BINARY_DIR}/manikinConfig.cmake ${PROJECT_BINARY_DIR}/manikinConfigVersion.cmake
         DESTINATION ${MANIKIN_CMAKE_DIR})
 
-string(JOIN " " MANIKIN_PC_PRIVATE_LIBS "-larpack" "-lpng16" "-lz" "-lstdc++" "-lm")
+string(JOIN " " MANIKIN_PC_PRIVATE_LIBS "-larpack" "-lxxhash" "-lpng16" "-lz" "-lstdc++" "-lm")
 if(MANIKIN_SPARSE_BACKEND STREQUAL "CHOLMOD")
   string(APPEND MANIKIN_PC_PRIVATE_LIBS " -lcholmod")
 endif()

@@ -14,7 +14,7 @@ set(fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-
 add_library(manikin_fuzz_core STATIC ${manikin_sources})
 target_include_directories(manikin_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include
                                                     ${PROJECT_BINARY_DIR}/include)
-target_link_libraries(manikin_fuzz_core PUBLIC Eigen3::Eigen)
+target_link_libraries(manikin_fuzz_core PUBLIC Eigen3::Eigen PkgConfig::XXHASH)
 target_compile_options(manikin_fuzz_core PUBLIC ${fuzz_flags} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(manikin_fuzz_core PUBLIC -fsanitize=address,undefined)
 

@@ -9,7 +9,7 @@ target_compile_definitions(manikin_obj PRIVATE MANIKIN_BUILDING_LIBRARY)
 target_compile_options(manikin_obj PRIVATE -g)
 target_link_libraries(manikin_obj
   PUBLIC  Eigen3::Eigen
-  PRIVATE manikin_warnings PkgConfig::ARPACK nanoflann::nanoflann PNG::PNG ZLIB::ZLIB)
+  PRIVATE manikin_warnings PkgConfig::ARPACK PkgConfig::XXHASH nanoflann::nanoflann PNG::PNG ZLIB::ZLIB)
 if(MANIKIN_SPARSE_BACKEND STREQUAL "CHOLMOD")
   target_link_libraries(manikin_obj PUBLIC manikin_cholmod)
   target_compile_definitions(manikin_obj PUBLIC MANIKIN_WITH_CHOLMOD=1)

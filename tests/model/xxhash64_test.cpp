@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "model/model_file.h"
 #include "model/xxhash64.h"
 
 namespace {
@@ -53,6 +55,18 @@ TEST(Xxh64, EveryLengthAndEveryBitMatters) {
       EXPECT_NE(xxh64(buf.data(), buf.size()), base) << "byte " << byte << " bit " << bit;
       buf[byte] ^= static_cast<unsigned char>(1 << bit);
     }
+}
+
+// The committed default model was sealed by the project's former hand-written XXH64: every
+// section checksum, the table's and the header's must still verify with libxxhash's.
+TEST(Xxh64, CommittedDefaultModelStillVerifies) {
+  const std::string path = std::string(MANIKIN_SOURCE_DIR) + "/models/default.mnk";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  mnk::model::OpenOptions lazy;
+  lazy.verify = mnk::model::Verify::OnAccess;
+  const auto file = mnk::model::ModelFile::open(path, lazy);
+  EXPECT_NO_THROW(file.verify_all());
+  EXPECT_NO_THROW(mnk::model::ModelFile::open(path));  // hashes everything on open
 }
 
 }  // namespace
