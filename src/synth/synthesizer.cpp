@@ -10,6 +10,7 @@
 #include "iic/blend.h"
 #include "iic/encode.h"
 #include "synth/convex_weights.h"
+#include "synth/rigid_align.h"
 #include "io/text_scan.h"
 
 namespace mnk::synth {
@@ -17,18 +18,6 @@ namespace mnk::synth {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The rigid motion (rotation + translation, no scale) that best maps P onto Q (Kabsch).
-MatrixX3d align_rigidly(const MatrixX3d& P, const MatrixX3d& Q) {
-  const Eigen::RowVector3d cp = P.colwise().mean(), cq = Q.colwise().mean();
-  const Eigen::Matrix3d H = (P.rowwise() - cp).transpose() * (Q.rowwise() - cq);
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1;
-  const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();
-  MatrixX3d out = ((P.rowwise() - cp) * R.transpose()).rowwise() + cq;
-  return out;
-}
 
 // The accuracy scale of a size item: its ISO 20685 limit (mm), 1 kg for weight, 1 year for age.
 double item_tolerance(const model::ShapeModel& m, const std::string& id) {

@@ -1,1 +1,1 @@
-manikin_add_gtest(synth_tests gaussian_completion_test.cpp convex_weights_test.cpp)
+manikin_add_gtest(synth_tests gaussian_completion_test.cpp convex_weights_test.cpp rigid_align_test.cpp)
