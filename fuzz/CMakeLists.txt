@@ -1,5 +1,5 @@
 # libFuzzer targets, one per reader: obj_fuzzer, ply_fuzzer, stl_fuzzer, off_fuzzer, target_fuzzer,
-# model_fuzzer.
+# model_fuzzer, csv_fuzzer (people files: the CSV reader behind mnk_table_read), ansur_fuzzer.
 # Needs clang; fuzz/run-fuzzers.sh configures, builds and runs them.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "MANIKIN_BUILD_FUZZERS needs clang (libFuzzer): configure with CC=clang CXX=clang++")
@@ -32,5 +32,7 @@ manikin_add_fuzzer(stl_fuzzer mesh_fuzzer.cpp MANIKIN_FUZZ_FORMAT=Stl)
 manikin_add_fuzzer(off_fuzzer mesh_fuzzer.cpp MANIKIN_FUZZ_FORMAT=Off)
 manikin_add_fuzzer(target_fuzzer target_fuzzer.cpp)
 manikin_add_fuzzer(model_fuzzer model_file_fuzz.cpp)
+manikin_add_fuzzer(csv_fuzzer csv_fuzzer.cpp)
+manikin_add_fuzzer(ansur_fuzzer ansur_fuzzer.cpp)
 target_sources(model_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests/model/model_reseal.cpp)
 target_include_directories(model_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "io/csv_reader.h"
 #include "io/mesh_io.h"
 #include "io/text_scan.h"
 
@@ -17,46 +18,9 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-// Splits a line (its CR already removed) at commas; quoted fields do not occur in ANSUR II.
-std::vector<std::string_view> fields(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) return out;
-    start = comma + 1;
-  }
-}
-
-std::string_view strip_cr(std::string_view line) {
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-  return line;
-}
-
-class Lines {
- public:
-  Lines(std::string_view bytes, std::string_view name) : reader_(bytes), name_(name) {}
-  // The next non-empty line, without its line end; false at the end.
-  bool next(std::string_view& line) {
-    while (reader_.next(line)) {
-      line = strip_cr(line);
-      if (!line.empty()) return true;
-    }
-    return false;
-  }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw ParseError(std::string(name_) + ":" + std::to_string(reader_.line_number()) + ": " + what);
-  }
-
- private:
-  LineReader reader_;
-  std::string_view name_;
-};
-
-int64_t to_id(std::string_view f, const Lines& lines, const char* what) {
+int64_t to_id(const std::string& f, const CsvReader& reader, const CsvRecord& r, const char* what) {
   int64_t id = 0;
-  if (!parse_int64(f, id) || id <= 0) lines.fail(std::string(what) + " '" + std::string(f) + "' is not a positive integer");
+  if (!parse_int64(f, id) || id <= 0) reader.fail(r, 0, std::string(what) + " '" + f + "' is not a positive integer");
   return id;
 }
 
@@ -75,46 +39,47 @@ const AnsurSubject& AnsurTable::subject(int64_t id) const {
 }
 
 AnsurTable parse_ansur_csv(std::string_view bytes, std::string_view name) {
-  Lines lines(bytes, name);
-  std::string_view line;
-  if (!lines.next(line)) lines.fail("empty file, expected the ANSUR II header");
-  if (line.find('"') != std::string_view::npos) lines.fail("quoted fields are not supported");
-  const auto header = fields(line);
-  if (lower(header[0]) != "subjectid") lines.fail("first column is '" + std::string(header[0]) + "', expected subjectid");
+  CsvReader reader(bytes, name);
+  CsvRecord header;
+  if (!reader.next(header)) reader.fail_at(1, 1, "empty file, expected the ANSUR II header");
+  const auto& h = header.fields;
+  if (lower(h[0]) != "subjectid") reader.fail(header, 0, "first column is '" + h[0] + "', expected subjectid");
   auto find_col = [&](const char* col) {
-    for (std::size_t k = 0; k < header.size(); ++k)
-      if (lower(header[k]) == lower(col)) return k;
-    lines.fail(std::string("header has no column '") + col + "'");
+    for (std::size_t k = 0; k < h.size(); ++k)
+      if (lower(h[k]) == lower(col)) return k;
+    reader.fail(header, h.size(), std::string("header has no column '") + col + "'");
   };
   const std::size_t gender_col = find_col("Gender");
   const std::size_t age_col = find_col("Age");
   const std::size_t race_col = find_col("DODRace");
-  if (gender_col < 2) lines.fail("no measurement columns between the id and Gender");
+  if (gender_col < 2) reader.fail(header, gender_col, "no measurement columns between the id and Gender");
 
   AnsurTable table;
-  for (std::size_t k = 1; k < gender_col; ++k) table.columns.push_back(lower(header[k]));
-  while (lines.next(line)) {
-    const auto f = fields(line);
-    if (f.size() != header.size())
-      lines.fail(std::to_string(f.size()) + " fields, the header has " + std::to_string(header.size()));
+  for (std::size_t k = 1; k < gender_col; ++k) table.columns.push_back(lower(h[k]));
+  CsvRecord r;
+  while (reader.next(r)) {
+    const auto& f = r.fields;
+    if (f.size() != h.size())
+      reader.fail(r, std::min(f.size(), h.size()),
+                  std::to_string(f.size()) + " fields, the header has " + std::to_string(h.size()));
     AnsurSubject s;
-    s.id = to_id(f[0], lines, "subject id");
+    s.id = to_id(f[0], reader, r, "subject id");
     for (std::size_t k = 1; k < gender_col; ++k) {
       double v = 0;
       if (!parse_double(f[k], v) || !std::isfinite(v) || v <= 0)
-        lines.fail("column " + table.columns[k - 1] + ": '" + std::string(f[k]) + "' is not a positive number");
+        reader.fail(r, k, "column " + table.columns[k - 1] + ": '" + f[k] + "' is not a positive number");
       s.values.push_back(v);
     }
     if (f[gender_col] == "Male") s.male = true;
-    else if (f[gender_col] != "Female") lines.fail("Gender '" + std::string(f[gender_col]) + "' is neither Male nor Female");
+    else if (f[gender_col] != "Female") reader.fail(r, gender_col, "Gender '" + f[gender_col] + "' is neither Male nor Female");
     if (!parse_double(f[age_col], s.age_years) || !(s.age_years > 0 && s.age_years < 150))
-      lines.fail("Age '" + std::string(f[age_col]) + "' is not an age in years");
+      reader.fail(r, age_col, "Age '" + f[age_col] + "' is not an age in years");
     int64_t race = 0;
     if (!parse_int64(f[race_col], race) || race < 1 || race > 9)
-      lines.fail("DODRace '" + std::string(f[race_col]) + "' is not a code 1..9");
+      reader.fail(r, race_col, "DODRace '" + f[race_col] + "' is not a code 1..9");
     s.dod_race = static_cast<int>(race);
     if (!table.by_id.emplace(s.id, table.subjects.size()).second)
-      lines.fail("subject id " + std::to_string(s.id) + " appears twice");
+      reader.fail(r, 0, "subject id " + std::to_string(s.id) + " appears twice");
     table.subjects.push_back(std::move(s));
   }
   if (table.subjects.empty()) throw ParseError(std::string(name) + ": no subject rows after the header");
@@ -137,20 +102,21 @@ AnsurTable read_ansur(const std::string& ansur_dir) {
 }
 
 std::unordered_map<int64_t, Split> parse_split_csv(std::string_view bytes, std::string_view name) {
-  Lines lines(bytes, name);
-  std::string_view line;
-  if (!lines.next(line) || lower(line) != "subjectid,gender,split")
-    lines.fail("expected the header 'subjectid,gender,split'");
+  CsvReader reader(bytes, name);
+  CsvRecord r;
+  if (!reader.next(r) || r.fields.size() != 3 || lower(r.fields[0]) != "subjectid" || lower(r.fields[1]) != "gender" ||
+      lower(r.fields[2]) != "split")
+    reader.fail(r, 0, "expected the header 'subjectid,gender,split'");
   std::unordered_map<int64_t, Split> split;
-  while (lines.next(line)) {
-    const auto f = fields(line);
-    if (f.size() != 3) lines.fail(std::to_string(f.size()) + " fields, expected 3");
-    const int64_t id = to_id(f[0], lines, "subject id");
+  while (reader.next(r)) {
+    const auto& f = r.fields;
+    if (f.size() != 3) reader.fail(r, std::min<std::size_t>(f.size(), 3), std::to_string(f.size()) + " fields, expected 3");
+    const int64_t id = to_id(f[0], reader, r, "subject id");
     Split s;
     if (f[2] == "train") s = Split::Train;
     else if (f[2] == "test") s = Split::Test;
-    else lines.fail("split '" + std::string(f[2]) + "' is neither train nor test");
-    if (!split.emplace(id, s).second) lines.fail("subject id " + std::to_string(id) + " appears twice");
+    else reader.fail(r, 2, "split '" + f[2] + "' is neither train nor test");
+    if (!split.emplace(id, s).second) reader.fail(r, 0, "subject id " + std::to_string(id) + " appears twice");
   }
   if (split.empty()) throw ParseError(std::string(name) + ": no subjects after the header");
   return split;

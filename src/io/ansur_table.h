@@ -1,5 +1,5 @@
 // ANSUR II public working database (2012 US Army survey, ../shared/data/ansur2): the two CSV
-// files (Latin-1, CRLF, comma-separated, no quoting) and split.csv. Quirks handled here: the
+// files (Latin-1, CRLF, comma-separated; read by io/csv_reader.h, RFC 4180) and split.csv. Quirks handled here: the
 // female file names its id column "SubjectId", the male file "subjectid"; weightkg is kg x 10.
 #pragma once
 
@@ -39,7 +39,7 @@ struct AnsurTable {
 // Parses one ANSUR II CSV. The measurement columns are those between the id column and
 // "Gender"; each row must have as many fields as the header, a positive integer id, numeric
 // measurements > 0, Gender "Male"/"Female", a numeric Age and DODRace. ParseError names the
-// file, the line and the column otherwise; a repeated id is a ParseError too.
+// file, the line and the character column of the field ("file:12:31: column stature: ...") otherwise; a repeated id is a ParseError too.
 AnsurTable parse_ansur_csv(std::string_view bytes, std::string_view name);
 
 // Reads "ANSUR II MALE Public.csv" and "ANSUR II FEMALE Public.csv" from `ansur_dir` into one

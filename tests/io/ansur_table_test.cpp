@@ -41,7 +41,7 @@ TEST(AnsurCsv, ParsesCrlfLatin1AndEitherIdSpelling) {
 }
 
 TEST(AnsurCsv, MalformedInputNamesLineAndColumn) {
-  EXPECT_NE(expect_parse_error(kHeader + "1,1755,815,Male,41,1,x\r\n2,17x5,815,Male,41,1,x\r\n").find("t.csv:3: column stature"),
+  EXPECT_NE(expect_parse_error(kHeader + "1,1755,815,Male,41,1,x\r\n2,17x5,815,Male,41,1,x\r\n").find("t.csv:3:3: column stature"),
             std::string::npos);
   EXPECT_NE(expect_parse_error(kHeader + "1,1755,815,Male,41,1\r\n").find("6 fields"), std::string::npos);
   EXPECT_NE(expect_parse_error(kHeader + "1,1755,815,Unknown,41,1,x\r\n").find("Gender"), std::string::npos);
@@ -51,8 +51,18 @@ TEST(AnsurCsv, MalformedInputNamesLineAndColumn) {
   EXPECT_NE(expect_parse_error(kHeader).find("no subject rows"), std::string::npos);
   EXPECT_NE(expect_parse_error("id,stature,Gender,Age,DODRace\r\n").find("subjectid"), std::string::npos);
   EXPECT_NE(expect_parse_error("SubjectId,stature,Age,DODRace\r\n").find("Gender"), std::string::npos);
-  EXPECT_NE(expect_parse_error("SubjectId,\"stature\",Gender,Age,DODRace\r\n").find("quoted"), std::string::npos);
+  EXPECT_NE(expect_parse_error(kHeader + "1,1755,\"81\"5,Male,41,1,x\r\n").find("t.csv:2:11: text after the closing quote"),
+            std::string::npos);
   EXPECT_NE(expect_parse_error(kHeader + "-4,1,1,Male,41,1,x\r\n").find("positive integer"), std::string::npos);
+}
+
+TEST(AnsurCsv, QuotedFieldsReadAsTheirText) {
+  // RFC 4180: a quoted header name, a quoted number, and a comma inside a quoted text column.
+  const AnsurTable t = parse_ansur_csv(
+      "SubjectId,\"stature\",weightkg,Gender,Age,DODRace,Ethnicity\r\n1,\"1755\",815,Male,41,1,\"Mexican, \"\"Creole\"\"\"\r\n",
+      "q.csv");
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"stature", "weightkg"}));
+  EXPECT_DOUBLE_EQ(t.value(t.subject(1), "stature"), 1755);
 }
 
 TEST(AnsurSplit, ParsesAndRejects) {

@@ -1,11 +1,14 @@
 // The fuzzers' seed corpus (fuzz/corpus/<format>/) stays meaningful: every seed is read by the
-// regular build, except the huge_count.* seeds, which must be refused with a ParseError.
+// regular build, except the huge_count.* seeds, which must be refused with a ParseError. The csv
+// and ansur seeds are small synthetic files in the format of people files and of ANSUR II.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <functional>
 
 #include "core/error.h"
+#include "io/ansur_table.h"
+#include "io/csv_reader.h"
 #include "io/mesh_io.h"
 #include "io/target_format.h"
 
@@ -37,6 +40,19 @@ TEST(FuzzCorpus, MeshSeedsAreReadOrRefusedAsIntended) {
 
 TEST(FuzzCorpus, TargetSeedsAreRead) {
   check_seeds("target", [](const std::string& path) { read_target(path, 19158); });
+}
+
+TEST(FuzzCorpus, CsvSeedsAreRead) {
+  check_seeds("csv", [](const std::string& path) { EXPECT_GE(parse_csv(read_file_bytes(path), path).size(), 3u); });
+}
+
+TEST(FuzzCorpus, AnsurSeedsAreRead) {
+  check_seeds("ansur", [](const std::string& path) {
+    if (fs::path(path).stem() == "split")
+      EXPECT_EQ(parse_split_csv(read_file_bytes(path), path).size(), 3u);
+    else
+      EXPECT_GE(parse_ansur_csv(read_file_bytes(path), path).subjects.size(), 2u);
+  });
 }
 
 }  // namespace
