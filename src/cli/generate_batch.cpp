@@ -1,12 +1,15 @@
 // `manikin generate --batch PEOPLE.csv --out-dir DIR`: one body per CSV row.
-// The CSV is plain (no quoted fields): a header with a `gender` column and size item columns
-// (ids with underscores or dashes), then one row per person; an empty cell leaves that item out.
+// The CSV (RFC 4180, read by mnk_table_read): a header with a `gender` column and size item
+// columns (ids with underscores or dashes), then one row per person; an empty cell leaves that
+// item out, spaces around a cell are ignored. A bad row (no gender, a value in a column that is no
+// size item, text in a number, a value the model refuses) is listed in DIR/summary.csv with its
+// line and reason; every good row still gets its body, and the exit status is 1 if any row failed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,23 +21,30 @@ namespace cli {
 
 namespace {
 
-std::vector<std::string> split_csv_line(std::string line) {
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    const auto b = cell.find_first_not_of(" \t"), e = cell.find_last_not_of(" \t");
-    cells.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
-  }
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
 int fail(const std::string& message) {
   std::fprintf(stderr, "manikin: %s\n", message.c_str());
   return kFailure;
 }
+
+std::string trimmed(const char* cell) {
+  const std::string s = cell ? cell : "";
+  const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+// A field of summary.csv, quoted (RFC 4180) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+// What a header column holds.
+struct Column {
+  std::string id;      // size item id, "gender", or the header text of an unknown column
+  bool known = false;  // gender or a size item of the model
+};
 
 // One row's body: writes the mesh and returns "" or the reason it failed; fills `achieved`
 // (per summary column, NaN when not measured).
@@ -47,7 +57,6 @@ std::string make_body(mnk_synth* synth, const mnk_synth_request& req, const std:
       mnk_body_mesh(&mesh, body) != MNK_OK || mnk_mesh_write(mesh, file.c_str(), nullptr) != MNK_OK) {
     error = mnk_error_last()->message;
   } else {
-    achieved.assign(columns.size(), NAN);
     for (size_t k = 0; k < mnk_body_item_count(body); ++k) {
       mnk_body_item_info info = MNK_BODY_ITEM_INFO_INIT;
       mnk_body_item(body, k, &info);
@@ -60,36 +69,65 @@ std::string make_body(mnk_synth* synth, const mnk_synth_request& req, const std:
   return error;
 }
 
+// The request of data row `r` (table record r + 1), or the reason it cannot be made.
+std::string row_request(const mnk_table* table, size_t record, const std::vector<Column>& header, int& gender,
+                        std::vector<mnk_synth_item>& items) {
+  const size_t n = mnk_table_field_count(table, record);
+  auto where = [&](size_t c) {
+    return "column " + std::to_string(mnk_table_column(table, record, c)) + " (" + header[c].id + ")";
+  };
+  if (n > header.size())
+    return "has " + std::to_string(n) + " cells, the header " + std::to_string(header.size()) +
+           " (a comma too many, or a value that needs quotes?)";
+  if (n < header.size()) return "has " + std::to_string(n) + " cells, the header " + std::to_string(header.size());
+  gender = -1;
+  for (size_t c = 0; c < n; ++c) {
+    const std::string cell = trimmed(mnk_table_field(table, record, c));
+    if (header[c].id == "gender") {
+      if (cell.empty()) return "no gender (" + where(c) + " is empty; female or male)";
+      if ((gender = parse_gender(cell)) < 0) return where(c) + ": gender '" + cell + "' is not female or male";
+    } else if (!cell.empty() && !header[c].known) {
+      return where(c) + " holds '" + cell + "' but is no size item of the model ('manikin generate --list')";
+    } else if (!cell.empty()) {
+      double x = 0;
+      if (!parse_double(cell, x)) return where(c) + ": '" + cell + "' is not a number";
+      items.push_back({header[c].id.c_str(), x});
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::string& csv, const std::string& dir,
                    const std::string& ext) {
-  std::ifstream in(csv);
-  if (!in) return fail("cannot read " + csv);
-  std::string line;
-  if (!std::getline(in, line)) return fail(csv + " is empty: it needs a header with a 'gender' column");
+  mnk_table* raw = nullptr;
+  if (mnk_table_read(&raw, csv.c_str()) != MNK_OK) return report_failure("cannot read the people file");
+  const std::unique_ptr<mnk_table, void (*)(mnk_table*)> table(raw, mnk_table_free);
+  if (mnk_table_record_count(raw) == 0) return fail(csv + " is empty: it needs a header with a 'gender' column");
   const std::vector<std::string> ids = size_items(model);
-  std::vector<std::string> header = split_csv_line(line);
-  int gender_column = -1;
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    header[c] = dashes_to_underscores(header[c]);
-    if (header[c] == "gender") {
-      gender_column = static_cast<int>(c);
-    } else if (std::find(ids.begin(), ids.end(), header[c]) == ids.end()) {
-      return fail(csv + ": column '" + header[c] + "' is no size item of the model ('manikin generate --list')");
-    }
+  std::vector<Column> header;
+  bool has_gender = false;
+  for (size_t c = 0; c < mnk_table_field_count(raw, 0); ++c) {
+    Column col{dashes_to_underscores(trimmed(mnk_table_field(raw, 0, c)))};
+    col.known = col.id == "gender" || std::find(ids.begin(), ids.end(), col.id) != ids.end();
+    has_gender = has_gender || col.id == "gender";
+    for (const Column& before : header)
+      if (before.id == col.id) return fail(csv + ": column '" + col.id + "' appears twice in the header");
+    if (!col.known)
+      std::fprintf(stderr, "manikin: %s: column '%s' is no size item of the model; rows with a value there are refused\n",
+                   csv.c_str(), col.id.c_str());
+    header.push_back(col);
   }
-  if (gender_column < 0) return fail(csv + ": the header has no 'gender' column");
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line))
-    if (line.find_first_not_of(" \t\r") != std::string::npos) rows.push_back(split_csv_line(line));
+  if (!has_gender) return fail(csv + ": the header has no 'gender' column");
+  const size_t rows = mnk_table_record_count(raw) - 1;
 
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return fail("cannot make the folder " + dir + ": " + ec.message());
   // Summary columns: the achieved value of every measured size item (age is an input only).
-  std::vector<std::string> columns(ids.begin() + 1, ids.end());
-  std::string summary = "row,gender,file";
+  const std::vector<std::string> columns(ids.begin() + 1, ids.end());
+  std::string summary = "row,line,gender,file";
   for (const auto& c : columns) summary += "," + c;
   summary += ",error\n";
 
@@ -98,59 +136,46 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
   ProgressBar bar;
   bar.unit = "bodies";
   std::size_t failed = 0;
-  draw_progress("generate", 0, rows.size(), &bar);  // the rate counts from here
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const std::vector<std::string>& cells = rows[r];
+  draw_progress("generate", 0, rows, &bar);  // the rate counts from here
+  for (std::size_t r = 0; r < rows; ++r) {
     const std::string row = std::to_string(r + 1);
+    const std::string line = std::to_string(mnk_table_line(raw, r + 1));
     const std::string file = (std::filesystem::path(dir) / (row + "." + ext)).string();
-    std::string error;
     int gender = -1;
-    std::vector<std::string> names;
     std::vector<mnk_synth_item> items;
-    if (cells.size() != header.size()) {
-      error = "has " + std::to_string(cells.size()) + " cells, the header " + std::to_string(header.size());
-    } else if ((gender = parse_gender(cells[static_cast<std::size_t>(gender_column)])) < 0) {
-      error = "gender '" + cells[static_cast<std::size_t>(gender_column)] + "' is not female or male";
-    } else {
-      for (std::size_t c = 0; c < header.size() && error.empty(); ++c) {
-        if (static_cast<int>(c) == gender_column || cells[c].empty()) continue;
-        double x = 0;
-        if (!parse_double(cells[c], x)) error = header[c] + " '" + cells[c] + "' is not a number";
-        names.push_back(header[c]);
-        items.push_back({nullptr, x});
-      }
-    }
     std::vector<double> achieved(columns.size(), NAN);
+    std::string error = row_request(raw, r + 1, header, gender, items);
     if (error.empty()) {
-      for (std::size_t k = 0; k < items.size(); ++k) items[k].id = names[k].c_str();
       mnk_synth_request req = base;
       req.gender = gender;
       req.items = items.data();
       req.item_count = items.size();
       error = make_body(synth, req, file, columns, achieved);
     }
-    summary += row + "," + (gender < 0 ? "" : gender_string(gender)) + "," + (error.empty() ? file : "");
+    summary += row + "," + line + "," + (gender < 0 ? "" : gender_string(gender)) + "," +
+               (error.empty() ? csv_field(file) : "");
     for (double a : achieved) {
       char buf[32] = "";
       if (!std::isnan(a)) std::snprintf(buf, sizeof buf, "%.2f", a);
       summary += std::string(",") + buf;
     }
-    for (char& ch : error)
-      if (ch == '"' || ch == '\n') ch = '\'';
-    summary += error.empty() ? ",\n" : ",\"" + error + "\"\n";
+    summary += "," + csv_field(error) + "\n";
     if (!error.empty()) {
       ++failed;
       end_progress(bar);
-      std::fprintf(stderr, "manikin: %s row %s: %s\n", csv.c_str(), row.c_str(), error.c_str());
+      std::fprintf(stderr, "manikin: %s row %s (line %s): %s\n", csv.c_str(), row.c_str(), line.c_str(), error.c_str());
     }
-    draw_progress("generate", r + 1, rows.size(), &bar);
+    draw_progress("generate", r + 1, rows, &bar);
   }
   end_progress(bar);
   mnk_synth_free(synth);
   const std::string summary_path = (std::filesystem::path(dir) / "summary.csv").string();
-  std::ofstream(summary_path) << summary;
-  std::printf("%zu of %zu bodies written to %s; achieved values in %s\n", rows.size() - failed, rows.size(),
-              dir.c_str(), summary_path.c_str());
+  std::ofstream out(summary_path, std::ios::binary);
+  if (!(out << summary) || !out.flush()) return fail("cannot write " + summary_path);
+  std::printf("%zu of %zu bodies written to %s; achieved values in %s\n", rows - failed, rows, dir.c_str(),
+              summary_path.c_str());
+  if (failed)
+    std::printf("%zu row%s failed: see the error column of %s\n", failed, failed == 1 ? "" : "s", summary_path.c_str());
   return failed ? kFailure : kOk;
 }
 

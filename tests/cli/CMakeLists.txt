@@ -9,7 +9,7 @@ foreach(case info_body convert_chain exit_codes eval_ols spectrum_body)
 endforeach()
 
 # `manikin generate` / `manikin build` on the small shape model (tests/cli/generate_test.cmake).
-foreach(case generate_stl generate_json generate_batch generate_errors build_small)
+foreach(case generate_stl generate_json generate_batch generate_bad_rows generate_errors build_small)
   add_test(NAME cli_${case}
     COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DMODEL=${MANIKIN_TEST_SHAPE_MODEL}
             -DPOPULATION=${MANIKIN_TEST_SHAPE_POPULATION}

@@ -3,6 +3,9 @@
 #   generate_stl    a body of the requested stature: STL written and closed, the item table printed
 #   generate_json   --json: every item with requested, target and achieved values
 #   generate_batch  a CSV of three people (one out of range): two bodies, the summary, exit 1
+#   generate_bad_rows every kind of bad row (no gender, a value in an unknown column, text in a
+#                   number, out of range, a cell too many) beside good ones: the good bodies, each
+#                   bad row's line and reason in summary.csv, exit 1; broken quoting names its place
 #   generate_errors exit code and message for an unknown flag, an out-of-range value, a missing
 #                   gender, a missing model file (also through MANIKIN_MODEL); build's usage errors
 #   build_small     `manikin build` on 30 bodies per gender of the fixture's population: the stages
@@ -98,7 +101,7 @@ elseif(CASE STREQUAL "generate_json")
 elseif(CASE STREQUAL "generate_batch")
   file(WRITE "${WORK}/people.csv" "gender,stature,age\nfemale,${stature},30\nMale,,\nfemale,3000,40\n")
   run(1 "${MANIKIN}" generate --model "${MODEL}" --batch "${WORK}/people.csv" --out-dir "${WORK}/out" --format ply)
-  expect_match("${err}" "row 3: .*stature = 3000 is outside" "the bad row is named")
+  expect_match("${err}" "row 3 \\(line 4\\): .*stature = 3000 is outside" "the bad row is named")
   expect_match("${out}" "2 of 3 bodies written" "the summary line")
   foreach(f 1.ply 2.ply summary.csv)
     if(NOT EXISTS "${WORK}/out/${f}")
@@ -110,13 +113,69 @@ elseif(CASE STREQUAL "generate_batch")
   endif()
   file(STRINGS "${WORK}/out/summary.csv" lines)
   list(GET lines 0 head)
-  expect_match("${head}" "^row,gender,file,[a-z_,]*,stature,[a-z_,]*,error$" "the summary header")
+  expect_match("${head}" "^row,line,gender,file,[a-z_,]*,stature,[a-z_,]*,error$" "the summary header")
   list(GET lines 1 first)
-  expect_match("${first}" "^1,female,.*1\\.ply,[0-9]+\\.[0-9][0-9],.*,$" "the first body's achieved values")
+  expect_match("${first}" "^1,2,female,.*1\\.ply,[0-9]+\\.[0-9][0-9],.*,$" "the first body's achieved values")
   list(GET lines 3 third)
-  expect_match("${third}" "^3,female,,.*,\"[^\"]*stature = 3000 is outside" "the refused row's reason")
+  expect_match("${third}" "^3,4,female,,.*,\"?[^\"]*stature = 3000 is outside" "the refused row's reason")
   run(0 "${MANIKIN}" info "${WORK}/out/2.ply")
   expect_match("${out}" "watertight +yes\n" "a batch body is closed")
+
+elseif(CASE STREQUAL "generate_bad_rows")
+  # Every kind of bad row beside good ones: the good bodies are written, each bad row is listed
+  # with its line and reason, and the exit status says that something failed.
+  file(WRITE "${WORK}/people.csv"
+       "gender,stature,age,shoe_size\n"
+       "female,${stature},30,\n"            # 1 (line 2) good
+       ",${stature},30,\n"                  # 2 missing gender
+       "male,,,42\n"                        # 3 a value in an unknown column
+       "female,tall,30,\n"                  # 4 text in a number
+       "\n"                                 #   a blank line is no row
+       "female,3000,40,\n"                  # 5 (line 7) out of range
+       "\"male\",\" ${stature} \",,\n"   # 6 good: quoted, spaces around the number
+       "male,1700,30,,9\n")                 # 7 a cell too many
+  run(1 "${MANIKIN}" generate --model "${MODEL}" --batch "${WORK}/people.csv" --out-dir "${WORK}/out")
+  expect_match("${err}" "column 'shoe_size' is no size item of the model" "the unknown column is named once, up front")
+  expect_match("${out}" "2 of 7 bodies written" "the summary line")
+  expect_match("${out}" "5 rows failed: see the error column of .*summary.csv" "the failures are pointed to")
+  foreach(f 1.stl 6.stl summary.csv)
+    if(NOT EXISTS "${WORK}/out/${f}")
+      message(FATAL_ERROR "generate --batch wrote no ${f} beside the bad rows")
+    endif()
+  endforeach()
+  foreach(f 2.stl 3.stl 4.stl 5.stl 7.stl)
+    if(EXISTS "${WORK}/out/${f}")
+      message(FATAL_ERROR "generate --batch wrote ${f} for a bad row")
+    endif()
+  endforeach()
+  file(STRINGS "${WORK}/out/summary.csv" lines)
+  list(LENGTH lines n)
+  if(NOT n EQUAL 8)
+    message(FATAL_ERROR "summary.csv has ${n} lines, expected the header and 7 rows")
+  endif()
+  list(GET lines 1 row1)
+  list(GET lines 2 row2)
+  list(GET lines 3 row3)
+  list(GET lines 4 row4)
+  list(GET lines 5 row5)
+  list(GET lines 6 row6)
+  list(GET lines 7 row7)
+  expect_match("${row1}" "^1,2,female,[^,]+1\\.stl,.*,$" "a good row has its file and no error")
+  expect_match("${row2}" "^2,3,,,.*,\"?no gender \\(column 1 \\(gender\\) is empty" "missing gender")
+  expect_match("${row3}" "^3,4,.*column 8 \\(shoe_size\\) holds '42' but is no size item" "a value in an unknown column")
+  expect_match("${row4}" "^4,5,.*column 8 \\(stature\\): 'tall' is not a number" "text in a number")
+  expect_match("${row5}" "^5,7,female,,.*stature = 3000 is outside the range" "an out-of-range value")
+  expect_match("${row6}" "^6,8,male,[^,]+6\\.stl,.*,$" "a quoted row with spaces is good")
+  expect_match("${row7}" "^7,9,,,.*has 5 cells, the header 4" "a cell too many")
+  run(0 "${MANIKIN}" info "${WORK}/out/6.stl")
+  expect_match("${out}" "watertight +yes\n" "the quoted row's body is closed")
+  # Broken quoting is a whole-file error with the line and column, before any body is made.
+  file(WRITE "${WORK}/broken.csv" "gender,stature\nfemale,\"17\n")
+  run(1 "${MANIKIN}" generate --model "${MODEL}" --batch "${WORK}/broken.csv" --out-dir "${WORK}/out2")
+  expect_match("${err}" "broken.csv:2:8: the quoted field never ends" "broken quoting names line and column")
+  if(EXISTS "${WORK}/out2")
+    message(FATAL_ERROR "generate --batch made its folder for a file it could not read")
+  endif()
 
 elseif(CASE STREQUAL "generate_errors")
   run(2 "${MANIKIN}" generate --model "${MODEL}" --gender female --tail-length 3)
