@@ -129,13 +129,8 @@ std::string ModelWriter::serialize() const {
 }
 
 void ModelWriter::write(const std::string& path) const {
-  const std::string partial = path + ".partial";
-  io::write_file_bytes(partial, serialize());
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(partial.c_str());
-    throw IoError("cannot rename '" + partial + "' to '" + path + "': " + why);
-  }
+  // Atomic (temporary file, fsync, rename): a failed or killed build leaves the old model or none.
+  io::write_file_bytes(path, serialize());
 }
 
 }  // namespace mnk::model

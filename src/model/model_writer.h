@@ -39,8 +39,8 @@ class ModelWriter {
 
   // The whole file.
   std::string serialize() const;
-  // Writes serialize() to `path + ".partial"` and renames it over `path`, so readers never see
-  // a half-written file. Throws IoError.
+  // Writes serialize() to a temporary file beside `path`, flushes it to the disk and renames it
+  // over `path` (io/atomic_file.h), so readers never see a half-written file. Throws IoError.
   void write(const std::string& path) const;
 
   // A writer holding every section of `file`, in its order: re-saving an unchanged file gives

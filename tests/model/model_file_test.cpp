@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
@@ -149,7 +150,8 @@ TEST(ModelFile, SaveOpenSaveIsByteIdentical) {
     ModelWriter::copy_of(f).write(again);
   }
   EXPECT_EQ(mnk::io::read_file_bytes(path), mnk::io::read_file_bytes(again));
-  EXPECT_FALSE(std::ifstream(path + ".partial").good());
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
+    EXPECT_EQ(e.path().string().find(path + ".partial"), std::string::npos) << e.path();
   std::remove(path.c_str());
   std::remove(again.c_str());
 }
