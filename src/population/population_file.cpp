@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include <unistd.h>
+
 #include "core/error.h"
 #include "io/mesh_io.h"
 #include "population/float_codec.h"
@@ -184,7 +186,7 @@ struct Scan {
   bool trailer = false;
 };
 
-Scan scan(const std::string& bytes, const std::string& path) {
+Scan scan(std::string_view bytes, const std::string& path) {
   Scan s;
   if (bytes.size() < 16 || std::memcmp(bytes.data(), kMagic, 4) != 0)
     throw FormatError(path + " is not a manikin population file (no MNKP signature)");
@@ -263,21 +265,34 @@ PopulationWriter::PopulationWriter(const std::string& path, const PopulationHead
       ids_.insert(id);
       crcs_.push_back(e.crc);
     }
-    std::filesystem::resize_file(path, s.good_end);  // cut a torn record or the trailer
-    file_ = std::fopen(path.c_str(), "ab");
-    if (!file_) throw IoError("cannot append to " + path + ": " + std::strerror(errno));
-    return;
+    std::error_code cut_error;
+    std::filesystem::resize_file(path, s.good_end, cut_error);  // cut a torn record or the trailer
+    if (cut_error) throw IoError("cannot resume " + path + ": " + cut_error.message());
+  } else {
+    // The header goes in atomically, so a kill or a full disk leaves either no file or one
+    // that resumes; a finished file being replaced stays whole until then.
+    const std::string h = encode_header(header_);
+    Out o;
+    o.s.append(kMagic, 4);
+    o.put<uint32_t>(header_.version);
+    o.bytes(h);
+    o.put<uint32_t>(crc(h));
+    io::write_file_bytes(path, o.s);
   }
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_) throw IoError("cannot create " + path + ": " + std::strerror(errno));
-  const std::string h = encode_header(header_);
-  Out o;
-  o.s.append(kMagic, 4);
-  o.put<uint32_t>(header_.version);
-  o.bytes(h);
-  o.put<uint32_t>(crc(h));
-  if (std::fwrite(o.s.data(), 1, o.s.size(), file_) != o.s.size() || std::fflush(file_) != 0)
-    throw IoError("cannot write " + path);
+  file_ = std::fopen(path.c_str(), "ab");
+  if (!file_) throw IoError("cannot append to " + path + ": " + std::strerror(errno));
+}
+
+void PopulationWriter::write_durably(std::string_view bytes, const char* what) {
+  // fsync per record: a record costs a body fit (seconds), the sync milliseconds, and a power
+  // loss then loses at most the record being written.
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size() || std::fflush(file_) != 0 ||
+      ::fsync(::fileno(file_)) != 0) {
+    const std::string why = std::strerror(errno);
+    std::fclose(file_);  // nothing may follow a torn record: later appends throw
+    file_ = nullptr;
+    throw IoError(std::string("cannot ") + what + " " + path_ + ": " + why);
+  }
 }
 
 PopulationWriter::~PopulationWriter() {
@@ -285,7 +300,7 @@ PopulationWriter::~PopulationWriter() {
 }
 
 void PopulationWriter::append(const PopulationRecord& r) {
-  if (!file_) throw InvalidInputError("population file " + path_ + " is already finished");
+  if (!file_) throw InvalidInputError("population file " + path_ + " is already finished (or a write to it failed)");
   check_record(header_, r);
   if (contains(r.subject_id))
     throw InvalidInputError("subject " + std::to_string(r.subject_id) + " is already in " + path_);
@@ -295,27 +310,29 @@ void PopulationWriter::append(const PopulationRecord& r) {
   o.bytes(payload);
   const uint32_t c = crc(payload);
   o.put<uint32_t>(c);
-  if (std::fwrite(o.s.data(), 1, o.s.size(), file_) != o.s.size() || std::fflush(file_) != 0)
-    throw IoError("cannot write " + path_ + ": " + std::strerror(errno));
+  write_durably(o.s, "write");
   ids_.insert(r.subject_id);
   crcs_.push_back(c);
 }
 
 void PopulationWriter::finish() {
-  if (!file_) throw InvalidInputError("population file " + path_ + " is already finished");
+  if (!file_) throw InvalidInputError("population file " + path_ + " is already finished (or a write to it failed)");
   Out o;
   o.s.append(kTrailerTag, 4);
   o.put<uint64_t>(crcs_.size());
   o.put<uint32_t>(crc(std::string_view(reinterpret_cast<const char*>(crcs_.data()), crcs_.size() * 4)));
   o.put<uint32_t>(crc(o.s));
-  const bool ok = std::fwrite(o.s.data(), 1, o.s.size(), file_) == o.s.size();
+  write_durably(o.s, "finish");
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
-  if (!ok || !closed) throw IoError("cannot finish " + path_);
+  if (!closed) throw IoError("cannot finish " + path_ + ": " + std::strerror(errno));
 }
 
 PopulationFile read_population(const std::string& path, bool allow_unfinished) {
-  const std::string bytes = io::read_file_bytes(path);
+  return parse_population(io::read_file_bytes(path), path, allow_unfinished);
+}
+
+PopulationFile parse_population(std::string_view bytes, const std::string& path, bool allow_unfinished) {
   const Scan s = scan(bytes, path);
   if (s.torn_tail) throw CorruptError(path + ": the last record is truncated (an interrupted build; resume it)");
   if (!s.trailer && !allow_unfinished)
@@ -324,7 +341,7 @@ PopulationFile read_population(const std::string& path, bool allow_unfinished) {
   f.header = s.header;
   f.complete = s.trailer;
   for (std::size_t k = 0; k < s.records.size(); ++k)
-    f.records.push_back(decode_record(f.header, std::string_view(bytes).substr(s.records[k].offset, s.records[k].size), k));
+    f.records.push_back(decode_record(f.header, bytes.substr(s.records[k].offset, s.records[k].size), k));
   return f;
 }
 

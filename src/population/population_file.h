@@ -10,13 +10,17 @@
 // the file was made. Records: see PopulationRecord; vertex positions are float32 coded
 // losslessly against the reference body (float_codec.h).
 //
-// A file without its trailer is an unfinished build: PopulationWriter::open_or_resume
-// verifies every record, cuts a torn last record, and appends after the last good one.
+// A file without its trailer is an unfinished build: PopulationWriter (resume) verifies every
+// record, cuts a torn last record, and appends after the last good one. A new file appears
+// with its whole header at once (temporary file + rename); each record and the trailer are
+// flushed to the disk (fsync) before the next one, so a kill or a power loss at any point
+// leaves a file that resumes, and a full disk leaves one that reads as unfinished.
 #pragma once
 
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <unordered_set>
 #include <vector>
 
@@ -76,6 +80,9 @@ class PopulationWriter {
   void finish();
 
  private:
+  // fwrite, fflush and fsync; IoError naming the path and the system's reason.
+  void write_durably(std::string_view bytes, const char* what);
+
   std::string path_;
   PopulationHeader header_;
   std::FILE* file_ = nullptr;
@@ -93,5 +100,7 @@ struct PopulationFile {
 // (allow_unfinished accepts a file that merely lacks its trailer), VersionError on an
 // unknown version, FormatError when it is not a population file.
 PopulationFile read_population(const std::string& path, bool allow_unfinished = false);
+// The same on a file's bytes; `path` names it in messages (and the fuzzer uses it).
+PopulationFile parse_population(std::string_view bytes, const std::string& path, bool allow_unfinished = false);
 
 }  // namespace mnk::population
