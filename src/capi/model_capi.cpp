@@ -5,6 +5,7 @@
 
 #include "capi/guard.h"
 #include "capi/model_handles.h"
+#include "io/atomic_file.h"
 #include "manikin/model.h"
 #include "model/model_build.h"
 #include "model/model_sections.h"
@@ -267,6 +268,7 @@ int mnk_model_build(const char* population_path, const char* shared_dir, const c
     mnk::model::BuildOptions b = to_build_options(o);
     b.shared_dir = shared_dir;  // its fingerprint goes into the provenance
     mnk::model::check_build_options(b);
+    mnk::io::check_can_create(output_path);  // before the build's minutes, not after
     mnk::model::BuildProgress progress;
     if (o.progress)
       progress = [&](const std::string& stage, std::size_t done, std::size_t total) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "capi/guard.h"
+#include "io/atomic_file.h"
 #include "io/mesh_io.h"
 #include "makehuman/body_model.h"
 #include "population/density.h"
@@ -46,6 +47,7 @@ int mnk_population_build(mnk_population_summary* out, const char* shared_dir, co
       if (!std::filesystem::is_directory(std::string(shared_dir) + sub))
         throw mnk::NotFoundError(std::string(shared_dir) + sub + " is not a folder: shared_dir must hold data/ansur2 and "
                                  "data/makehuman-hm08");
+    mnk::io::check_can_create(output_path);  // before loading the data and the tape
     const bool given = o.density_kg_per_litre != 0.0;
     const double density_female = given ? o.density_kg_per_litre : mnk::population::kDefaultDensityFemale;
     const double density_male = given ? o.density_kg_per_litre : mnk::population::kDefaultDensityMale;

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "io/ansur_table.h"
+#include "io/atomic_file.h"
 #include "population/ansur_items.h"
 #include "population/population_file.h"
 
@@ -67,6 +68,7 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
                               const fit::MeasureFn& measure_female, const fit::MeasureFn& measure_male) {
   if (options.threads < 1) throw InvalidInputError("population build: threads must be >= 1");
   if (options.output.empty()) throw InvalidInputError("population build: no output path");
+  io::check_can_create(options.output);
   const std::string ansur_dir = options.shared_dir + "/data/ansur2";
   const io::AnsurTable table = io::read_ansur(ansur_dir);
   const auto split = io::read_split(ansur_dir + "/split.csv");
