@@ -87,7 +87,11 @@ FileBytes FileBytes::open(const std::string& path, Backing backing, bool prefaul
       f.mapped_ = true;
       return f;
     }
-    if (backing == Backing::Map) throw IoError("cannot memory-map '" + path + "': " + sys_error());
+    if (backing == Backing::Map) {
+      // No address space left (RLIMIT_AS, ulimit -v) is a memory failure, not a file one.
+      if (errno == ENOMEM) throw Error(MNK_ENOMEM, "cannot memory-map '" + path + "': " + sys_error());
+      throw IoError("cannot memory-map '" + path + "': " + sys_error());
+    }
     // Auto: read it instead.
   }
 
