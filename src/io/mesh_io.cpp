@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/obj_format.h"
 #include "io/off_format.h"
 #include "io/ply_format.h"
@@ -49,20 +50,13 @@ std::string read_file_bytes(const std::string& path) {
   return bytes;
 }
 
-void write_file_bytes(const std::string& path, std::string_view bytes) {
-  File f(std::fopen(path.c_str(), "wb"));
-  if (!f) throw IoError("cannot open '" + path + "' for writing: " + std::strerror(errno));
-  if (std::fwrite(bytes.data(), 1, bytes.size(), f.get()) != bytes.size() || std::fflush(f.get()) != 0)
-    throw IoError("error while writing '" + path + "': " + std::strerror(errno));
-  std::FILE* raw = f.release();
-  if (std::fclose(raw) != 0) throw IoError("error while closing '" + path + "': " + std::strerror(errno));
-}
+void write_file_bytes(const std::string& path, std::string_view bytes) { write_file_atomically(path, bytes); }
 
-TriMesh parse_mesh(std::string_view bytes, Format format, std::string_view name) {
+TriMesh parse_mesh(std::string_view bytes, Format format, std::string_view name, ReadWarnings* warnings) {
   switch (format) {
     case Format::Obj: return parse_obj(bytes, name);
     case Format::Ply: return parse_ply(bytes, name);
-    case Format::Stl: return parse_stl(bytes, name);
+    case Format::Stl: return parse_stl(bytes, name, warnings);
     case Format::Off: return parse_off(bytes, name);
     case Format::Auto: break;
   }
@@ -96,9 +90,9 @@ std::string format_mesh(const TriMesh& mesh, Format format, Encoding encoding) {
   throw InvalidInputError("format_mesh needs a concrete format (Auto is resolved from a file name by write_mesh)");
 }
 
-TriMesh read_mesh(const std::string& path, const ReadOptions& options) {
+TriMesh read_mesh(const std::string& path, const ReadOptions& options, ReadWarnings* warnings) {
   const Format format = options.format == Format::Auto ? format_from_path(path) : options.format;
-  TriMesh mesh = parse_mesh(read_file_bytes(path), format, path);
+  TriMesh mesh = parse_mesh(read_file_bytes(path), format, path, warnings);
   if (!options.group.empty()) {
     if (format != Format::Obj)
       throw InvalidInputError("selecting a group needs an OBJ file; '" + path + "' is not one");

@@ -8,6 +8,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mesh/tri_mesh.h"
 
@@ -31,15 +32,20 @@ struct WriteOptions {
 // The format named by a path's extension (case-insensitive); FormatError when unknown.
 Format format_from_path(const std::string& path);
 
-TriMesh read_mesh(const std::string& path, const ReadOptions& options = {});
+// What a reader accepted but a user should know ("name:LINE: what"), when the caller asks.
+using ReadWarnings = std::vector<std::string>;
+
+TriMesh read_mesh(const std::string& path, const ReadOptions& options = {}, ReadWarnings* warnings = nullptr);
 void write_mesh(const TriMesh& mesh, const std::string& path, const WriteOptions& options = {});
 
 // In-memory forms, used by the file functions above and by the fuzzers. `name` appears in
 // error messages.
-TriMesh parse_mesh(std::string_view bytes, Format format, std::string_view name = "<memory>");
+TriMesh parse_mesh(std::string_view bytes, Format format, std::string_view name = "<memory>",
+                   ReadWarnings* warnings = nullptr);
 std::string format_mesh(const TriMesh& mesh, Format format, Encoding encoding);
 
-// Whole-file helpers shared by the formats; IoError says which path and why.
+// Whole-file helpers shared by the formats; IoError says which path and why. Writing is
+// atomic (io/atomic_file.h): `path` holds either its old bytes or all of the new ones.
 std::string read_file_bytes(const std::string& path);
 void write_file_bytes(const std::string& path, std::string_view bytes);
 
