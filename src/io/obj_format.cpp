@@ -107,6 +107,10 @@ TriMesh parse_obj(std::string_view bytes, std::string_view name) {
     }
     // Other statements (usemtl, mtllib, s, l, p, vp, ...) do not affect the triangle mesh.
   }
+  // OBJ has no header that could say "0 vertices on purpose": a file without any vertex is an
+  // empty or lost file (a failed download, a crashed exporter), not a mesh.
+  if (builder.vertex_count() == 0)
+    fail_at_line(name, 1, bytes.empty() ? "the file is empty (0 bytes)" : "the file defines no vertices (empty?)");
   TriMesh mesh = builder.build();
   // Faces outside every group are unlabelled (-1); a file whose groups are all unnamed has no labels.
   if (!label_names.empty()) {

@@ -289,9 +289,12 @@ class BinaryBody {
            " runs past the end of the file (" + std::to_string(bytes_.size() - pos_) + " bytes left)");
     }
   }
+  // One line break ("\n" or "\r\n") after the last element is accepted: many writers end
+  // the file with one. Anything more is refused, as it may be data the header miscounts.
   bool at_end() {
     value_start_ = pos_;
-    return pos_ == bytes_.size();
+    const std::string_view rest = bytes_.substr(pos_);
+    return rest.empty() || rest == "\n" || rest == "\r\n";
   }
 
  private:

@@ -115,7 +115,7 @@ bool starts_with_solid(std::string_view bytes) {
   return keyword_is(bytes.substr(i, 5), "solid");
 }
 
-TriMesh parse_ascii(std::string_view bytes, std::string_view name) {
+TriMesh parse_ascii(std::string_view bytes, std::string_view name, ReadWarnings* warnings) {
   TokenReader tokens(bytes);
   Welder weld(0);
   std::size_t facets = 0;
@@ -137,9 +137,18 @@ TriMesh parse_ascii(std::string_view bytes, std::string_view name) {
     expect("solid", any_solid ? "after 'endsolid'" : "at the start of an ASCII STL file");
     any_solid = true;
     tokens.skip_line();  // the solid's name
+    const std::size_t facets_before = facets;
     for (;;) {
       const std::string_view t = tokens.next();
-      if (t.empty()) fail("the file ends inside a solid: 'endsolid' is missing (truncated?)");
+      if (t.empty()) {
+        // The last facet is whole but 'endsolid' is missing: several writers omit it, and the
+        // facets read are complete, so the mesh is kept with a warning.
+        if (facets == facets_before) fail("the file ends inside a solid: 'endsolid' is missing (truncated?)");
+        if (warnings)
+          warnings->push_back(std::string(name) + ":" + std::to_string(tokens.line()) +
+                           ": the file ends after a complete facet without 'endsolid' (accepted; truncated?)");
+        break;
+      }
       if (keyword_is(t, "endsolid")) {
         tokens.skip_line();
         break;
@@ -180,11 +189,11 @@ Eigen::Vector3d unit_normal(const TriMesh& m, Eigen::Index f) {
 
 }  // namespace
 
-TriMesh parse_stl(std::string_view bytes, std::string_view name) {
+TriMesh parse_stl(std::string_view bytes, std::string_view name, ReadWarnings* warnings) {
   // ASCII STL never holds a NUL byte; a binary one whose header starts with "solid" usually does.
   if (has_binary_size(bytes) || !starts_with_solid(bytes) || bytes.find('\0') != std::string_view::npos)
     return parse_binary(bytes, name);
-  return parse_ascii(bytes, name);
+  return parse_ascii(bytes, name, warnings);
 }
 
 std::string format_stl(const TriMesh& mesh, Encoding encoding) {

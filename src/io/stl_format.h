@@ -18,7 +18,9 @@
 
 namespace mnk::io {
 
-TriMesh parse_stl(std::string_view bytes, std::string_view name);
+// An ASCII file that ends after a complete facet without "endsolid" is read, with a warning
+// added to `warnings` (when given).
+TriMesh parse_stl(std::string_view bytes, std::string_view name, ReadWarnings* warnings = nullptr);
 // encoding: Ascii or BinaryLE (Default means BinaryLE). BinaryBE is InvalidInputError.
 std::string format_stl(const TriMesh& mesh, Encoding encoding);
 

@@ -88,6 +88,9 @@ TEST(Obj, MalformedInputNamesTheLine) {
     return std::string("no error");
   };
   EXPECT_EQ(message("v 0 0 0\nv 1 0\n"), "bad.obj:2: vertex has fewer than 3 coordinates");
+  // No header can say "no vertices on purpose": an empty file is a lost one, not a mesh.
+  EXPECT_EQ(message(""), "bad.obj:1: the file is empty (0 bytes)");
+  EXPECT_EQ(message("# only a comment\n\n"), "bad.obj:1: the file defines no vertices (empty?)");
   EXPECT_NE(message("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n").find("bad.obj:4: vertex index 4 is out of range"),
             std::string::npos);
   EXPECT_NE(message("v 0 0 nan\n").find("bad.obj:1:"), std::string::npos);

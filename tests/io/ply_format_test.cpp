@@ -227,9 +227,28 @@ TEST(Ply, BinaryErrorsNameTheByteOffset) {
   bad[body + 72] = static_cast<char>(200);
   EXPECT_EQ(ply_error(bad), "bad.ply: byte " + std::to_string(body + 73) +
                                 ": a list of 200 int values in 'face' 0 of 1 runs past the end of the file (12 bytes left)");
-  // Trailing bytes mean the counts are wrong.
+  // Trailing bytes other than one line break mean the counts are wrong.
+  EXPECT_EQ(ply_error(good + "\n\n"), "bad.ply: byte " + std::to_string(good.size()) +
+                                        ": unexpected data after the last element the header announces");
   EXPECT_EQ(ply_error(good + "x"), "bad.ply: byte " + std::to_string(good.size()) +
                                        ": unexpected data after the last element the header announces");
+}
+
+// Many writers end a binary PLY with a newline after the last element; other readers take it.
+TEST(Ply, BinaryFollowedByOneLineBreakIsRead) {
+  TriMesh tri;
+  tri.V.resize(3, 3);
+  tri.V << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+  tri.F.resize(1, 3);
+  tri.F << 0, 1, 2;
+  for (Encoding e : {Encoding::BinaryLE, Encoding::BinaryBE}) {
+    const std::string good = format_ply(tri, e);
+    for (const char* end : {"\n", "\r\n"}) {
+      const TriMesh m = parse_ply(good + end, "newline.ply");
+      EXPECT_EQ(m.V, tri.V);
+      EXPECT_EQ(m.F, tri.F);
+    }
+  }
 }
 
 TEST(Ply, NegativeListLengthIsAnError) {

@@ -104,7 +104,9 @@ TEST(Stl, BinaryErrorsNameTheByteOffset) {
 
 TEST(Stl, AsciiErrorsNameTheLine) {
   const std::string facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
-  EXPECT_EQ(stl_error("solid a\n" + facet), "bad.stl:9: the file ends inside a solid: 'endsolid' is missing (truncated?)");
+  EXPECT_EQ(stl_error("solid a\n"), "bad.stl:2: the file ends inside a solid: 'endsolid' is missing (truncated?)");
+  EXPECT_EQ(stl_error("solid a\n" + facet + "endsolid a\nsolid b\n"),
+            "bad.stl:11: the file ends inside a solid: 'endsolid' is missing (truncated?)");
   EXPECT_EQ(stl_error("solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0"),
             "bad.stl:5: the file ends inside a facet vertex (truncated?)");
   EXPECT_EQ(stl_error("solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
@@ -116,6 +118,24 @@ TEST(Stl, AsciiErrorsNameTheLine) {
             "bad.stl:4: '0,5' is not a number in a facet vertex");
   EXPECT_EQ(stl_error("solid a\nfacet normal 0 0 1\nouter"), "bad.stl:3: the file ends after 'outer' (truncated?)");
   EXPECT_EQ(stl_error("solid a\nendsolid a\nbanana\n"), "bad.stl:3: expected 'solid' after 'endsolid', found 'banana'");
+}
+
+// Several writers end an ASCII STL after the last complete facet, without "endsolid": the
+// facets are all there, so the mesh is read, and the reader says what it accepted.
+TEST(Stl, AsciiWithoutEndsolidAfterACompleteFacetIsReadWithAWarning) {
+  const std::string full = kTwoFacets;
+  const std::string cut = full.substr(0, full.find("endsolid"));
+  ReadWarnings warnings, none;
+  const TriMesh m = parse_stl(cut, "cut.stl", &warnings);
+  const TriMesh whole = parse_stl(full, "whole.stl", &none);
+  EXPECT_EQ(m.V, whole.V);
+  EXPECT_EQ(m.F, whole.F);
+  EXPECT_TRUE(none.empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "cut.stl:16: the file ends after a complete facet without 'endsolid' (accepted; truncated?)");
+  // Without a trailing newline too; a facet cut short is still refused.
+  EXPECT_EQ(parse_stl(cut.substr(0, cut.size() - 1), "cut.stl").F.rows(), 2);
+  EXPECT_EQ(stl_error(cut.substr(0, cut.size() - 9)), "bad.stl:15: the file ends after 'endloop' (truncated?)");
 }
 
 TEST(Stl, WriterRefusesWhatStlCannotHold) {
