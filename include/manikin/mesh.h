@@ -89,6 +89,13 @@ MNK_API size_t mnk_mesh_label_count(const mnk_mesh *mesh);
 MNK_API int mnk_mesh_label_name(const mnk_mesh *mesh, size_t index, char *buffer, size_t capacity,
                                 size_t *needed);
 
+/* What mnk_mesh_read accepted but a user should know ("path:LINE: what"; e.g. an ASCII STL
+ * that ends after a complete facet without 'endsolid'): the number of warnings, and warning
+ * `index` as a NUL-terminated UTF-8 string (capacity and *needed in bytes, NUL included).
+ * A clean file has none, and so has a mesh made by mnk_mesh_new (a copy keeps its source's). */
+MNK_API size_t mnk_mesh_warning_count(const mnk_mesh *mesh);
+MNK_API int mnk_mesh_warning(const mnk_mesh *mesh, size_t index, char *buffer, size_t capacity, size_t *needed);
+
 /* What mnk_mesh_validate found. An output struct: set `version` (MNK_MESH_REPORT_INIT or
  * mnk_mesh_report_init) before the call; the library fills the fields that version has. */
 #define MNK_MESH_REPORT_VERSION 1

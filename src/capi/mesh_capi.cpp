@@ -87,7 +87,7 @@ int mnk_mesh_read(mnk_mesh** out, const char* path, const mnk_read_options* opts
       if (opts->group) ro.group = opts->group;
     }
     auto h = std::make_unique<mnk_mesh>();
-    h->mesh = mnk::io::read_mesh(path, ro);
+    h->mesh = mnk::io::read_mesh(path, ro, &h->warnings);
     *out = h.release();
   });
 }
@@ -162,6 +162,20 @@ int mnk_mesh_label_name(const mnk_mesh* mesh, size_t index, char* buffer, size_t
       throw mnk::InvalidInputError("label index " + std::to_string(index) + " is not below the label count " +
                                    std::to_string(names.size()));
     const std::string& s = names[index];
+    mnk::capi::copy_out(__func__, s.c_str(), s.size() + 1, buffer, capacity, needed);
+  });
+}
+
+size_t mnk_mesh_warning_count(const mnk_mesh* mesh) { return mesh ? mesh->warnings.size() : 0; }
+
+int mnk_mesh_warning(const mnk_mesh* mesh, size_t index, char* buffer, size_t capacity, size_t* needed) {
+  return guard(__func__, [&] {
+    require(mesh, "mesh");
+    const auto& warnings = mesh->warnings;
+    if (index >= warnings.size())
+      throw mnk::InvalidInputError("warning index " + std::to_string(index) + " is not below the warning count " +
+                                   std::to_string(warnings.size()));
+    const std::string& s = warnings[index];
     mnk::capi::copy_out(__func__, s.c_str(), s.size() + 1, buffer, capacity, needed);
   });
 }

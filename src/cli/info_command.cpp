@@ -67,6 +67,14 @@ int info_command(const Args& args) {
       any = true;
     }
   std::printf(any ? "\n" : "problems      none\n");
+  // What the reader accepted with a warning (e.g. an STL without 'endsolid'), one line each.
+  for (std::size_t k = 0; k < mnk_mesh_warning_count(mesh); ++k) {
+    std::size_t needed = 0;
+    mnk_mesh_warning(mesh, k, nullptr, 0, &needed);
+    std::string w(needed, '\0');
+    if (mnk_mesh_warning(mesh, k, w.data(), w.size(), &needed) == MNK_OK)
+      std::printf("warning       %s\n", w.c_str());
+  }
   mnk_mesh_free(mesh);
   return kOk;
 }

@@ -114,6 +114,43 @@ static void files_round_trip_and_errors_name_the_file(void **state) {
   mnk_mesh_free(m);
 }
 
+/* An ASCII STL that ends after a complete facet without 'endsolid' is read, with a warning. */
+static void reader_warnings(void **state) {
+  mnk_mesh *m = NULL, *copy = NULL;
+  char path[] = "/tmp/manikin-capi-XXXXXX.stl";
+  char text[256];
+  size_t needed = 0;
+  int fd;
+  FILE *f;
+  (void)state;
+  fd = mkstemps(path, 4);
+  assert_true(fd >= 0);
+  close(fd);
+  f = fopen(path, "w");
+  fputs("solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n", f);
+  fclose(f);
+  assert_int_equal(mnk_mesh_read(&m, path, NULL), MNK_OK);
+  assert_int_equal(mnk_mesh_face_count(m), 1);
+  assert_int_equal(mnk_mesh_warning_count(m), 1);
+  assert_int_equal(mnk_mesh_warning(m, 0, NULL, 0, &needed), MNK_EBUFS);
+  assert_true(needed > 1 && needed <= sizeof text);
+  assert_int_equal(mnk_mesh_warning(m, 0, text, sizeof text, &needed), MNK_OK);
+  assert_non_null(strstr(text, path));
+  assert_non_null(strstr(text, "without 'endsolid'"));
+  assert_int_equal(mnk_mesh_warning(m, 1, text, sizeof text, &needed), MNK_EINVAL);
+  assert_int_equal(mnk_mesh_warning(NULL, 0, text, sizeof text, &needed), MNK_EINVAL);
+  assert_int_equal(mnk_mesh_warning_count(NULL), 0);
+  assert_int_equal(mnk_mesh_copy(&copy, m), MNK_OK);
+  assert_int_equal(mnk_mesh_warning_count(copy), 1);
+  mnk_mesh_free(copy);
+  mnk_mesh_free(m);
+  m = NULL;
+  assert_int_equal(mnk_mesh_new(&m, kTetV, 4, kTetF, 4), MNK_OK);
+  assert_int_equal(mnk_mesh_warning_count(m), 0);
+  mnk_mesh_free(m);
+  remove(path);
+}
+
 static void makehuman_body_group(void **state) {
   char path[4096];
   mnk_mesh *body = NULL;
@@ -157,6 +194,7 @@ int main(void) {
       cmocka_unit_test(buffers_report_needed_size),
       cmocka_unit_test(validate_reports_a_closed_tetrahedron),
       cmocka_unit_test(files_round_trip_and_errors_name_the_file),
+      cmocka_unit_test(reader_warnings),
       cmocka_unit_test(makehuman_body_group),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

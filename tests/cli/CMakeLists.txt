@@ -1,5 +1,5 @@
 # The `manikin` tool end to end (tests/cli/cli_test.cmake): one CTest per case.
-foreach(case info_body convert_chain exit_codes eval_ols spectrum_body)
+foreach(case info_body convert_chain exit_codes eval_ols spectrum_body info_lenient_and_empty)
   add_test(NAME cli_${case}
     COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli>
             -DSHARED_DIR=${MANIKIN_SHARED_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${case}
@@ -14,6 +14,17 @@ foreach(case generate_stl generate_json generate_batch generate_errors build_sma
     COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DMODEL=${MANIKIN_TEST_SHAPE_MODEL}
             -DPOPULATION=${MANIKIN_TEST_SHAPE_POPULATION}
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_test.cmake)
+  set_tests_properties(cli_${case} PROPERTIES FIXTURES_REQUIRED shape_model_file
+    ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
+endforeach()
+
+# Full disk and unwritable output of `manikin build` and `generate --batch`
+# (tests/cli/crash_safety_test.cmake).
+foreach(case build_unwritable build_disk_full batch_disk_full)
+  add_test(NAME cli_${case}
+    COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DMODEL=${MANIKIN_TEST_SHAPE_MODEL}
+            -DPOPULATION=${MANIKIN_TEST_SHAPE_POPULATION}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety_test.cmake)
   set_tests_properties(cli_${case} PROPERTIES FIXTURES_REQUIRED shape_model_file
     ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
 endforeach()

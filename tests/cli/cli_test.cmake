@@ -4,6 +4,8 @@
 #   exit_codes     a missing or malformed file exits 1 naming it, bad usage exits 2
 #   eval_ols       `eval` with the OLS baseline on 12 test people writes its files; its usage errors
 #   spectrum_body  `spectrum --group body --k 10`: 10 increasing values >= 1; --raw starts at 0
+#   info_lenient_and_empty  an ASCII STL without 'endsolid' is read with its warning shown; an
+#                  empty OBJ is refused (never "problems none")
 # Inputs: -DCASE= -DMANIKIN=<tool> -DSHARED_DIR=<../shared> -DWORK=<scratch folder>
 cmake_minimum_required(VERSION 3.25)
 
@@ -140,6 +142,24 @@ elseif(CASE STREQUAL "exit_codes")
   run(2 info "${WORK}/tri.off" --group)
   run(0 --help)
   run(0 info --help)
+elseif(CASE STREQUAL "info_lenient_and_empty")
+  set(facet "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n endloop\nendfacet\n")
+  file(WRITE "${WORK}/cut.stl" "solid cut\n${facet}")
+  run(0 info "${WORK}/cut.stl")
+  expect_match("${out}" "faces +1 triangles\n" "an STL without endsolid")
+  expect_match("${out}" "\nwarning +.*cut.stl:[0-9]+: the file ends after a complete facet without 'endsolid'"
+               "the warning is shown")
+  file(WRITE "${WORK}/whole.stl" "solid whole\n${facet}endsolid whole\n")
+  run(0 info "${WORK}/whole.stl")
+  if(out MATCHES "warning")
+    message(FATAL_ERROR "a clean STL has no warning:\n${out}")
+  endif()
+  file(WRITE "${WORK}/empty.obj" "")
+  run(1 info "${WORK}/empty.obj")
+  expect_match("${err}" "empty.obj:1: the file is empty \\(0 bytes\\)" "an empty OBJ is refused")
+  if(out MATCHES "problems")
+    message(FATAL_ERROR "info printed a report for an empty OBJ:\n${out}")
+  endif()
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
 endif()
