@@ -1,0 +1,279 @@
+// A population build survives what long work meets: SIGKILL at random points (each time resumed,
+// the final file is byte for byte the file of an uninterrupted build), a full disk (a tiny
+// RLIMIT_FSIZE) and an unwritable output (IoError / MNK_EIO naming the path, and never a file
+// that reads as complete). The builds run in forked children, so that a kill or a file size
+// limit hits only them; the stand-in measure keeps each fit at a few milliseconds.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <random>
+#include <string>
+#include <thread>
+
+#include "core/error.h"
+#include "io/mesh_io.h"
+#include "manikin/population.h"
+#include "population/ansur_items.h"
+#include "population/population_builder.h"
+#include "population/population_file.h"
+#include "support/test_data.h"
+
+namespace mnk::population {
+namespace {
+
+namespace fs = std::filesystem;
+
+const makehuman::BodyModel& model() {
+  static const makehuman::BodyModel m(test::shared_dir() + "/data/makehuman-hm08", makehuman::fitting_modifiers());
+  return m;
+}
+
+// Each item a different smooth functional of the body (as in population_builder_test.cpp).
+Eigen::VectorXd standin(const MatrixX3d& V) {
+  const auto m = static_cast<Eigen::Index>(ansur_items().size());
+  Eigen::VectorXd f(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const Eigen::Index a = (i * 997) % V.rows(), b = (i * 7919 + 13) % V.rows();
+    f[i] = 1000.0 * (V.row(a) - V.row(b)).norm() + 100.0 * V(a, 1);
+  }
+  return f;
+}
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("mnk_crash_" + std::to_string(::getpid()) + "_" +
+                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  TempDir() {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string file(const std::string& leaf) const { return (path / leaf).string(); }
+  // Every entry but the ones named: a failed write must leave no temporary file behind.
+  std::vector<std::string> others(std::initializer_list<std::string> keep) const {
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator(path)) {
+      const std::string leaf = e.path().filename().string();
+      if (std::find(keep.begin(), keep.end(), leaf) == keep.end()) left.push_back(leaf);
+    }
+    return left;
+  }
+};
+
+// 12 women and 12 men of the whole file, one thread (so that record order, and with it every
+// byte of the file, is the same in every run), two Levenberg-Marquardt steps.
+BuildOptions small_build(const std::string& output) {
+  BuildOptions o;
+  o.shared_dir = test::shared_dir();
+  o.output = output;
+  o.limit_per_gender = 12;
+  o.threads = 1;
+  o.fit.max_iterations = 2;
+  return o;
+}
+
+// Runs `body` in a forked child and returns its wait status. The child leaves with _exit, so
+// that nothing of the parent (GoogleTest's state, static destructors) runs twice.
+template <class Body>
+int in_child(Body body, const std::function<void(pid_t)>& while_running = {}) {
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) ADD_FAILURE() << "fork failed";
+  if (pid == 0) {
+    int code = 99;
+    try {
+      code = body();
+    } catch (...) {
+      code = 98;
+    }
+    std::fflush(nullptr);
+    ::_exit(code);
+  }
+  if (while_running) while_running(pid);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+// The child's side of a size-limited build: IoError naming the output is exit 0.
+int build_expecting_io_error(const BuildOptions& o, rlim_t file_size_limit) {
+  ::signal(SIGXFSZ, SIG_IGN);  // the write then fails with EFBIG instead of killing the process
+  const rlimit lim{file_size_limit, file_size_limit};
+  if (::setrlimit(RLIMIT_FSIZE, &lim) != 0) return 97;
+  try {
+    build_population(o, model(), standin, standin);
+  } catch (const IoError& e) {
+    const std::string m = e.what();
+    std::fprintf(stderr, "child: %s\n", m.c_str());
+    return m.find(o.output) != std::string::npos && m.find("File too large") != std::string::npos ? 0 : 2;
+  }
+  return 3;
+}
+
+TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterruptedFile) {
+  TempDir dir;
+  model();  // loaded once, before any fork
+  const std::string reference = dir.file("reference.mnkp"), killed = dir.file("killed.mnkp");
+
+  // The uninterrupted build, timed: setup (reading ANSUR II, the fitters) until the first
+  // progress call, then the fits.
+  BuildOptions o = small_build(reference);
+  const auto start = std::chrono::steady_clock::now();
+  double setup = -1;
+  o.progress = [&](std::size_t, std::size_t) {
+    if (setup < 0) setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return true;
+  };
+  const BuildSummary whole = build_population(o, model(), standin, standin);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(whole.total, 24u);
+  ASSERT_EQ(whole.fitted, 24u);
+  const std::string want = io::read_file_bytes(reference);
+
+  // 20 kills: the first during setup (it may hit the file's creation), the others after it, at
+  // uniform random times spread so that together they cover about the whole build.
+  std::mt19937_64 rng(20260417);
+  const double fitting = std::max(total - setup, 1e-3);
+  std::size_t records_seen = 0, torn = 0, kills = 0;
+  BuildOptions k = small_build(killed);
+  for (int trial = 0; trial < 20; ++trial) {
+    const double delay = trial == 0 ? std::uniform_real_distribution<double>(0, setup)(rng)
+                                    : setup + std::uniform_real_distribution<double>(0, 2 * fitting / 20)(rng);
+    const int status = in_child(
+        [&] {
+          build_population(k, model(), standin, standin);
+          return 0;
+        },
+        [&](pid_t pid) {
+          std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+          ::kill(pid, SIGKILL);
+        });
+    if (WIFSIGNALED(status)) {
+      EXPECT_EQ(WTERMSIG(status), SIGKILL);
+      ++kills;
+    } else {
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "trial " << trial << ": status " << status;
+    }
+    if (!fs::exists(killed)) continue;  // killed before the header was in place: nothing to resume
+    // Whatever the kill left is an unfinished build or a finished one, never a damaged file.
+    try {
+      const PopulationFile f = read_population(killed, true);
+      records_seen = f.records.size();
+    } catch (const CorruptError& e) {
+      EXPECT_NE(std::string(e.what()).find("the last record is truncated"), std::string::npos) << e.what();
+      ++torn;
+    }
+  }
+  // The last resume finishes the file.
+  const BuildSummary rest = build_population(k, model(), standin, standin);
+  EXPECT_EQ(rest.skipped + rest.fitted, 24u);
+  const PopulationFile got = read_population(killed);
+  const PopulationFile ref = read_population(reference);
+  ASSERT_TRUE(got.complete);
+  ASSERT_EQ(got.records.size(), ref.records.size());
+  for (std::size_t r = 0; r < ref.records.size(); ++r) {
+    SCOPED_TRACE("record " + std::to_string(r));
+    EXPECT_EQ(got.records[r].subject_id, ref.records[r].subject_id);
+    EXPECT_EQ(got.records[r].coefficients, ref.records[r].coefficients);
+    EXPECT_EQ(got.records[r].measured, ref.records[r].measured);
+    EXPECT_EQ(got.records[r].vertices, ref.records[r].vertices);
+  }
+  EXPECT_TRUE(io::read_file_bytes(killed) == want) << "the resumed file differs from the uninterrupted one";
+  EXPECT_TRUE(dir.others({"reference.mnkp", "killed.mnkp"}).empty());
+  std::printf("kill-resume: 20 trials, %zu killed while running, %zu left a torn last record; setup %.2f s, "
+              "uninterrupted build %.2f s; %zu records before the last resume; final file identical: %s\n",
+              kills, torn, setup, total, records_seen, io::read_file_bytes(killed) == want ? "yes" : "no");
+}
+
+TEST(PopulationCrashSafety, DiskFullWhileCreatingLeavesNoFile) {
+  TempDir dir;
+  model();
+  const BuildOptions o = small_build(dir.file("full.mnkp"));
+  const int status = in_child([&] { return build_expecting_io_error(o, 4096); });
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "expected IoError naming the path and EFBIG";
+  EXPECT_FALSE(fs::exists(o.output));
+  EXPECT_TRUE(dir.others({}).empty()) << dir.others({}).front();
+}
+
+TEST(PopulationCrashSafety, DiskFullAfterSomeRecordsLeavesAnUnfinishedFileThatResumes) {
+  TempDir dir;
+  model();
+  // Where the first record ends and about how long one is: complete builds of the first one
+  // and the first two subjects (the 20-byte trailer left out).
+  BuildOptions one = small_build(dir.file("one.mnkp")), two = small_build(dir.file("two.mnkp"));
+  one.limit = 1;
+  two.limit = 2;
+  build_population(one, model(), standin, standin);
+  build_population(two, model(), standin, standin);
+  const auto end_of_first = fs::file_size(one.output) - 20, end_of_second = fs::file_size(two.output) - 20;
+  const rlim_t limit = static_cast<rlim_t>(end_of_first + (end_of_second - end_of_first) / 2);  // inside record 2
+
+  const BuildOptions o = small_build(dir.file("full.mnkp"));
+  const int status = in_child([&] { return build_expecting_io_error(o, limit); });
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "expected IoError naming the path and EFBIG";
+  ASSERT_TRUE(fs::exists(o.output));
+  EXPECT_LE(fs::file_size(o.output), limit);
+  EXPECT_THROW(read_population(o.output), CorruptError);  // never reads as complete
+  // Resumed without the limit, it finishes like any interrupted build.
+  const BuildSummary s = build_population(o, model(), standin, standin);
+  EXPECT_EQ(s.skipped + s.fitted, 24u);
+  EXPECT_GE(s.skipped, 1u);
+  EXPECT_TRUE(read_population(o.output).complete);
+  EXPECT_TRUE(dir.others({"one.mnkp", "two.mnkp", "full.mnkp"}).empty());
+}
+
+TEST(PopulationCrashSafety, UnwritableOutputIsAnIoErrorNamingThePath) {
+  TempDir dir;
+  const std::string plain = dir.file("plain");
+  io::write_file_bytes(plain, "not a folder");
+  for (const std::string& out : {plain + "/x.mnkp", dir.path.string()}) {
+    SCOPED_TRACE(out);
+    const BuildOptions o = small_build(out);
+    try {
+      build_population(o, model(), standin, standin);
+      ADD_FAILURE() << "no error";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(out), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(io::read_file_bytes(plain), "not a folder");
+  EXPECT_TRUE(dir.others({"plain"}).empty());
+}
+
+// The same through the C API: MNK_EIO, and the message names the path.
+TEST(PopulationCrashSafety, CApiReportsEioWithThePath) {
+  TempDir dir;
+  const std::string plain = dir.file("plain");
+  io::write_file_bytes(plain, "x");
+  const std::string out = plain + "/p.mnkp";
+  mnk_population_options opts = MNK_POPULATION_OPTIONS_INIT;
+  opts.limit = 1;
+  EXPECT_EQ(mnk_population_build(nullptr, test::shared_dir().c_str(), out.c_str(), &opts), MNK_EIO);
+  EXPECT_NE(std::string(mnk_error_last()->message).find(out), std::string::npos) << mnk_error_last()->message;
+
+  const std::string full = dir.file("full.mnkp");
+  model();
+  const int status = in_child([&] {
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit lim{4096, 4096};
+    ::setrlimit(RLIMIT_FSIZE, &lim);
+    const int rc = mnk_population_build(nullptr, test::shared_dir().c_str(), full.c_str(), &opts);
+    const std::string m = mnk_error_last()->message;
+    return rc == MNK_EIO && m.find(full) != std::string::npos ? 0 : 1;
+  });
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_TRUE(dir.others({"plain"}).empty());
+}
+
+}  // namespace
+}  // namespace mnk::population
