@@ -26,3 +26,15 @@ manikin_add_benchmark(synth_bench synth_bench.cpp)
 target_compile_definitions(synth_bench PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 manikin_add_benchmark(iic_blend_eval iic_blend_eval.cpp)
 target_compile_definitions(iic_blend_eval PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Resident memory of a 10,000-body synthesis loop (a plain program on the C API, not a Google
+# Benchmark); its short form is a test: 300 bodies of the small shape model keep RSS flat.
+add_executable(synth_memory synth_memory.cpp)
+target_link_libraries(synth_memory PRIVATE manikin manikin_warnings)
+target_include_directories(synth_memory PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(synth_memory PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(MANIKIN_BUILD_TESTS)
+  add_test(NAME synth.resident_memory_stays_flat
+           COMMAND synth_memory --model ${MANIKIN_TEST_SHAPE_MODEL} --bodies 300 --interval 30 --max-growth-mb 8)
+  set_tests_properties(synth.resident_memory_stays_flat PROPERTIES FIXTURES_REQUIRED shape_model_file)
+endif()

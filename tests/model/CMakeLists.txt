@@ -1,5 +1,6 @@
 manikin_add_gtest(model_tests xxhash64_test.cpp float_codec_test.cpp model_test_util.cpp model_reseal.cpp model_file_test.cpp
-                  model_corruption_test.cpp model_capi_test.cpp sample_basis_test.cpp)
+                  model_corruption_test.cpp model_capi_test.cpp sample_basis_test.cpp
+                  low_memory_test.cpp)
 target_compile_definitions(model_tests PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The small model as a file, for tests/capi/model_test.c (fixture "model_file").
