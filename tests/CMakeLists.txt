@@ -36,7 +36,7 @@ add_subdirectory(synth)
 add_subdirectory(capi)
 add_subdirectory(header)
 add_subdirectory(cli)
-if(NOT MANIKIN_SANITIZE)  # the consumer would need the sanitizer runtime too
+if(NOT MANIKIN_SANITIZE AND NOT MANIKIN_SANITIZE_THREAD)  # the consumer would need the sanitizer runtime too
   add_subdirectory(install)
 endif()
 add_subdirectory(abi)

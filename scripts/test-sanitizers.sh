@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# The test suite under the sanitizers, as CI runs it after the regular suite:
+#   1. every CTest test in the debug-asan preset (AddressSanitizer + UndefinedBehaviorSanitizer,
+#      leak checking on), except the tests named in asan_skip below, each with its reason;
+#   2. the tests that run threads (synthesizers sharing a model, the population build, the IIC
+#      decoders, the model build's spectra, lazy verification, concurrent measuring) in the tsan
+#      preset (ThreadSanitizer), building only what they need.
+# Any sanitizer report fails the test it happens in. Suppressions (scripts/sanitizers/) cover
+# only reports inside the uninstrumented Fortran/C libraries (ARPACK, OpenBLAS, CHOLMOD, gomp).
+# Prints the build and test time of each stage.
+#   usage: scripts/test-sanitizers.sh [asan|tsan]...   (default: both)
+# Environment: MANIKIN_SHARED_DIR (default ../shared).
+set -euo pipefail
+src=$(cd "$(dirname "$0")/.." && pwd)
+shared=$(cd "${MANIKIN_SHARED_DIR:-$src/../shared}" && pwd)
+jobs=$(nproc 2>/dev/null || echo 2)
+stages=${*:-asan tsan}
+supp=$src/scripts/sanitizers
+
+# Tests left out of the ASan run, with the reason (a regex for ctest -E).
+asan_skip=(
+)
+
+# The threaded tests (ctest -R) and the targets they need; the fixtures they require
+# (capi.shape_model_fixture, the model fixture) are added by ctest itself.
+tsan_tests='capi\.capi_synth_test|capi\.capi_model_test|capi\.capi_conventions_test|PopulationBuilder\.|IicDecode\.DecodersSharingATopologyRunInParallel|ModelFile\.LazyVerificationIsThreadSafe|SymmetricEigs\.SolvesFromSeveralThreadsAgree|Robustness\.ConcurrentMeasurementsAreIdenticalAndDeterministic|capi\.shape_model_fixture'
+tsan_targets=(capi_synth_test capi_model_test capi_conventions_test shape_model_fixture model_tests
+              population_tests iic_tests linalg_tests measure_tests)
+
+now() { date +%s; }
+report=()
+
+run_stage() {  # name preset ctest-args... ; builds targets from $targets (empty: all)
+  local name=$1 preset=$2; shift 2
+  local build=$src/build-$name t0 t1 t2
+  t0=$(now)
+  (cd "$src" && cmake --preset "$preset" -DMANIKIN_SHARED_DIR="$shared" >/dev/null)
+  # shellcheck disable=SC2086
+  cmake --build "$build" -j"$jobs" ${targets:+--target $targets}
+  t1=$(now)
+  (cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 1800 "$@")
+  t2=$(now)
+  report+=("$name: build $((t1 - t0)) s, tests $((t2 - t1)) s")
+}
+
+for stage in $stages; do
+  case $stage in
+    asan)
+      export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1"
+      export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+      export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+      skip=()
+      [ ${#asan_skip[@]} -eq 0 ] || skip=(-E "$(IFS='|'; echo "${asan_skip[*]}")")
+      targets="" run_stage asan debug-asan "${skip[@]}"
+      ;;
+    tsan)
+      # CHOLMOD's OpenMP (libgomp) synchronizes in ways TSan cannot see; one OpenMP thread keeps
+      # the reports to the project's own threads. OpenBLAS is the serial build (install-deps.sh).
+      export OMP_NUM_THREADS=1
+      export TSAN_OPTIONS="suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
+      targets="${tsan_targets[*]}" run_stage tsan tsan -R "$tsan_tests"
+      ;;
+    *) echo "unknown stage '$stage' (asan or tsan)" >&2; exit 2 ;;
+  esac
+done
+printf 'sanitizers: %s\n' "${report[@]}"
