@@ -1,38 +1,75 @@
 #!/bin/sh
 # Builds the libFuzzer targets with clang and runs each for SECONDS (default 60) on a temporary
-# copy of its seed corpus (fuzz/corpus/<format>/). Prints the executions per fuzzer and exits
+# copy of its seed corpus (fuzz/corpus/<name>/; the population seeds are written by the real
+# writer, fuzz/population_seeds.cpp). Prints the executions per fuzzer and exits
 # non-zero if any of them finds a crash, sanitizer report, leak, timeout or oversized allocation;
 # the reproducer is kept in $BUILD/fuzz-findings/.
+# synth_request_fuzzer lives in the debug-asan build (build-asan/, configured here if missing;
+# scripts/test-sanitizers.sh builds it first in CI), as it needs the whole library instrumented.
 #   usage: fuzz/run-fuzzers.sh [SECONDS]      (MANIKIN_FUZZ_BUILD_DIR overrides build-fuzz/)
 set -eu
 seconds=${1:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MANIKIN_FUZZ_BUILD_DIR:-$root/build-fuzz}
-fuzzers="obj ply stl off target model"
+readers="obj ply stl off target model population"
+fuzzers="$readers synth_request"
+asan_build=$root/build-asan
 
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DMANIKIN_BUILD_FUZZERS=ON -DMANIKIN_BUILD_TESTS=OFF \
   -DMANIKIN_BUILD_BENCHMARKS=OFF -DMANIKIN_SPARSE_BACKEND=EIGEN >/dev/null
 targets=""
-for f in $fuzzers; do targets="$targets ${f}_fuzzer"; done
+for f in $readers; do targets="$targets ${f}_fuzzer"; done
 # shellcheck disable=SC2086
-cmake --build "$build" -j2 --target $targets >/dev/null
+cmake --build "$build" -j2 --target $targets population_seeds >/dev/null
+[ -f "$asan_build/CMakeCache.txt" ] || (cd "$root" && cmake --preset debug-asan >/dev/null)
+cmake --build "$asan_build" -j2 --target synth_request_fuzzer >/dev/null
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 findings="$build/fuzz-findings"
-status=0
-for f in $fuzzers; do
+
+# One fuzzer: its result line goes to $work/$f.result, its reproducers to $work/$f-out/.
+run_one() {
+  f=$1
   mkdir -p "$work/$f" "$work/$f-out"
-  cp "$root/fuzz/corpus/$f/"* "$work/$f/"
+  case $f in
+    population) "$build/fuzz/population_seeds" "$work/$f" ;;
+    *) cp "$root/fuzz/corpus/$f/"* "$work/$f/" ;;
+  esac
   log="$work/$f.log"
-  # Inputs are small, so any single allocation above 64 MB means a count was trusted.
-  if "$build/fuzz/${f}_fuzzer" -max_total_time="$seconds" -timeout=10 -malloc_limit_mb=64 -rss_limit_mb=2048 \
+  # Inputs are small, so any single allocation above 64 MB means a count was trusted; the
+  # synthesis fuzzer opens the default model, whose sample basis is one larger block.
+  malloc_limit=64 timeout=10
+  [ "$f" = synth_request ] && malloc_limit=512 timeout=60
+  binary=$build/fuzz/${f}_fuzzer
+  [ "$f" = synth_request ] && binary=$asan_build/fuzz/synth_request_fuzzer
+  if "$binary" -max_total_time="$seconds" -timeout=$timeout -malloc_limit_mb=$malloc_limit -rss_limit_mb=2048 \
        -print_final_stats=1 -artifact_prefix="$work/$f-out/" "$work/$f" >"$log" 2>&1; then
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-    echo "${f}_fuzzer: ok, $runs executions in ${seconds} s, corpus $(find "$work/$f" -type f | wc -l) inputs"
+    echo "${f}_fuzzer: ok, $runs executions in ${seconds} s, corpus $(find "$work/$f" -type f | wc -l) inputs" \
+      >"$work/$f.result"
   else
-    echo "${f}_fuzzer: FINDING"
-    tail -n 40 "$log"
+    { echo "${f}_fuzzer: FINDING"; tail -n 40 "$log"; } >"$work/$f.result"
+  fi
+}
+
+# As many at once as there are cores (each fuzzer is one process on one core).
+jobs=$(nproc 2>/dev/null || echo 2)
+running=0
+for f in $fuzzers; do
+  run_one "$f" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait
+    running=0
+  fi
+done
+wait
+
+status=0
+for f in $fuzzers; do
+  cat "$work/$f.result"
+  if grep -q FINDING "$work/$f.result"; then
     mkdir -p "$findings"
     cp "$work/$f-out/"* "$findings/" 2>/dev/null || true
     status=1
