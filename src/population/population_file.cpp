@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -118,6 +119,10 @@ PopulationHeader decode_header(std::string_view b, uint32_t version) {
   h.coefficients = in.strings();
   h.description = std::string(in.bytes());
   if (!in.done() || h.reference.size() != 3ull * h.vertex_count) in.fail();
+  // A body with a NaN or infinite coordinate is damage, not data (and NaN != NaN would make
+  // the file's own header incompatible with itself on resume).
+  for (float v : h.reference)
+    if (!std::isfinite(v)) throw CorruptError("population file header: the reference body has a non-finite coordinate");
   return h;
 }
 
@@ -169,6 +174,9 @@ PopulationRecord decode_record(const PopulationHeader& h, std::string_view b, st
   r.evaluations = in.get<int32_t>();
   r.vertices = decode_floats(in.bytes(), 3ull * h.vertex_count, h.reference.data());
   if (!in.done()) in.fail();
+  for (float v : r.vertices)
+    if (!std::isfinite(v))
+      throw CorruptError("population record " + std::to_string(index) + ": the body has a non-finite coordinate");
   check_record(h, r);
   return r;
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <unistd.h>
 
@@ -134,6 +135,33 @@ TEST(PopulationFile, DamageIsDetected) {
   bad.vertices.pop_back();
   PopulationWriter w(f.path, header(), false);
   EXPECT_THROW(w.append(bad), InvalidInputError);
+}
+
+// Found writing population_fuzzer's resume invariant: a NaN in the reference body made a header incompatible
+// with itself (NaN != NaN), so a file that read could not be resumed. Non-finite coordinates
+// are damage: the reader refuses them, in the header and in a record.
+TEST(PopulationFile, NonFiniteCoordinatesAreCorrupt) {
+  TempFile f;
+  PopulationHeader h = header();
+  h.reference[4] = std::numeric_limits<float>::quiet_NaN();
+  {
+    PopulationWriter w(f.path, h, false);
+    w.finish();
+  }
+  EXPECT_THROW(read_population(f.path), CorruptError);
+  {
+    PopulationWriter w(f.path, header(), false);
+    PopulationRecord r = record(1);
+    r.vertices[7] = std::numeric_limits<float>::infinity();
+    w.append(r);
+    w.finish();
+  }
+  try {
+    read_population(f.path);
+    ADD_FAILURE() << "no error";
+  } catch (const CorruptError& e) {
+    EXPECT_NE(std::string(e.what()).find("record 0: the body has a non-finite coordinate"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
