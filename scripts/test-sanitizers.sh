@@ -24,7 +24,7 @@ asan_skip=(
 # The threaded tests (ctest -R) and the targets they need; the fixtures they require
 # (capi.shape_model_fixture, the model fixture) are added by ctest itself.
 tsan_tests='capi\.capi_synth_test|capi\.capi_model_test|capi\.capi_conventions_test|PopulationBuilder\.|IicDecode\.DecodersSharingATopologyRunInParallel|ModelFile\.LazyVerificationIsThreadSafe|SymmetricEigs\.SolvesFromSeveralThreadsAgree|Robustness\.ConcurrentMeasurementsAreIdenticalAndDeterministic|capi\.shape_model_fixture'
-tsan_targets=(capi_synth_test capi_model_test capi_conventions_test shape_model_fixture model_tests
+tsan_targets=(capi_synth_test capi_model_test capi_conventions_test shape_model_fixture model_fixture model_tests
               population_tests iic_tests linalg_tests measure_tests)
 
 now() { date +%s; }

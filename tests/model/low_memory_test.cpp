@@ -15,7 +15,12 @@
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define MANIKIN_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || defined(MANIKIN_SANITIZED)
 constexpr bool kSanitized = true;  // the sanitizers reserve terabytes of shadow address space
 #else
 constexpr bool kSanitized = false;
