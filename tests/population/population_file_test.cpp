@@ -137,9 +137,9 @@ TEST(PopulationFile, DamageIsDetected) {
   EXPECT_THROW(w.append(bad), InvalidInputError);
 }
 
-// Found writing population_fuzzer's resume invariant: a NaN in the reference body made a header incompatible
-// with itself (NaN != NaN), so a file that read could not be resumed. Non-finite coordinates
-// are damage: the reader refuses them, in the header and in a record.
+// Found writing population_fuzzer's resume invariant: a NaN in the reference body made a
+// header incompatible with itself (NaN != NaN), so a file that read could not be resumed.
+// Non-finite coordinates are damage: the reader refuses them, in the header and in a record.
 TEST(PopulationFile, NonFiniteCoordinatesAreCorrupt) {
   TempFile f;
   PopulationHeader h = header();
