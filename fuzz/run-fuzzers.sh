@@ -12,7 +12,12 @@ seconds=${1:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MANIKIN_FUZZ_BUILD_DIR:-$root/build-fuzz}
 readers="obj ply stl off target model population"
-fuzzers="$readers synth_request"
+fuzzers=$readers
+# The synthesis fuzzer needs the ASan build of the whole library: with the sanitizer stages
+# (MANIKIN_SANITIZERS=1, scripts/test.sh) or when asked for (MANIKIN_FUZZ_SYNTH=1).
+if [ "${MANIKIN_SANITIZERS:-0}" != 0 ] || [ "${MANIKIN_FUZZ_SYNTH:-0}" != 0 ]; then
+  fuzzers="$readers synth_request"
+fi
 asan_build=$root/build-asan
 
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DMANIKIN_BUILD_FUZZERS=ON -DMANIKIN_BUILD_TESTS=OFF \
@@ -21,8 +26,11 @@ targets=""
 for f in $readers; do targets="$targets ${f}_fuzzer"; done
 # shellcheck disable=SC2086
 cmake --build "$build" -j2 --target $targets population_seeds >/dev/null
-[ -f "$asan_build/CMakeCache.txt" ] || (cd "$root" && cmake --preset debug-asan >/dev/null)
-cmake --build "$asan_build" -j2 --target synth_request_fuzzer >/dev/null
+case " $fuzzers " in
+  *" synth_request "*)
+    [ -f "$asan_build/CMakeCache.txt" ] || (cd "$root" && cmake --preset debug-asan >/dev/null)
+    cmake --build "$asan_build" -j2 --target synth_request_fuzzer >/dev/null ;;
+esac
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
