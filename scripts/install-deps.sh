@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages manikin builds and tests with (run as root).
+# The bindings (bindings/): Mono's C# compiler and runtime with NUnit, JDK 17 with JNA and JUnit 5,
+# and Debian's Rust (cargo/rustc 1.63; the crates use the standard library only).
 # libopenblas0-serial: Debian's alternatives then give ARPACK and CHOLMOD OpenBLAS instead of the
 # reference BLAS (build/bench/spectrum_bench --benchmark_filter=MdsSingleShift: MDS k = 100 in
 # 0.87 s against 1.47 s, k = 500 in 24.8 s against 63.7 s; serial, so it adds no threads).
@@ -11,6 +13,9 @@ packages=(
   libcli11-dev nlohmann-json3-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcmocka-dev abigail-tools
   clang
+  mono-mcs mono-devel nunit-console libnunit-cil-dev
+  openjdk-17-jdk-headless libjna-java junit5
+  cargo rustc
 )
 export DEBIAN_FRONTEND=noninteractive
 missing=()

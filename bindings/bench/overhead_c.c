@@ -3,6 +3,8 @@
  * measurements every binding's benchmark makes, through the C API directly.
  *   items: mnk_body_item over all items of one body, SWEEPS times (default 10,000)
  *   generate: mnk_synth_generate of the reference request, GENERATES times (default 5)
+ * Every language first makes one untimed body and runs SWEEPS / 10 untimed sweeps (JIT warm-up),
+ * so that all of them time the same steady state.
  * Prints one line: "c items_us_per_sweep=... generate_ms_median=... generate_ms_min=...".
  *   overhead_c MODEL [SWEEPS] [GENERATES]
  */
@@ -43,16 +45,22 @@ int main(int argc, char **argv) {
   req.items = items;
   req.item_count = sizeof items / sizeof items[0];
   ms = malloc((size_t)generates * sizeof *ms);
-  for (g = 0; g < generates; ++g) {
+  for (g = -1; g < generates; ++g) { /* g = -1: the untimed warm-up body */
     if (body) mnk_body_free(body);
     t0 = now_s();
     if (mnk_synth_generate(&body, synth, &req) != MNK_OK) {
       fprintf(stderr, "%s\n", mnk_error_last()->message);
       return EXIT_FAILURE;
     }
-    ms[g] = 1e3 * (now_s() - t0);
+    if (g >= 0) ms[g] = 1e3 * (now_s() - t0);
   }
   n = mnk_body_item_count(body);
+  for (s = 0; s < sweeps / 10; ++s)
+    for (k = 0; k < n; ++k) {
+      mnk_body_item_info info = MNK_BODY_ITEM_INFO_INIT;
+      mnk_body_item(body, k, &info);
+      sink += info.target;
+    }
   t0 = now_s();
   for (s = 0; s < sweeps; ++s)
     for (k = 0; k < n; ++k) {
