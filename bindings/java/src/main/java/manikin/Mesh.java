@@ -24,8 +24,11 @@ public final class Mesh implements AutoCloseable {
   public Mesh(double[] vertices, int[] faces) {
     if (vertices.length % 3 != 0 || faces.length % 3 != 0)
       throw new ManikinException(Capi.MNK_EINVAL, "mesh arrays must hold 3 values per vertex and face");
+    // JNA passes a buffer's address at its position: rewind after filling.
     DoubleBuffer v = direct(vertices.length * 8L).asDoubleBuffer().put(vertices);
     IntBuffer f = direct(faces.length * 4L).asIntBuffer().put(faces);
+    v.rewind();
+    f.rewind();
     PointerByReference out = new PointerByReference();
     ManikinException.check(Capi.mnk_mesh_new(out, v, vertices.length / 3, f, faces.length / 3));
     handle = new Handle(this, out.getValue(), Capi::mnk_mesh_free);
