@@ -20,7 +20,7 @@ file(GLOB cs_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cs)
 file(GLOB cs_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cs)
 set(mcs ${MANIKIN_MCS} -nologo -optimize+ -warn:4 -warnaserror)
 add_custom_command(OUTPUT ${out}/Manikin.dll
-  COMMAND ${mcs} -target:library -doc:${out}/Manikin.xml -out:${out}/Manikin.dll ${cs_sources}
+  COMMAND ${mcs} -target:library -nowarn:1591 -doc:${out}/Manikin.xml -out:${out}/Manikin.dll ${cs_sources}
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/Manikin.dll.config ${out}/Manikin.dll.config
   DEPENDS ${cs_sources} ${CMAKE_CURRENT_SOURCE_DIR}/Manikin.dll.config COMMENT "mcs Manikin.dll")
 add_custom_command(OUTPUT ${out}/Manikin.Tests.dll

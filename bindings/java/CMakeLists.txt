@@ -40,7 +40,7 @@ get_target_property(example_jar manikin_java_example JAR_FILE)
 add_test(NAME bindings.java
   COMMAND ${Java_JAVA_EXECUTABLE} -Djna.library.path=$<TARGET_FILE_DIR:manikin> -jar ${MANIKIN_JUNIT_CONSOLE}
           --disable-banner --details=tree --fail-if-no-tests
-          --class-path ${tests_jar}:${manikin_jar}:${MANIKIN_JNA_JAR} --select-package manikin)
+          --class-path ${tests_jar}:${manikin_jar}:${MANIKIN_JNA_JAR} --scan-class-path ${tests_jar})
 set_tests_properties(bindings.java PROPERTIES ENVIRONMENT "${MANIKIN_BINDING_TEST_ENV}"
   FIXTURES_REQUIRED "${MANIKIN_BINDING_FIXTURES}" TIMEOUT 300)
 add_test(NAME sdk_example.java_make_body

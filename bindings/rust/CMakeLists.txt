@@ -1,6 +1,6 @@
 # Rust: the manikin-sys and manikin crates, their tests (cargo test, offline, std only), the SDK
 # example and the overhead benchmark. MANIKIN_CARGO picks the toolchain (Debian's /usr/bin/cargo
-# with rustc 1.63 on a fresh machine); rustc is taken from the same folder.
+# with rustc 1.63 on a fresh machine); rustc and rustdoc are taken from the same folder.
 find_program(MANIKIN_CARGO cargo)
 if(NOT MANIKIN_CARGO)
   message(WARNING "manikin: Rust binding skipped: cargo not found. On Debian 12: apt-get install cargo")
@@ -8,14 +8,15 @@ if(NOT MANIKIN_CARGO)
 endif()
 get_filename_component(cargo_dir ${MANIKIN_CARGO} DIRECTORY)
 find_program(MANIKIN_RUSTC rustc HINTS ${cargo_dir} NO_DEFAULT_PATH)
-if(NOT MANIKIN_RUSTC)
-  message(WARNING "manikin: Rust binding skipped: no rustc beside ${MANIKIN_CARGO}. On Debian 12: apt-get install rustc")
+find_program(MANIKIN_RUSTDOC rustdoc HINTS ${cargo_dir} NO_DEFAULT_PATH)
+if(NOT MANIKIN_RUSTC OR NOT MANIKIN_RUSTDOC)
+  message(WARNING "manikin: Rust binding skipped: no rustc/rustdoc beside ${MANIKIN_CARGO}. On Debian 12: apt-get install rustc")
   return()
 endif()
 message(STATUS "manikin: Rust binding with ${MANIKIN_CARGO} (${MANIKIN_RUSTC})")
 
 set(target_dir ${CMAKE_CURRENT_BINARY_DIR}/target)
-set(cargo ${CMAKE_COMMAND} -E env RUSTC=${MANIKIN_RUSTC} CARGO_TARGET_DIR=${target_dir}
+set(cargo ${CMAKE_COMMAND} -E env RUSTC=${MANIKIN_RUSTC} RUSTDOC=${MANIKIN_RUSTDOC} CARGO_TARGET_DIR=${target_dir}
           MANIKIN_LIB_DIR=$<TARGET_FILE_DIR:manikin> ${MANIKIN_CARGO})
 set(bindings_manifest ${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml)
 set(example_manifest ${PROJECT_SOURCE_DIR}/sdk-examples/rust/Cargo.toml)
