@@ -1,5 +1,6 @@
 package manikin;
 
+import com.sun.jna.Memory;
 import com.sun.jna.Pointer;
 import com.sun.jna.ptr.PointerByReference;
 import java.util.ArrayList;
@@ -34,12 +35,22 @@ public final class Body implements AutoCloseable {
     return (int) Capi.mnk_body_item_count(handle.get());
   }
 
+  /** The layout of mnk_body_item_info (as JNA computes it; the drift test checks it). */
+  private static final Capi.mnk_body_item_info LAYOUT = new Capi.mnk_body_item_info();
+  private static final long ID = LAYOUT.offsetOf("id"), UNIT = LAYOUT.offsetOf("unit"),
+      REQUESTED = LAYOUT.offsetOf("requested"), REQUESTED_VALUE = LAYOUT.offsetOf("requested_value"),
+      TARGET = LAYOUT.offsetOf("target"), ACHIEVED = LAYOUT.offsetOf("achieved"),
+      STATUS = LAYOUT.offsetOf("status"), MESSAGE = LAYOUT.offsetOf("message");
+  /** One info buffer per thread: a body may be read by many threads at once. */
+  private static final ThreadLocal<Memory> INFO = ThreadLocal.withInitial(() -> new Memory(LAYOUT.size()));
+
   public BodyItem item(int index) {
-    Capi.mnk_body_item_info info = new Capi.mnk_body_item_info();
-    info.version = Capi.MNK_BODY_ITEM_INFO_VERSION;
+    Memory info = INFO.get();
+    info.setInt(0, Capi.MNK_BODY_ITEM_INFO_VERSION);
     ManikinException.check(Capi.mnk_body_item(handle.get(), index, info));
-    return new BodyItem(info.id.getString(0, "UTF-8"), info.unit.getString(0, "UTF-8"), info.requested != 0,
-        info.requested_value, info.target, info.achieved, info.status, info.message.getString(0, "UTF-8"));
+    return new BodyItem(info.getPointer(ID).getString(0, "UTF-8"), info.getPointer(UNIT).getString(0, "UTF-8"),
+        info.getInt(REQUESTED) != 0, info.getDouble(REQUESTED_VALUE), info.getDouble(TARGET),
+        info.getDouble(ACHIEVED), info.getInt(STATUS), info.getPointer(MESSAGE).getString(0, "UTF-8"));
   }
 
   /** Every item, in the model's measurement table order. */

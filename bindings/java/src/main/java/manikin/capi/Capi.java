@@ -535,7 +535,9 @@ public final class Capi {
   public static native int mnk_body_mesh(PointerByReference out, Pointer body);
   public static native long mnk_body_item_count(Pointer body);
   public static native int mnk_body_item_info_init(mnk_body_item_info info, int version);
-  public static native int mnk_body_item(Pointer body, long index, mnk_body_item_info info);
+  // A Pointer to an mnk_body_item_info rather than the Structure: Body.item, the hot accessor,
+  // reuses one buffer per thread and reads the fields at the offsets of mnk_body_item_info.
+  public static native int mnk_body_item(Pointer body, long index, Pointer info);
   public static native long mnk_body_landmark_count(Pointer body);
   public static native int mnk_body_landmark_info_init(mnk_body_landmark_info info, int version);
   public static native int mnk_body_landmark(Pointer body, long index, mnk_body_landmark_info info);
