@@ -19,6 +19,7 @@ endfunction()
 # builds; the synthesis tests of capi, cli and eval read them.
 set(MANIKIN_TEST_SHAPE_MODEL ${PROJECT_BINARY_DIR}/tests/small-shape-model.mnk)
 set(MANIKIN_TEST_SHAPE_POPULATION ${PROJECT_BINARY_DIR}/tests/small-shape-population.mnkp)
+set(MANIKIN_TEST_SHAPE_POPULATION ${MANIKIN_TEST_SHAPE_POPULATION} PARENT_SCOPE)  # bindings/csharp's progress test
 
 add_subdirectory(mesh)
 add_subdirectory(io)

@@ -19,6 +19,14 @@ static double now_s(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+/* CPU time of the calling thread: the generate runs on it alone, so this figure does not count
+ * the time other processes of a loaded machine take from it. */
+static double thread_cpu_s(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
 static int by_value(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -31,7 +39,7 @@ int main(int argc, char **argv) {
   mnk_synth *synth = NULL;
   mnk_body *body = NULL;
   long sweeps = argc > 2 ? atol(argv[2]) : 10000, generates = argc > 3 ? atol(argv[3]) : 5, s, g;
-  double t0, sink = 0, *ms;
+  double t0, c0, sink = 0, *ms, *cpu;
   size_t k, n;
 
   if (argc < 2 || sweeps < 1 || generates < 1) {
@@ -45,14 +53,19 @@ int main(int argc, char **argv) {
   req.items = items;
   req.item_count = sizeof items / sizeof items[0];
   ms = malloc((size_t)generates * sizeof *ms);
+  cpu = malloc((size_t)generates * sizeof *cpu);
   for (g = -1; g < generates; ++g) { /* g = -1: the untimed warm-up body */
     if (body) mnk_body_free(body);
     t0 = now_s();
+    c0 = thread_cpu_s();
     if (mnk_synth_generate(&body, synth, &req) != MNK_OK) {
       fprintf(stderr, "%s\n", mnk_error_last()->message);
       return EXIT_FAILURE;
     }
-    if (g >= 0) ms[g] = 1e3 * (now_s() - t0);
+    if (g >= 0) {
+      ms[g] = 1e3 * (now_s() - t0);
+      cpu[g] = 1e3 * (thread_cpu_s() - c0);
+    }
   }
   n = mnk_body_item_count(body);
   for (s = 0; s < sweeps / 10; ++s)
@@ -70,9 +83,11 @@ int main(int argc, char **argv) {
     }
   t0 = now_s() - t0;
   qsort(ms, (size_t)generates, sizeof *ms, by_value);
-  printf("c items_us_per_sweep=%.3f generate_ms_median=%.1f generate_ms_min=%.1f (items=%zu sink=%g)\n",
-         1e6 * t0 / (double)sweeps, ms[generates / 2], ms[0], n, sink);
+  qsort(cpu, (size_t)generates, sizeof *cpu, by_value);
+  printf("c items_us_per_sweep=%.3f generate_ms_median=%.1f generate_ms_min=%.1f generate_cpu_ms_median=%.1f"
+         " (items=%zu sink=%g)\n", 1e6 * t0 / (double)sweeps, ms[generates / 2], ms[0], cpu[generates / 2], n, sink);
   free(ms);
+  free(cpu);
   mnk_body_free(body);
   mnk_synth_free(synth);
   mnk_model_free(model);

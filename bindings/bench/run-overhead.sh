@@ -22,19 +22,28 @@ while [ "$r" -le "$rounds" ]; do
   r=$((r + 1))
 done
 echo
-echo "medians over $rounds interleaved rounds ($sweeps sweeps over the body's items; generate: median of $generates)"
+echo "medians over $rounds interleaved rounds ($sweeps sweeps over the body's items; generate: median of $generates"
+echo "per round, the fastest single generate of all rounds, and the generating thread's CPU time)"
 awk '
-  { lang = $1; for (i = 2; i <= 4; ++i) { split($i, kv, "="); v[lang, kv[1], ++n[lang, kv[1]]] = kv[2] } langs[lang] = 1 }
+  { lang = $1; for (i = 2; i <= 5; ++i) { split($i, kv, "="); v[lang, kv[1], ++n[lang, kv[1]]] = kv[2] } langs[lang] = 1 }
+  function least(lang, key,   m, i, x) {
+    m = n[lang, key]; x = v[lang, key, 1]; for (i = 2; i <= m; ++i) if (v[lang, key, i] + 0 < x + 0) x = v[lang, key, i]
+    return x
+  }
   function median(lang, key,   m, i, j, t, a) {
     m = n[lang, key]; for (i = 1; i <= m; ++i) a[i] = v[lang, key, i]
     for (i = 1; i <= m; ++i) for (j = i + 1; j <= m; ++j) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
     return a[int((m + 1) / 2)]
   }
   END {
-    ci = median("c", "items_us_per_sweep"); cg = median("c", "generate_ms_median")
-    printf "| language | items: us per sweep | vs C | generate: ms | vs C |\n|---|---|---|---|---|\n"
+    ci = median("c", "items_us_per_sweep"); cg = median("c", "generate_ms_median"); cm = least("c", "generate_ms_min")
+    cc = median("c", "generate_cpu_ms_median")
+    printf "| language | items: us per sweep | vs C | generate: median ms | vs C | fastest ms | vs C | thread CPU ms | vs C |\n"
+    printf "|---|---|---|---|---|---|---|---|---|\n"
     split("c csharp java rust", order, " ")
     for (k = 1; k <= 4; ++k) { l = order[k]; if (!(l in langs)) continue
-      it = median(l, "items_us_per_sweep"); g = median(l, "generate_ms_median")
-      printf "| %s | %.2f | %.1fx | %.1f | %+.1f%% |\n", l, it, it / ci, g, 100 * (g - cg) / cg }
+      it = median(l, "items_us_per_sweep"); g = median(l, "generate_ms_median"); gm = least(l, "generate_ms_min")
+      gc = median(l, "generate_cpu_ms_median")
+      printf "| %s | %.2f | %.1fx | %.1f | %+.1f%% | %.1f | %+.1f%% | %.1f | %+.1f%% |\n", l, it, it / ci, g, 100 * (g - cg) / cg,
+             gm, 100 * (gm - cm) / cm, gc, 100 * (gc - cc) / cc }
   }' "$log"

@@ -40,8 +40,10 @@ add_dependencies(manikin_csharp manikin)
 add_test(NAME bindings.csharp
   COMMAND ${MANIKIN_NUNIT_CONSOLE} -nologo -noshadow -xml=${out}/TestResult.xml ${out}/Manikin.Tests.dll
   WORKING_DIRECTORY ${out})
-set_tests_properties(bindings.csharp PROPERTIES ENVIRONMENT "${MANIKIN_BINDING_TEST_ENV}"
-  FIXTURES_REQUIRED "${MANIKIN_BINDING_FIXTURES}" TIMEOUT 300
+# ProgressTest cancels a model build of the small population of tests/capi's fixture.
+set_tests_properties(bindings.csharp PROPERTIES
+  ENVIRONMENT "${MANIKIN_BINDING_TEST_ENV};MANIKIN_TEST_POPULATION=${MANIKIN_TEST_SHAPE_POPULATION};MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}"
+  FIXTURES_REQUIRED "${MANIKIN_BINDING_FIXTURES};shape_model_file" TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "Errors: [1-9]|Failures: [1-9]|Not run: [1-9]")
 add_test(NAME sdk_example.csharp_make_body
   COMMAND ${MANIKIN_MONO} ${out}/MakeBody.exe ${MANIKIN_EXAMPLE_ARGS} ${out}/body-csharp.stl ${MANIKIN_EXAMPLE_ITEMS})
