@@ -1,0 +1,1 @@
+manikin_add_gtest(skeleton_tests rig_test.cpp skin_weights_test.cpp)
