@@ -17,7 +17,7 @@ std::vector<std::string> names_to_load(const std::vector<LocalModifier>& modifie
 
 BodyModel::BodyModel(const std::string& makehuman_dir, std::vector<LocalModifier> modifiers,
                      const BodyModelOptions& options)
-    : library_(makehuman_dir, names_to_load(modifiers, options.min_age_years), options.threads),
+    : library_(makehuman_dir, names_to_load(modifiers, options.min_age_years), options.threads, options.vertex_count),
       modifiers_(std::move(modifiers)) {
   for (const auto& m : modifiers_) {
     Resolved r;
@@ -42,7 +42,7 @@ void BodyModel::compose(const BodyParams& p, MatrixX3d& V) const {
       throw RangeError("local slider " + modifiers_[j].name + " = " + std::to_string(p.local[j]) +
                        " is outside [-1, 1]");
   const auto macro = macro_targets(p.macro);  // checks the macro ranges
-  V = library_.body().V;
+  V = library_.base_vertices();
   for (const auto& t : macro) library_.add_scaled(library_.id(t.name), t.weight, V);
   for (std::size_t j = 0; j < p.local.size(); ++j) {
     const double s = p.local[j];

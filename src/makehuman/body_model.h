@@ -21,6 +21,9 @@ struct BodyParams {
 struct BodyModelOptions {
   double min_age_years = 11.0;  // macro targets of younger categories (babies) are not loaded
   int threads = 2;              // reader threads at load time
+  // Vertices composed: the body (13,380), or up to all of base.obj (19,158) to include the
+  // helper geometry (joint cubes) the targets move as well.
+  int64_t vertex_count = kBodyVertexCount;
 };
 
 class BodyModel {
@@ -37,7 +40,7 @@ class BodyModel {
   // The index of a modifier by name; NotFoundError when the model has none of that name.
   std::size_t modifier_index(const std::string& name) const;
 
-  // Writes the body into V (#13380 by 3, resized). RangeError on a slider out of range or
+  // Writes the body into V (#options.vertex_count by 3, resized; the body's 13,380 first). RangeError on a slider out of range or
   // a local vector of the wrong length; NotFoundError when the macro values need a target
   // that was not loaded (an age below min_age_years).
   void compose(const BodyParams& p, MatrixX3d& V) const;

@@ -17,12 +17,20 @@ inline constexpr int64_t kBodyVertexCount = 13380;  // the body group: vertices 
 class TargetLibrary {
  public:
   // Reads <dir>/base.obj (body group) and <dir>/targets/<name>.target for every name, with
-  // `threads` reader threads (>= 1). Offsets of vertices outside the body are dropped.
-  // NotFoundError names a missing target file; ParseError/IoError say what is wrong with a
-  // file; MeshError when the body group is not the 13,380-vertex body.
-  TargetLibrary(const std::string& makehuman_dir, const std::vector<std::string>& names, int threads = 2);
+  // `threads` reader threads (>= 1). Offsets of vertices >= vertex_count are dropped: the
+  // default keeps the body; kBaseVertexCount keeps base.obj's helper geometry too (the joint
+  // cubes that the skeleton's joint regressor learns from). NotFoundError names a missing
+  // target file; ParseError/IoError say what is wrong with a file; MeshError when the body
+  // group is not the 13,380-vertex body; InvalidInputError for a vertex_count outside
+  // [kBodyVertexCount, kBaseVertexCount].
+  TargetLibrary(const std::string& makehuman_dir, const std::vector<std::string>& names, int threads = 2,
+                int64_t vertex_count = kBodyVertexCount);
 
   const TriMesh& body() const { return body_; }  // neutral body: V #13380 by 3, decimetres
+  // The neutral positions of the first vertex_count() base.obj vertices (the body first),
+  // decimetres: what compositions start from.
+  const MatrixX3d& base_vertices() const { return base_; }
+  int64_t vertex_count() const { return base_.rows(); }
   const std::string& directory() const { return dir_; }
 
   // The id of a loaded target; NotFoundError when it was not loaded.
@@ -31,7 +39,7 @@ class TargetLibrary {
   std::size_t size() const { return targets_.size(); }
   const std::string& name(int id) const { return names_.at(static_cast<std::size_t>(id)); }
 
-  // V += w * delta(id). V is #13380 by 3.
+  // V += w * delta(id). V is #vertex_count() by 3.
   void add_scaled(int id, double w, MatrixX3d& V) const;
 
   // Non-zero offsets of a target (for tests and statistics).
@@ -44,6 +52,7 @@ class TargetLibrary {
   };
   std::string dir_;
   TriMesh body_;
+  MatrixX3d base_;
   std::vector<Sparse> targets_;
   std::vector<std::string> names_;
   std::unordered_map<std::string, int> ids_;
