@@ -1,1 +1,11 @@
-manikin_add_gtest(skeleton_tests rig_test.cpp skin_weights_test.cpp)
+add_library(manikin_regressor_training STATIC regressor_training.cpp)
+target_link_libraries(manikin_regressor_training PUBLIC manikin_test_support PRIVATE manikin_warnings)
+target_include_directories(manikin_regressor_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+manikin_add_gtest(skeleton_tests rig_test.cpp skin_weights_test.cpp joint_regressor_test.cpp)
+target_link_libraries(skeleton_tests PRIVATE manikin_regressor_training)
+target_compile_definitions(skeleton_tests PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(manikin_joint_regressor_tool joint_regressor_tool.cpp)
+target_link_libraries(manikin_joint_regressor_tool PRIVATE manikin_regressor_training manikin_warnings)
+target_compile_definitions(manikin_joint_regressor_tool PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
