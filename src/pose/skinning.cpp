@@ -1,0 +1,86 @@
+#include "pose/skinning.h"
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace mnk::pose {
+namespace {
+
+struct DualQuaternion {
+  Eigen::Quaterniond real, dual;
+};
+
+DualQuaternion to_dual(const Eigen::Isometry3d& T) {
+  DualQuaternion d;
+  d.real = Eigen::Quaterniond(T.rotation());
+  const Eigen::Vector3d t = T.translation();
+  const Eigen::Quaterniond tq(0, t.x(), t.y(), t.z());
+  d.dual.coeffs() = 0.5 * (tq * d.real).coeffs();
+  return d;
+}
+
+}  // namespace
+
+std::vector<Affine34> blend_transforms(const skeleton::SkinWeights& weights, const std::vector<Eigen::Isometry3d>& bones,
+                                       Skinning method) {
+  const std::size_t n = weights.vertex_count();
+  std::vector<Affine34> M(n);
+  if (method == Skinning::LinearBlend) {
+    for (std::size_t v = 0; v < n; ++v) {
+      Affine34 m = Affine34::Zero();
+      for (const auto* i = weights.begin(v); i != weights.end(v); ++i) m += i->weight * bones[i->bone].matrix().topRows<3>();
+      M[v] = m;
+    }
+    return M;
+  }
+  std::vector<DualQuaternion> dq;
+  dq.reserve(bones.size());
+  for (const auto& T : bones) dq.push_back(to_dual(T));
+  for (std::size_t v = 0; v < n; ++v) {
+    const Eigen::Quaterniond& pivot = dq[weights.begin(v)->bone].real;
+    Eigen::Vector4d real = Eigen::Vector4d::Zero(), dual = Eigen::Vector4d::Zero();
+    for (const auto* i = weights.begin(v); i != weights.end(v); ++i) {
+      const DualQuaternion& d = dq[i->bone];
+      // q and -q are the same rotation: take the one on the pivot's side.
+      const double s = d.real.coeffs().dot(pivot.coeffs()) < 0 ? -i->weight : i->weight;
+      real += s * d.real.coeffs();
+      dual += s * d.dual.coeffs();
+    }
+    const double norm = real.norm();
+    Eigen::Quaterniond qr, qd;
+    qr.coeffs() = real / norm;
+    qd.coeffs() = dual / norm;
+    const Eigen::Quaterniond t = qd * qr.conjugate();
+    M[v].leftCols<3>() = qr.toRotationMatrix();
+    M[v].col(3) = 2.0 * t.vec();
+  }
+  return M;
+}
+
+MatrixX3d apply_transforms(const std::vector<Affine34>& M, const MatrixX3d& V) {
+  if (static_cast<Eigen::Index>(M.size()) != V.rows())
+    throw InvalidInputError("skinning: " + std::to_string(M.size()) + " transforms for " + std::to_string(V.rows()) +
+                            " vertices");
+  MatrixX3d P(V.rows(), 3);
+  for (Eigen::Index v = 0; v < V.rows(); ++v)
+    P.row(v) = (M[v].leftCols<3>() * V.row(v).transpose() + M[v].col(3)).transpose();
+  return P;
+}
+
+MatrixX3d apply_inverse_transforms(const std::vector<Affine34>& M, const MatrixX3d& P) {
+  if (static_cast<Eigen::Index>(M.size()) != P.rows())
+    throw InvalidInputError("skinning: " + std::to_string(M.size()) + " transforms for " + std::to_string(P.rows()) +
+                            " vertices");
+  MatrixX3d V(P.rows(), 3);
+  for (Eigen::Index v = 0; v < P.rows(); ++v) {
+    const Eigen::PartialPivLU<Eigen::Matrix3d> lu(M[v].leftCols<3>());
+    if (!(std::abs(lu.determinant()) > 1e-12))
+      throw SolverError("skinning: the blended transform of vertex " + std::to_string(v) + " is singular");
+    V.row(v) = lu.solve(P.row(v).transpose() - M[v].col(3)).transpose();
+  }
+  return V;
+}
+
+}  // namespace mnk::pose
