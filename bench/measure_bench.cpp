@@ -1,9 +1,11 @@
-// The tape on the template body: all 29 items, one kind at a time, and the per-topology setup.
+// The tape on the template body: all 29 items, one kind at a time, the per-topology setup, and
+// the protocol table (the 93 ANSUR II items + the tape-only items) beside the 29 as baseline.
 // Baseline in the same run: one pass over the faces (the enclosed volume), the least any
 // whole-body measurement can cost.
 // Run: build/bench/measure_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include "body/joint_points.h"
 #include "body/template.h"
 #include "measure/tape.h"
 #include "measure/volume.h"
@@ -36,6 +38,19 @@ void BM_MeasureAll29(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(tape().measure(tmpl().mesh.V));
 }
 BENCHMARK(BM_MeasureAll29)->Unit(benchmark::kMillisecond);
+
+const mnk::measure::Tape& protocol_tape() {
+  static const mnk::measure::Tape t(tmpl().mesh.F, tmpl().mesh.V.rows(), mnk::body::protocol_landmarks(tmpl()),
+                                    mnk::measure::protocol_items());
+  return t;
+}
+
+// Every item of the protocol table on the template (its postures realised on the joint chain).
+void BM_MeasureProtocolAll(benchmark::State& state) {
+  state.SetLabel(std::to_string(protocol_tape().items().size()) + " items");
+  for (auto _ : state) benchmark::DoNotOptimize(protocol_tape().measure(tmpl().mesh.V));
+}
+BENCHMARK(BM_MeasureProtocolAll)->Unit(benchmark::kMillisecond);
 
 // One kind: the items of that kind only.
 void BM_MeasureKind(benchmark::State& state) {

@@ -3,8 +3,11 @@
  *
  * The template is MakeHuman hm08's body (13,380 vertices, 26,756 triangles) in manikin's body
  * frame: millimetres, Y up, floor y = 0 at the lowest vertex, facing +Z, +X the body's left.
- * A tape measures the 29 items of the anthropometry table (ids such as "hip_circumference") on
- * any body with the template's topology, given as an mnk_mesh.
+ * A tape measures the 29 items of the anthropometry table (ids such as "hip_circumference"), or
+ * with MNK_TAPE_TABLE_PROTOCOL every one of the 93 measured ANSUR II columns (id = the column
+ * name, e.g. "buttockcircumference", each in its protocol posture; the thesis ids are aliases)
+ * plus the thesis' tape-only items, on any body with the template's topology, given as an
+ * mnk_mesh. docs/measurements.md describes every item.
  *
  * Thread-safety: an mnk_template and an mnk_tape are immutable once made; any number of threads
  * may use one at once. A tape does not refer to its template after mnk_tape_new: either may be
@@ -51,12 +54,18 @@ typedef struct mnk_landmark_info {
 
 MNK_API int mnk_template_landmark(const mnk_template *tmpl, size_t index, mnk_landmark_info *out);
 
-#define MNK_TAPE_OPTIONS_VERSION 1
+/* The item tables a tape can take. */
+#define MNK_TAPE_TABLE_THESIS   0 /* the 29 items of the anthropometry table (the model's items) */
+#define MNK_TAPE_TABLE_PROTOCOL 1 /* the 93 ANSUR II columns in their postures + the tape-only items */
+
+#define MNK_TAPE_OPTIONS_VERSION 2
 typedef struct mnk_tape_options {
   uint32_t version;        /* MNK_TAPE_OPTIONS_VERSION */
   double density_kg_per_l; /* weight = volume x density; > 0; default 1.0 */
+  /* version >= 2: */
+  uint32_t table;          /* MNK_TAPE_TABLE_*; default MNK_TAPE_TABLE_THESIS */
 } mnk_tape_options;
-#define MNK_TAPE_OPTIONS_INIT { MNK_TAPE_OPTIONS_VERSION, 1.0 }
+#define MNK_TAPE_OPTIONS_INIT { MNK_TAPE_OPTIONS_VERSION, 1.0, MNK_TAPE_TABLE_THESIS }
 MNK_API int mnk_tape_options_init(mnk_tape_options *opts, uint32_t version);
 
 /* A tape for bodies with the template's topology. opts may be NULL. */
@@ -78,7 +87,21 @@ typedef struct mnk_item_info {
 
 MNK_API int mnk_tape_item_info(const mnk_tape *tape, size_t index, mnk_item_info *out);
 
-/* Index of item `id`; MNK_ENOTFOUND when there is none. */
+/* How ANSUR II takes item `index` (docs/measurements.md). Strings are borrowed from the tape. */
+#define MNK_ITEM_PROTOCOL_VERSION 1
+typedef struct mnk_item_protocol {
+  uint32_t version;         /* MNK_ITEM_PROTOCOL_VERSION, set by the caller */
+  const char *posture;      /* "standing", "seated", "standing_elbow_flexed", ...; "" = the body as given */
+  const char *instrument;   /* "anthropometer", "tape", "caliper", "wall chart", "scale"; "" = none */
+  const char *aliases;      /* other ids of the same item, space-separated ("hip_circumference"); "" = none */
+  const char *grade;        /* evidence of the protocol description: "P", "P1", "S", "N", "-"; "" = not ANSUR II */
+  double ansur_scale;       /* ANSUR II column x ansur_scale = the item in its unit (weightkg: 0.1) */
+} mnk_item_protocol;
+#define MNK_ITEM_PROTOCOL_INIT { MNK_ITEM_PROTOCOL_VERSION, NULL, NULL, NULL, NULL, 1.0 }
+
+MNK_API int mnk_tape_item_protocol(const mnk_tape *tape, size_t index, mnk_item_protocol *out);
+
+/* Index of item `id` (or of the item that has `id` as an alias); MNK_ENOTFOUND when there is none. */
 MNK_API int mnk_tape_find_item(const mnk_tape *tape, const char *id, size_t *out_index);
 
 /* Per-item outcome of a measurement. Values are pinned. */

@@ -38,16 +38,34 @@ measure::Landmark regress(const std::string& id, const std::string& group, const
   return l;
 }
 
-}  // namespace
+const char* const kProtocolJoints[] = {"l-eye", "r-eye", "head", "spine-2", "l-finger-3-1", "r-finger-3-1"};
 
-std::vector<measure::Landmark> joint_points(const Template& t) {
+template <class Names>
+std::vector<measure::Landmark> points_of(const Template& t, const Names& names) {
   std::vector<measure::Landmark> out;
-  for (const char* name : kJoints) {
+  for (const char* name : names) {
     std::string id = std::string("joint_") + name;
     std::replace(id.begin(), id.end(), '-', '_');
     out.push_back(regress(id, name, find_joint(t, name).position, t.mesh.V));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<measure::Landmark> joint_points(const Template& t) {
+  return points_of(t, kJoints);
+}
+
+std::vector<measure::Landmark> protocol_joint_points(const Template& t) {
+  return points_of(t, kProtocolJoints);
+}
+
+measure::LandmarkSet protocol_landmarks(const Template& t) {
+  measure::LandmarkSet set = t.landmarks;
+  for (auto& p : protocol_joint_points(t))
+    if (set.find(p.id) < 0) set.add(std::move(p));
+  return set;
 }
 
 const JointCentre& find_joint(const Template& t, const std::string& name) {

@@ -15,6 +15,13 @@ namespace mnk::body {
 // (joint_l_shoulder, joint_l_elbow, joint_l_hand, ... and their right-hand mirrors).
 std::vector<measure::Landmark> joint_points(const Template& t);
 
+// The further joint points of the protocol table (measure::protocol_items): the eyes, the head,
+// the spine-2 joint (the lower thorax) and the middle fingers' knuckles.
+std::vector<measure::Landmark> protocol_joint_points(const Template& t);
+
+// The template's landmarks plus protocol_joint_points: what a tape of the protocol table needs.
+measure::LandmarkSet protocol_landmarks(const Template& t);
+
 // The joint centre `name` (e.g. "l-elbow"); NotFoundError when base.obj has no such group.
 const JointCentre& find_joint(const Template& t, const std::string& name);
 

@@ -6,6 +6,7 @@
 
 #include "capi/guard.h"
 #include "capi/handles.h"
+#include "body/joint_points.h"
 #include "capi/measure_handles.h"
 #include "manikin/measure.h"
 
@@ -83,13 +84,28 @@ int mnk_tape_new(mnk_tape** out, const mnk_template* tmpl, const mnk_tape_option
     *out = nullptr;
     require(tmpl, "tmpl");
     mnk::measure::DensityModel density;
+    uint32_t table = MNK_TAPE_TABLE_THESIS;
     if (opts) {
       mnk::capi::check_struct_version(opts->version, MNK_TAPE_OPTIONS_VERSION, "mnk_tape_options");
       density.kg_per_litre = opts->density_kg_per_l;
+      if (opts->version >= 2) table = opts->table;
     }
+    if (table != MNK_TAPE_TABLE_THESIS && table != MNK_TAPE_TABLE_PROTOCOL)
+      throw mnk::InvalidInputError("mnk_tape_options.table is " + std::to_string(table) +
+                                   "; expected MNK_TAPE_TABLE_THESIS (0) or MNK_TAPE_TABLE_PROTOCOL (1)");
     auto h = std::make_unique<mnk_tape>();
-    h->tape = std::make_unique<mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(), tmpl->t.landmarks,
-                                                   mnk::measure::standard_items(), density);
+    if (table == MNK_TAPE_TABLE_PROTOCOL)
+      h->tape = std::make_unique<mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(),
+                                                     mnk::body::protocol_landmarks(tmpl->t),
+                                                     mnk::measure::protocol_items(), density);
+    else
+      h->tape = std::make_unique<mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(), tmpl->t.landmarks,
+                                                     mnk::measure::standard_items(), density);
+    for (const auto& it : h->tape->items()) {
+      std::string a;
+      for (const auto& x : it.aliases) a += (a.empty() ? "" : " ") + x;
+      h->aliases.push_back(std::move(a));
+    }
     *out = h.release();
   });
 }
@@ -118,6 +134,24 @@ int mnk_tape_item_info(const mnk_tape* tape, size_t index, mnk_item_info* out) {
     out->iso_class = mnk::measure::iso_class_name(it.iso_class);
     out->iso_limit_mm = mnk::measure::iso_limit_mm(it.iso_class);
     out->how = it.how.c_str();
+  });
+}
+
+int mnk_tape_item_protocol(const mnk_tape* tape, size_t index, mnk_item_protocol* out) {
+  return guard(__func__, [&] {
+    require(tape, "tape");
+    require(out, "out");
+    mnk::capi::check_struct_version(out->version, MNK_ITEM_PROTOCOL_VERSION, "mnk_item_protocol");
+    const auto& items = tape->tape->items();
+    if (index >= items.size())
+      throw mnk::RangeError("item index " + std::to_string(index) + " is outside [0, " + std::to_string(items.size()) +
+                            ")");
+    const auto& it = items[index];
+    out->posture = it.posture.c_str();
+    out->instrument = it.instrument.c_str();
+    out->aliases = tape->aliases[index].c_str();
+    out->grade = it.grade.c_str();
+    out->ansur_scale = it.ansur_scale;
   });
 }
 

@@ -13,4 +13,5 @@ struct mnk_template {
 struct mnk_tape {
   std::unique_ptr<mnk::measure::Tape> tape;
   std::vector<std::string> iso_names;  // per item, so that item_info can lend C strings
+  std::vector<std::string> aliases;    // per item, space-joined, lent by item_protocol
 };

@@ -105,12 +105,24 @@ std::size_t BodyFitter::anchors_computed() const {
 }
 
 FitResult BodyFitter::fit(const SubjectFacts& facts, const Eigen::VectorXd& target) const {
+  return fit(facts, target, items_.scale, items_.stature);
+}
+
+FitResult BodyFitter::fit(const SubjectFacts& facts, const Eigen::VectorXd& target, const Eigen::VectorXd& scale,
+                          std::size_t init_item) const {
   const auto m = static_cast<Eigen::Index>(items_.ids.size());
   if (target.size() != m)
     throw RangeError("fit target has " + std::to_string(target.size()) + " values, expected " + std::to_string(m));
   for (Eigen::Index i = 0; i < m; ++i)
     if (!std::isfinite(target[i])) throw RangeError("fit target " + items_.ids[i] + " is not finite");
-  const Eigen::VectorXd w = items_.scale.cwiseInverse().cwiseAbs2();  // residual weights 1/s^2
+  if (scale.size() != m) throw InvalidInputError("BodyFitter: " + std::to_string(scale.size()) + " scales for " +
+                                                 std::to_string(m) + " items");
+  for (Eigen::Index i = 0; i < m; ++i)
+    if (!(scale[i] > 0)) throw InvalidInputError("BodyFitter: scale of " + items_.ids[i] + " is not > 0");
+  if (init_item >= items_.ids.size() || init_item == items_.weight ||
+      std::isinf(scale[static_cast<Eigen::Index>(init_item)]))
+    throw InvalidInputError("BodyFitter: the initialisation item must be a fitted item other than weight");
+  const Eigen::VectorXd w = scale.cwiseInverse().cwiseAbs2();  // residual weights 1/s^2
 
   FitResult r;
   MatrixX3d V;
@@ -122,7 +134,7 @@ FitResult BodyFitter::fit(const SubjectFacts& facts, const Eigen::VectorXd& targ
   ++r.evaluations;
   {
     // Rows stature (and weight), columns height (and weight) of the anchor Jacobian.
-    std::vector<Eigen::Index> rows{static_cast<Eigen::Index>(items_.stature)}, cols{FitSpace::kHeight};
+    std::vector<Eigen::Index> rows{static_cast<Eigen::Index>(init_item)}, cols{FitSpace::kHeight};
     if (w[static_cast<Eigen::Index>(items_.weight)] > 0) {
       rows.push_back(static_cast<Eigen::Index>(items_.weight));
       cols.push_back(FitSpace::kWeight);

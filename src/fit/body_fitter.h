@@ -82,6 +82,13 @@ class BodyFitter {
   // non-finite value; whatever the MeasureFn throws passes through.
   FitResult fit(const SubjectFacts& facts, const Eigen::VectorXd& target) const;
 
+  // The same fit with other residual scales (m values > 0; +inf leaves an item out) and another
+  // initialisation item in place of stature (an item left in the fit), sharing this fitter's
+  // anchor Jacobians: how a held-out validation fits one body per left-out group of items.
+  // InvalidInputError on a bad scale vector or an initialisation item that is left out.
+  FitResult fit(const SubjectFacts& facts, const Eigen::VectorXd& target, const Eigen::VectorXd& scale,
+                std::size_t init_item) const;
+
   const FitSpace& space() const { return space_; }
   const FitItems& items() const { return items_; }
   std::size_t anchors_computed() const;

@@ -20,7 +20,8 @@ const Names<Kind>& kind_names() {
                                 {Kind::Distance, "distance"},         {Kind::Breadth, "breadth"},
                                 {Kind::Girth, "girth"},               {Kind::SurfacePath, "surface_path"},
                                 {Kind::Volume, "volume"},             {Kind::Weight, "weight"},
-                                {Kind::Reach, "reach"}};
+                                {Kind::Reach, "reach"},               {Kind::Chain, "chain"},
+                                {Kind::SeatedHeight, "seated_height"}};
   return n;
 }
 const Names<Axis>& axis_names() {
@@ -35,7 +36,8 @@ const Names<Projection>& projection_names() {
 const Names<PlaneKind>& plane_names() {
   static const Names<PlaneKind> n = {{PlaneKind::Horizontal, "horizontal"},
                                      {PlaneKind::ThroughPoints, "through_points"},
-                                     {PlaneKind::ThroughTwoContainingAxis, "through_two_containing_axis"}};
+                                     {PlaneKind::ThroughTwoContainingAxis, "through_two_containing_axis"},
+                                     {PlaneKind::NormalAlong, "normal_along"}};
   return n;
 }
 const Names<Search>& search_names() {
@@ -162,6 +164,33 @@ std::string format_items(const std::vector<ItemDef>& items) {
     for (std::size_t i = 0; i < d.excluded_segments.size(); ++i)
       out += (i ? " " : "") + point_text(d.excluded_segments[i].first) + ">" + point_text(d.excluded_segments[i].second);
     out += "\nclip_side=" + std::to_string(d.clip_side) + "\n";
+    // Keys added with the protocol table: written only when not at their default, so the
+    // text of an item without them (every item of a model file written before) is unchanged.
+    if (!d.segments.empty()) {
+      out += "segments=";
+      for (std::size_t i = 0; i < d.segments.size(); ++i) {
+        const Segment& sg = d.segments[i];
+        out += std::string(i ? " " : "") + (sg.sign > 0 ? "+" : "-") + point_text(sg.a) + ">" + point_text(sg.b);
+        if (sg.axis >= 0) out += std::string(":") + "xyz"[sg.axis];
+      }
+      out += "\n";
+    }
+    if (d.hull_all) out += "hull_all=1\n";
+    if (!d.parts.empty()) {
+      out += "parts=";
+      for (std::size_t i = 0; i < d.parts.size(); ++i) out += (i ? " " : "") + d.parts[i];
+      out += "\n";
+    }
+    if (d.extent_side != 0) out += "extent_side=" + std::to_string(d.extent_side) + "\n";
+    if (!it.posture.empty()) out += "posture=" + it.posture + "\n";
+    if (!it.instrument.empty()) out += "instrument=" + it.instrument + "\n";
+    if (!it.aliases.empty()) {
+      out += "aliases=";
+      for (std::size_t i = 0; i < it.aliases.size(); ++i) out += (i ? " " : "") + it.aliases[i];
+      out += "\n";
+    }
+    if (it.ansur_scale != 1.0) out += "ansur_scale=" + io::format_double(it.ansur_scale) + "\n";
+    if (!it.grade.empty()) out += "grade=" + it.grade + "\n";
   }
   return out;
 }
@@ -210,6 +239,45 @@ std::vector<ItemDef> parse_items(std::string_view text, std::string_view name) {
     } else if (key == "clip_side") {
       if (value != "-1" && value != "0" && value != "1") fail(name, ln, "clip_side must be -1, 0 or 1");
       d.clip_side = value == "1" ? 1 : value == "-1" ? -1 : 0;
+    } else if (key == "segments") {
+      d.segments.clear();
+      for (auto w : words(value)) {
+        Segment sg;
+        if (w.size() < 4 || (w[0] != '+' && w[0] != '-'))
+          fail(name, ln, "a segment is +a>b or -a>b (optionally :x, :y or :z), not '" + std::string(w) + "'");
+        sg.sign = w[0] == '+' ? 1 : -1;
+        w.remove_prefix(1);
+        const auto colon = w.find(':');
+        if (colon != std::string_view::npos) {
+          const std::string_view ax = w.substr(colon + 1);
+          if (ax != "x" && ax != "y" && ax != "z") fail(name, ln, "a segment axis is x, y or z");
+          sg.axis = ax[0] - 'x';
+          w = w.substr(0, colon);
+        }
+        const auto gt = w.find('>');
+        if (gt == std::string_view::npos) fail(name, ln, "a segment is +a>b or -a>b, not '" + std::string(w) + "'");
+        sg.a = parse_point(w.substr(0, gt), name, ln);
+        sg.b = parse_point(w.substr(gt + 1), name, ln);
+        d.segments.push_back(std::move(sg));
+      }
+    } else if (key == "hull_all") {
+      if (value != "0" && value != "1") fail(name, ln, "hull_all must be 0 or 1");
+      d.hull_all = value == "1";
+    } else if (key == "extent_side") {
+      if (value != "-1" && value != "0" && value != "1") fail(name, ln, "extent_side must be -1, 0 or 1");
+      d.extent_side = value == "1" ? 1 : value == "-1" ? -1 : 0;
+    } else if (key == "parts") {
+      d.parts.clear();
+      for (auto w : words(value)) d.parts.emplace_back(w);
+    } else if (key == "posture") it.posture = value;
+    else if (key == "instrument") it.instrument = value;
+    else if (key == "grade") it.grade = value;
+    else if (key == "aliases") {
+      it.aliases.clear();
+      for (auto w : words(value)) it.aliases.emplace_back(w);
+    } else if (key == "ansur_scale") {
+      it.ansur_scale = parse_number(value, name, ln);
+      if (!(it.ansur_scale > 0)) fail(name, ln, "ansur_scale must be > 0");
     } else if (key == "plane") d.plane = value_of(plane_names(), value, name, ln);
     else if (key == "plane_offset") d.plane_offset = parse_number(value, name, ln);
     else if (key == "search") d.search = value_of(search_names(), value, name, ln);

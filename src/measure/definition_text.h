@@ -5,9 +5,12 @@
 //   [id]
 //   key=value        (name, unit, ansur_column, iso_class, how, kind, points, projection, axis,
 //                     region, plane, plane_offset, search, range, closed,
-//                     loop_region, excluded_segments, clip_side)
+//                     loop_region, excluded_segments, clip_side; and, written only when not at
+//                     their default so that older text is unchanged: segments, hull_all, parts,
+//                     extent_side, posture, instrument, aliases, ansur_scale, grade)
 // where a point is landmark ids joined by '+', a bound is '-' (none) or point@offset, a region
-// is six bounds (lo x y z, hi x y z), a range two bounds, an excluded segment point>point. Landmarks: one line each,
+// is six bounds (lo x y z, hi x y z), a range two bounds, an excluded segment point>point, a
+// segment +point>point or -point>point with an optional :x, :y or :z. Landmarks: one line each,
 //   id|face|b0 b1 b2|v:w v:w ...|rule
 // (face -1 and no barycentric coordinates for a virtual point). Numbers use the shortest form
 // that reads back exactly, so format(parse(text)) == text.

@@ -4,83 +4,12 @@
 // of them on the right, which is the same on a symmetric body.
 #include <cmath>
 
+#include "measure/item_builders.h"
 #include "measure/items.h"
 
 namespace mnk::measure {
 
-namespace {
-
-PointRef P(std::string a) {
-  return PointRef{{std::move(a)}};
-}
-Bound B(std::string a, double offset = 0) {
-  return Bound{P(std::move(a)), offset};
-}
-
-Definition height(std::string p) {
-  Definition d;
-  d.kind = Kind::Height;
-  d.points = {P(std::move(p))};
-  return d;
-}
-
-Definition distance(std::string a, std::string b, Projection proj = Projection::None) {
-  Definition d;
-  d.kind = Kind::Distance;
-  d.points = {P(std::move(a)), P(std::move(b))};
-  d.projection = proj;
-  return d;
-}
-
-Definition path(std::vector<std::string> waypoints, bool closed = false) {
-  Definition d;
-  d.kind = Kind::SurfacePath;
-  for (auto& w : waypoints) d.points.push_back(P(std::move(w)));
-  d.closed = closed;
-  return d;
-}
-
-Definition horizontal_girth(std::string anchor, double offset = 0) {
-  Definition d;
-  d.kind = Kind::Girth;
-  d.points = {P(std::move(anchor))};
-  d.plane = PlaneKind::Horizontal;
-  d.plane_offset = offset;
-  return d;
-}
-
-Definition searched_girth(std::string anchor, Search s, Bound lo, Bound hi) {
-  Definition d = horizontal_girth(std::move(anchor));
-  d.search = s;
-  d.range_lo = std::move(lo);
-  d.range_hi = std::move(hi);
-  return d;
-}
-
-// The girth's loop must not swallow an arm: neither arm's chain of joint centres (shoulder,
-// elbow, wrist) nor its hand (wrist to finger tip) may pass through it.
-Definition without_arms(Definition d) {
-  for (const char* s : {"l", "r"}) {
-    const std::string j = std::string("joint_") + s + "_";
-    d.excluded_segments.emplace_back(P(j + "shoulder"), P(j + "elbow"));
-    d.excluded_segments.emplace_back(P(j + "elbow"), P(j + "hand"));
-    d.excluded_segments.emplace_back(P(j + "hand"), P(std::string("dactylion_") + s));
-  }
-  return d;
-}
-
-Definition left_half(Definition d) {
-  d.clip_side = 1;
-  return d;
-}
-
-Definition kind_only(Kind k) {
-  Definition d;
-  d.kind = k;
-  return d;
-}
-
-}  // namespace
+using namespace item_builders;
 
 double iso_limit_mm(IsoClass c) {
   switch (c) {

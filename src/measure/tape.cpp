@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include "core/error.h"
+#include "measure/hull.h"
 #include "measure/slice.h"
 #include "measure/surface_path.h"
 #include "measure/volume.h"
@@ -51,7 +52,9 @@ struct ResolvedItem {
   Ref range_lo, range_hi;
   Ref loop_lo[3], loop_hi[3];  // girth loop region bounds
   std::vector<std::pair<Ref, Ref>> excluded;
+  std::vector<std::pair<Ref, Ref>> segments;  // a, b of each Definition::segments entry
   std::vector<int> surface_landmarks;  // every surface landmark the item depends on
+  uint32_t part_mask = 0;              // bits of the parts the item takes (0: all)
 };
 
 // How far (mm, in the slicing plane) the chosen loop may be from the anchor, and how much
@@ -86,10 +89,29 @@ struct detail::TapeImpl {
   bool closed;
   std::vector<ResolvedItem> resolved;
   std::vector<std::vector<int32_t>> landmark_faces;  // neighbourhood of each surface landmark
+  PartLabels parts;
+  std::vector<uint32_t> vertex_bit;  // 1 << part of each vertex (0: none), when labelled
+  std::vector<uint32_t> face_bits;   // per face: the parts all its corners share (AND of bits)
 
-  TapeImpl(const MatrixX3i& F, Eigen::Index nv, LandmarkSet lm, std::vector<ItemDef> it, DensityModel d)
-      : topo(F, nv), landmarks(std::move(lm)), items(std::move(it)), density(d) {
+  TapeImpl(const MatrixX3i& F, Eigen::Index nv, LandmarkSet lm, std::vector<ItemDef> it, DensityModel d,
+           PartLabels pl)
+      : topo(F, nv), landmarks(std::move(lm)), items(std::move(it)), density(d), parts(std::move(pl)) {
     closed = topo.boundary_edge_count() == 0;
+    if (!parts.names.empty() || !parts.vertex_part.empty()) {
+      if (parts.names.size() > 32) throw InvalidInputError("at most 32 body parts");
+      if (static_cast<Eigen::Index>(parts.vertex_part.size()) != nv)
+        throw InvalidInputError("part labels for " + std::to_string(parts.vertex_part.size()) + " vertices, the topology has " +
+                                std::to_string(nv));
+      vertex_bit.resize(parts.vertex_part.size());
+      for (std::size_t v = 0; v < parts.vertex_part.size(); ++v) {
+        const int p = parts.vertex_part[v];
+        if (p >= static_cast<int>(parts.names.size())) throw InvalidInputError("part label out of range");
+        vertex_bit[v] = p < 0 ? 0u : 1u << p;
+      }
+      face_bits.resize(static_cast<std::size_t>(F.rows()));
+      for (Eigen::Index f = 0; f < F.rows(); ++f)
+        face_bits[static_cast<std::size_t>(f)] = vertex_bit[F(f, 0)] & vertex_bit[F(f, 1)] & vertex_bit[F(f, 2)];
+    }
     for (const auto& l : landmarks.all()) {
       for (const auto& [v, w] : l.weights)
         if (v >= nv)
@@ -125,6 +147,11 @@ struct detail::TapeImpl {
       if (!d.loop_region.hi[a].point.landmarks.empty()) r.loop_hi[a] = ref(d.loop_region.hi[a].point, item.id, r);
     }
     for (const auto& [s0, s1] : d.excluded_segments) r.excluded.emplace_back(ref(s0, item.id, r), ref(s1, item.id, r));
+    for (const auto& sg : d.segments) {
+      if ((sg.sign != 1 && sg.sign != -1) || sg.axis < -1 || sg.axis > 2)
+        throw InvalidInputError("item " + item.id + ": a segment needs sign +-1 and axis -1, 0, 1 or 2");
+      r.segments.emplace_back(ref(sg.a, item.id, r), ref(sg.b, item.id, r));
+    }
     if (!d.range_lo.point.landmarks.empty()) r.range_lo = ref(d.range_lo.point, item.id, r);
     if (!d.range_hi.point.landmarks.empty()) r.range_hi = ref(d.range_hi.point, item.id, r);
     auto need = [&](std::size_t n, const char* what) {
@@ -140,8 +167,19 @@ struct detail::TapeImpl {
         break;
       case Kind::Girth:
         need(d.plane == PlaneKind::Horizontal ? 1 : d.plane == PlaneKind::ThroughPoints ? 4 : 3, "a girth");
-        if (d.search != Search::None && (d.plane != PlaneKind::Horizontal || r.range_lo.empty() || r.range_hi.empty()))
-          throw InvalidInputError("item " + item.id + ": a max/min search needs a horizontal plane and a range");
+        if (d.search != Search::None &&
+            (d.plane == PlaneKind::ThroughPoints || d.plane == PlaneKind::ThroughTwoContainingAxis ||
+             r.range_lo.empty() || r.range_hi.empty()))
+          throw InvalidInputError("item " + item.id +
+                                  ": a search needs a horizontal or normal-along plane and a range");
+        if (d.search == Search::HighestSeparate && d.plane != PlaneKind::Horizontal)
+          throw InvalidInputError("item " + item.id + ": highest_separate needs a horizontal plane");
+        break;
+      case Kind::SeatedHeight:
+        need(2, "a seated height");
+        break;
+      case Kind::Chain:
+        if (d.segments.empty()) throw InvalidInputError("item " + item.id + ": a chain needs segments");
         break;
       case Kind::SurfacePath:
         need(2, "a surface path");
@@ -154,6 +192,14 @@ struct detail::TapeImpl {
         break;
       default:
         break;
+    }
+    if (!d.parts.empty() && (d.kind == Kind::Girth || d.kind == Kind::Breadth) && !vertex_bit.empty()) {
+      for (const auto& name : d.parts) {
+        const auto at = std::find(parts.names.begin(), parts.names.end(), name);
+        if (at == parts.names.end())
+          throw NotFoundError("item " + item.id + " names body part '" + name + "', which the part labels lack");
+        r.part_mask |= 1u << (at - parts.names.begin());
+      }
     }
     std::sort(r.surface_landmarks.begin(), r.surface_landmarks.end());
     r.surface_landmarks.erase(std::unique(r.surface_landmarks.begin(), r.surface_landmarks.end()),
@@ -233,17 +279,54 @@ void region_bounds(const Body& b, const Region& reg, const Ref* lo_ref, const Re
 struct GirthSpec {
   double lo[3], hi[3];  // loop region
   int clip_side;
+  bool hull_all = false;
+  uint32_t part_mask = 0;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> excluded;  // on this body
   std::vector<std::string> excluded_names;
 };
+
+// The girth of the chosen parts only: the hull of the plane's crossings of their faces.
+ItemResult part_girth(Body& b, const Plane& p, const std::vector<int32_t>& cand, const GirthSpec& g) {
+  const auto& F = b.t.topo.faces();
+  const Eigen::Vector3d u = p.u(), w = p.w();
+  std::vector<Eigen::Vector2d> pts;
+  auto visit = [&](Eigen::Index f) {
+    if (!(b.t.face_bits[static_cast<std::size_t>(f)] & g.part_mask)) return;
+    int k[2];
+    if (crossed_edges(b.V, F, p, f, k) != 2) return;
+    for (int e : k) {
+      const Eigen::Vector3d x = edge_crossing(b.V, p, F(f, e), F(f, (e + 1) % 3));
+      pts.emplace_back(u.dot(x), w.dot(x));
+    }
+  };
+  if (cand.empty())
+    for (Eigen::Index f = 0; f < F.rows(); ++f) visit(f);
+  else
+    for (int32_t f : cand) visit(f);
+  if (pts.size() < 3) return fail(ItemStatus::PlaneMisses, "the plane does not cut the item's body parts");
+  return ok(convex_hull_perimeter(std::move(pts)));
+}
 
 ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal, const GirthSpec& g) {
   static const std::vector<int32_t> all;
   const std::vector<int32_t>& cand = horizontal ? b.faces_at_height(p.c) : all;
   if (!cand.empty() && cand[0] < 0)
     return fail(ItemStatus::PlaneMisses, "no face of the body crosses the plane's height");
+  if (g.part_mask) return part_girth(b, p, cand, g);
   const auto loops = slice_loops(b.V, b.t.topo, p, cand, b.scratch);
   if (loops.empty()) return fail(ItemStatus::PlaneMisses, "the plane does not cut the body");
+  if (g.hull_all) {
+    // Every closed loop inside the region, one hull round all of them.
+    SliceLoop merged;
+    for (const auto& l : loops) {
+      bool inside = l.closed;
+      for (const auto& q : l.points)
+        for (int a = 0; a < 3 && inside; ++a) inside = q[a] >= g.lo[a] && q[a] <= g.hi[a];
+      if (inside) merged.points.insert(merged.points.end(), l.points.begin(), l.points.end());
+    }
+    if (merged.points.empty()) return fail(ItemStatus::PlaneMisses, "no closed slice loop lies inside the region");
+    return ok(hull_perimeter(merged, p, 0));
+  }
   std::size_t best = 0;
   std::vector<double> d(loops.size());
   for (std::size_t i = 0; i < loops.size(); ++i) {
@@ -286,6 +369,8 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
   GirthSpec gs;
   region_bounds(b, d.loop_region, r.loop_lo, r.loop_hi, gs.lo, gs.hi);
   gs.clip_side = d.clip_side;
+  gs.hull_all = d.hull_all;
+  gs.part_mask = r.part_mask;
   for (std::size_t i = 0; i < r.excluded.size(); ++i) {
     gs.excluded.emplace_back(b.at(r.excluded[i].first), b.at(r.excluded[i].second));
     gs.excluded_names.push_back(b.t.landmarks[r.excluded[i].first[0]].id + " - " +
@@ -301,7 +386,10 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
     Eigen::Vector3d n;
     double scale = 0;
     for (const auto& q : pts) scale = std::max(scale, (q - pts[0]).norm());
-    if (d.plane == PlaneKind::ThroughTwoContainingAxis) {
+    if (d.plane == PlaneKind::NormalAlong) {
+      n = (pts[1] - pts[0]) * scale;
+      pts = {anchor};
+    } else if (d.plane == PlaneKind::ThroughTwoContainingAxis) {
       n = (pts[1] - pts[0]).cross(Eigen::Vector3d::Unit(static_cast<int>(d.axis)));
     } else if (pts.size() == 3) {
       n = (pts[1] - pts[0]).cross(pts[2] - pts[0]);
@@ -318,14 +406,17 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
     if (scale < 1e-6 || n.norm() < 1e-9 * scale * scale)
       return fail(ItemStatus::DegenerateLandmark, "the plane points of " + item.id + " are coincident or collinear");
     p.n = n.normalized();
-    if (p.n.y() < 0 || (p.n.y() == 0 && p.n.z() < 0)) p.n = -p.n;  // deterministic orientation
+    if (d.plane != PlaneKind::NormalAlong && (p.n.y() < 0 || (p.n.y() == 0 && p.n.z() < 0)))
+      p.n = -p.n;  // deterministic orientation
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (const auto& q : pts) c += q;
     p.c = p.n.dot(c / static_cast<double>(pts.size())) + d.plane_offset;
   }
-  if (d.search == Search::None) return slice_girth(b, p, anchor, d.plane == PlaneKind::Horizontal, gs);
+  const bool horizontal = d.plane == PlaneKind::Horizontal;
+  if (d.search == Search::None) return slice_girth(b, p, anchor, horizontal, gs);
 
-  const double lo = b.at(r.range_lo).y() + d.range_lo.offset, hi = b.at(r.range_hi).y() + d.range_hi.offset;
+  // The range along the plane's normal: y for a horizontal plane, n . x for a limb axis.
+  const double lo = p.n.dot(b.at(r.range_lo)) + d.range_lo.offset, hi = p.n.dot(b.at(r.range_hi)) + d.range_hi.offset;
   if (!(hi > lo)) return fail(ItemStatus::DegenerateLandmark, "the search range of " + item.id + " is empty");
   if (d.search == Search::HighestSeparate) {
     // Bisection for the highest plane whose loop is Ok (assumed Ok below it, merged above it),
@@ -353,7 +444,8 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
   auto eval = [&](double y, ItemResult& out) {
     Plane q = p;
     q.c = y;
-    out = slice_girth(b, q, anchor, true, gs);
+    // The anchor moves with the plane, so the loop followed is the limb's at every level.
+    out = slice_girth(b, q, anchor + (y - p.n.dot(anchor)) * p.n, horizontal, gs);
     return out.status == ItemStatus::Ok ? sign * out.value : -INFINITY;
   };
   constexpr int kScan = 17;
@@ -393,6 +485,7 @@ ItemResult breadth_like(Body& b, const ItemDef& item, const ResolvedItem& r, int
   region_bounds(b, item.def.region, r.lo, r.hi, lo, hi);
   double mn = INFINITY, mx = -INFINITY;
   for (Eigen::Index v = 0; v < b.V.rows(); ++v) {
+    if (r.part_mask && !(b.t.vertex_bit[static_cast<std::size_t>(v)] & r.part_mask)) continue;
     const double x = b.V(v, 0), y = b.V(v, 1), z = b.V(v, 2);
     if (x < lo[0] || x > hi[0] || y < lo[1] || y > hi[1] || z < lo[2] || z > hi[2]) continue;
     mn = std::min(mn, b.V(v, axis));
@@ -424,7 +517,42 @@ ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r) {
   return ok(total);
 }
 
+// The signed segments of an item on this body (Definition::segments).
+double segment_sum(const Body& b, const Definition& d, const ResolvedItem& r) {
+  double sum = 0;
+  for (std::size_t i = 0; i < d.segments.size(); ++i) {
+    const Eigen::Vector3d v = b.at(r.segments[i].second) - b.at(r.segments[i].first);
+    sum += d.segments[i].sign * (d.segments[i].axis < 0 ? v.norm() : std::abs(v[d.segments[i].axis]));
+  }
+  return sum;
+}
+
+ItemResult plus_segments(ItemResult res, const Body& b, const Definition& d, const ResolvedItem& r) {
+  if (res.status == ItemStatus::Ok && !d.segments.empty()) res.value += segment_sum(b, d, r);
+  return res;
+}
+
+ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r);
+
 ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r) {
+  ItemResult res = evaluate_kind(b, item, r);
+  switch (item.def.kind) {
+    case Kind::Height:
+    case Kind::Distance:
+    case Kind::SurfacePath:
+    case Kind::SeatedHeight:
+      res = plus_segments(std::move(res), b, item.def, r);
+      break;
+    default:
+      break;
+  }
+  if (res.status == ItemStatus::Ok && !(res.value >= 0))
+    return fail(ItemStatus::DegenerateLandmark, item.id + " comes out negative (" + std::to_string(res.value) +
+                                                    ") on this body: its landmarks are out of order");
+  return res;
+}
+
+ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r) {
   const auto& F = b.t.topo.faces();
   for (int l : r.surface_landmarks) {
     const int32_t f = b.t.landmarks[l].face;
@@ -447,7 +575,19 @@ ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r) {
     }
     case Kind::Breadth: {
       double lo, hi;
-      return breadth_like(b, item, r, static_cast<int>(d.axis), lo, hi);
+      ItemResult res = breadth_like(b, item, r, static_cast<int>(d.axis), lo, hi);
+      if (res.status != ItemStatus::Ok || d.extent_side == 0 || r.points.empty()) return res;
+      const double from = b.at(r.points[0])[static_cast<int>(d.axis)];
+      return ok(d.extent_side > 0 ? hi - from : from - lo);
+    }
+    case Kind::Chain:
+      return ok(segment_sum(b, d, r));
+    case Kind::SeatedHeight: {
+      double lo, hi;
+      ItemResult seat = breadth_like(b, item, r, 2, lo, hi);
+      if (seat.status != ItemStatus::Ok) return seat;
+      const Eigen::Vector3d p = b.at(r.points[0]), hip = b.at(r.points[1]);
+      return ok(p.y() - hip.y() + (hip.z() - lo));
     }
     case Kind::Girth:
       return girth(b, item, r);
@@ -485,9 +625,9 @@ const DensityModel& checked(const DensityModel& density) {
 }  // namespace
 
 Tape::Tape(const MatrixX3i& F, Eigen::Index n_vertices, LandmarkSet landmarks, std::vector<ItemDef> items,
-           DensityModel density)
+           DensityModel density, PartLabels parts)
     : impl_(std::make_unique<detail::TapeImpl>(F, n_vertices, std::move(landmarks), std::move(items),
-                                               checked(density))) {}
+                                               checked(density), std::move(parts))) {}
 
 Tape::Tape(std::unique_ptr<detail::TapeImpl> impl) : impl_(std::move(impl)) {}
 
@@ -511,6 +651,9 @@ const LandmarkSet& Tape::landmarks() const {
 int Tape::find_item(std::string_view id) const {
   for (std::size_t i = 0; i < impl_->items.size(); ++i)
     if (impl_->items[i].id == id) return static_cast<int>(i);
+  for (std::size_t i = 0; i < impl_->items.size(); ++i)
+    for (const auto& a : impl_->items[i].aliases)
+      if (a == id) return static_cast<int>(i);
   return -1;
 }
 

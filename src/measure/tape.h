@@ -52,13 +52,22 @@ struct MeasureResult {
   std::vector<ItemResult> results;    // one per entry of `items`
 };
 
+// The body part of each vertex of the topology (from a rig's skin weights), for the items
+// that take only some parts (Definition::parts).
+struct PartLabels {
+  std::vector<std::string> names;   // at most 32 part names
+  std::vector<int8_t> vertex_part;  // #V entries: an index into names, or -1 for none
+};
+
 class Tape {
  public:
   // F: #F by 3 faces of the template topology (consistently oriented, edge-manifold; it may be
   // open), n_vertices: #V. landmarks: points on that topology. items: definitions; every
   // landmark they name must be in `landmarks` (NotFoundError otherwise). density: weight model.
+  // parts: per-vertex part labels; empty (the default) makes every item's `parts` inert;
+  // given, every part an item names must be in it (NotFoundError otherwise).
   Tape(const MatrixX3i& F, Eigen::Index n_vertices, LandmarkSet landmarks,
-       std::vector<ItemDef> items = standard_items(), DensityModel density = {});
+       std::vector<ItemDef> items = standard_items(), DensityModel density = {}, PartLabels parts = {});
   ~Tape();
   Tape(Tape&&) noexcept;
   Tape& operator=(Tape&&) noexcept;
@@ -69,7 +78,7 @@ class Tape {
 
   const std::vector<ItemDef>& items() const;
   const LandmarkSet& landmarks() const;
-  // Index of item `id`, or -1.
+  // Index of the item with id (or else alias) `id`, or -1.
   int find_item(std::string_view id) const;
 
   // V: #V by 3 vertex positions in mm, Y up (the template frame, src/body/template.h).

@@ -1,5 +1,6 @@
 manikin_add_gtest(measure_tests template_values_test.cpp primitives_test.cpp robustness_test.cpp symmetry_test.cpp
-                  measure_capi_test.cpp makehuman_bodies_test.cpp definition_text_test.cpp)
+                  measure_capi_test.cpp makehuman_bodies_test.cpp definition_text_test.cpp
+                  protocol_items_test.cpp)
 
 # The CLI end to end: write the template, measure it, render it.
 set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
@@ -13,9 +14,12 @@ set_tests_properties(cli_template PROPERTIES FIXTURES_SETUP template_obj)
 set_tests_properties(cli_measure cli_measure_items cli_measure_unknown_item cli_render PROPERTIES FIXTURES_REQUIRED template_obj)
 set_tests_properties(cli_template cli_measure cli_measure_items cli_measure_unknown_item cli_render PROPERTIES
                      ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
-set_tests_properties(cli_measure PROPERTIES PASS_REGULAR_EXPRESSION "\"id\": \"stature\", \"name\": \"stature\", \"unit\": \"mm\", \"ansur\": \"stature\", \"iso_class\": \"height\", \"value\": 1665\\.89")
-set_tests_properties(cli_measure_items PROPERTIES PASS_REGULAR_EXPRESSION "weight +54\\.9 kg")
+set_tests_properties(cli_measure PROPERTIES PASS_REGULAR_EXPRESSION "\"id\": \"stature\", \"name\": \"stature\", \"unit\": \"mm\", \"ansur\": \"stature\", \"iso_class\": \"height\", \"iso_limit\": 4, \"posture\": \"standing\", \"instrument\": \"anthropometer\", \"aliases\": \"\", \"value\": 1665\\.89")
+set_tests_properties(cli_measure_items PROPERTIES PASS_REGULAR_EXPRESSION "weightkg +54\\.9 kg")
 set_tests_properties(cli_measure_unknown_item PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli_measure_list COMMAND manikin_cli measure --list)
+add_test(NAME cli_measure_list COMMAND manikin_cli measure --list --table thesis)
 set_tests_properties(cli_measure_list PROPERTIES ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}"
                      PASS_REGULAR_EXPRESSION "hip_circumference +mm +buttockcircumference +large girth +9")
+add_test(NAME cli_measure_list_protocol COMMAND manikin_cli measure --list)
+set_tests_properties(cli_measure_list_protocol PROPERTIES ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}"
+                     PASS_REGULAR_EXPRESSION "buttockcircumference +mm +buttockcircumference +large girth +9 standing +tape")
