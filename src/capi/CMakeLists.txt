@@ -12,4 +12,5 @@ target_sources(manikin_obj PRIVATE
   reparam_capi.cpp
   spectrum_capi.cpp
   synth_capi.cpp
+  tetra_capi.cpp
 )

@@ -19,6 +19,7 @@ add_executable(manikin_cli
   render_command.cpp
   spectrum_command.cpp
   template_command.cpp
+  tetra_command.cpp
 )
 set_target_properties(manikin_cli PROPERTIES OUTPUT_NAME manikin)
 target_link_libraries(manikin_cli PRIVATE manikin manikin_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

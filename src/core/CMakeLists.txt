@@ -1,1 +1,1 @@
-target_sources(manikin_obj PRIVATE version.cpp)
+target_sources(manikin_obj PRIVATE version.cpp run_program.cpp temp_dir.cpp)

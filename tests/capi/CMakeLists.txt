@@ -18,6 +18,8 @@ set_tests_properties(capi.capi_model_test PROPERTIES FIXTURES_REQUIRED model_fil
 manikin_add_cmocka(capi_population_test population_test.c)
 manikin_add_cmocka(capi_spectrum_test spectrum_test.c)
 target_link_libraries(capi_spectrum_test PRIVATE m)
+manikin_add_cmocka(capi_tetra_test tetra_test.c)
+target_link_libraries(capi_tetra_test PRIVATE m)
 
 # The small shape model for the synthesis tests (fixture "shape_model_file"), built through
 # mnk_model_build; then the synthesis C API on it.

@@ -10,6 +10,8 @@
 #include "model/model_build.h"
 #include "spectrum/spectrum.h"
 #include "synth/synthesizer.h"
+#include "manikin/tetra.h"
+#include "tetra/tetrahedralize.h"
 
 namespace {
 
@@ -62,6 +64,13 @@ int main() {
   expect_equal("spectrum k", sp.k, so.k);
   expect_equal("slice_size", sp.slice_size, so.slice_size);
   expect_equal("spectrum tol", sp.tol, so.tol);
+
+  const mnk_tetra_options tc = MNK_TETRA_OPTIONS_INIT;
+  const mnk::tetra::TetgenOptions to;
+  expect_equal("tetra quality", tc.quality, to.quality);
+  expect_equal("tetra max_volume", tc.max_volume, to.max_volume);
+  expect_equal("tetra keep_surface", tc.keep_surface, to.keep_surface ? 1 : 0);
+  expect_equal("tetra timeout_seconds", tc.timeout_seconds, to.timeout_seconds);
   if (failures == 0) std::printf("C option defaults match the core's\n");
   return failures == 0 ? 0 : 1;
 }
