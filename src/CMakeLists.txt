@@ -38,6 +38,7 @@ add_subdirectory(eval)
 add_subdirectory(synth)
 add_subdirectory(tetra)
 add_subdirectory(gltf)
+add_subdirectory(families)
 add_subdirectory(capi)
 
 set(MANIKIN_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/capi/manikin.map)

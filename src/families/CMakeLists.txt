@@ -1,0 +1,1 @@
+target_sources(manikin_obj PRIVATE distributions.cpp size_gaussian.cpp boundary.cpp)

@@ -1,0 +1,1 @@
+manikin_add_gtest(families_tests families_test.cpp)
