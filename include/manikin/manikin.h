@@ -21,6 +21,7 @@
 #include "manikin/spectrum.h"
 #include "manikin/synth.h"
 #include "manikin/table.h"
+#include "manikin/tetra.h"
 
 #ifdef __cplusplus
 extern "C" {

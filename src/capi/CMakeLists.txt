@@ -13,4 +13,5 @@ target_sources(manikin_obj PRIVATE
   spectrum_capi.cpp
   synth_capi.cpp
   table_capi.cpp
+  tetra_capi.cpp
 )
