@@ -22,6 +22,7 @@
 #include "manikin/synth.h"
 #include "manikin/table.h"
 #include "manikin/tetra.h"
+#include "manikin/adjust.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -95,11 +95,11 @@ int mnk_tape_new(mnk_tape** out, const mnk_template* tmpl, const mnk_tape_option
                                    "; expected MNK_TAPE_TABLE_THESIS (0) or MNK_TAPE_TABLE_PROTOCOL (1)");
     auto h = std::make_unique<mnk_tape>();
     if (table == MNK_TAPE_TABLE_PROTOCOL)
-      h->tape = std::make_unique<mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(),
+      h->tape = std::make_shared<const mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(),
                                                      mnk::body::protocol_landmarks(tmpl->t),
                                                      mnk::measure::protocol_items(), density);
     else
-      h->tape = std::make_unique<mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(), tmpl->t.landmarks,
+      h->tape = std::make_shared<const mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(), tmpl->t.landmarks,
                                                      mnk::measure::standard_items(), density);
     for (const auto& it : h->tape->items()) {
       std::string a;

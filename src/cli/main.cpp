@@ -19,6 +19,7 @@ int spectrum_command(const Args& args);
 int build_command(const Args& args);
 int generate_command(const Args& args);
 int tetra_command(const Args& args);
+int adjust_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -42,6 +43,7 @@ const Command kCommands[] = {
     {"build", cli::build_command, "build a shape model from a population file"},
     {"generate", cli::generate_command, "a body from body sizes (one, or a CSV batch), with requested vs achieved"},
     {"tetra", cli::tetra_command, "a tetrahedral volume mesh (VTK, TetGen) of a closed surface, by tetgen"},
+    {"adjust", cli::adjust_command, "deform a body so that the tape reads the values asked for (keeping the rest)"},
 };
 
 void print_help(std::FILE* to) {
