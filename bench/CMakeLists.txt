@@ -25,4 +25,5 @@ manikin_add_benchmark(spectrum_proportionality_eval spectrum_proportionality_eva
 manikin_add_benchmark(synth_bench synth_bench.cpp)
 target_compile_definitions(synth_bench PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 manikin_add_benchmark(iic_blend_eval iic_blend_eval.cpp)
+manikin_add_benchmark(scan_fit_eval scan_fit_eval.cpp)
 target_compile_definitions(iic_blend_eval PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

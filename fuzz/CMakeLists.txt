@@ -1,5 +1,5 @@
 # libFuzzer targets, one per reader: obj_fuzzer, ply_fuzzer, stl_fuzzer, off_fuzzer, target_fuzzer,
-# model_fuzzer.
+# model_fuzzer, landmarks_fuzzer (the scan landmark CSV).
 # Needs clang; fuzz/run-fuzzers.sh configures, builds and runs them.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "MANIKIN_BUILD_FUZZERS needs clang (libFuzzer): configure with CC=clang CXX=clang++")
@@ -8,7 +8,7 @@ endif()
 # The readers and the mesh core, compiled again with coverage instrumentation and sanitizers.
 # Assertions stay on (-UNDEBUG) so that Eigen's and libstdc++'s bounds checks count as findings.
 get_target_property(manikin_sources manikin_obj SOURCES)
-list(FILTER manikin_sources INCLUDE REGEX "/src/(io|mesh|model)/[^/]*\\.cpp$")
+list(FILTER manikin_sources INCLUDE REGEX "/src/(io|mesh|model)/[^/]*\\.cpp$|/src/scan/landmark_csv\\.cpp$")
 set(fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
                -UNDEBUG -D_GLIBCXX_ASSERTIONS)
 add_library(manikin_fuzz_core STATIC ${manikin_sources})
@@ -31,6 +31,7 @@ manikin_add_fuzzer(ply_fuzzer mesh_fuzzer.cpp MANIKIN_FUZZ_FORMAT=Ply)
 manikin_add_fuzzer(stl_fuzzer mesh_fuzzer.cpp MANIKIN_FUZZ_FORMAT=Stl)
 manikin_add_fuzzer(off_fuzzer mesh_fuzzer.cpp MANIKIN_FUZZ_FORMAT=Off)
 manikin_add_fuzzer(target_fuzzer target_fuzzer.cpp)
+manikin_add_fuzzer(landmarks_fuzzer landmark_csv_fuzzer.cpp)
 manikin_add_fuzzer(model_fuzzer model_file_fuzz.cpp)
 target_sources(model_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests/model/model_reseal.cpp)
 target_include_directories(model_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests)

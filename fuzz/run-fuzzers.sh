@@ -8,7 +8,7 @@ set -eu
 seconds=${1:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MANIKIN_FUZZ_BUILD_DIR:-$root/build-fuzz}
-fuzzers="obj ply stl off target model"
+fuzzers="obj ply stl off target model landmarks"
 
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DMANIKIN_BUILD_FUZZERS=ON -DMANIKIN_BUILD_TESTS=OFF \
   -DMANIKIN_BUILD_BENCHMARKS=OFF -DMANIKIN_SPARSE_BACKEND=EIGEN >/dev/null

@@ -35,6 +35,7 @@ add_subdirectory(fit)
 add_subdirectory(population)
 add_subdirectory(eval)
 add_subdirectory(synth)
+add_subdirectory(scan)
 add_subdirectory(capi)
 
 set(MANIKIN_VERSION_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/capi/manikin.map)

@@ -20,6 +20,7 @@
 #include "manikin/eval.h"
 #include "manikin/spectrum.h"
 #include "manikin/synth.h"
+#include "manikin/scan.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -63,6 +63,17 @@ MNK_API int mnk_population_build(mnk_population_summary *out, const char *shared
  * Markdown (either path may be NULL). An unfinished file is reported as such. */
 MNK_API int mnk_population_report(const char *population_path, const char *csv_path, const char *markdown_path);
 
+/* A population file from a folder of body scans (docs/scan-fitting.md): every scan listed in
+ * people_csv (header `file,gender,age[,item...]`; gender female or male; items are tape ids in
+ * mm / kg, empty when not measured) is fitted with the scan fitter (manikin/scan.h, its
+ * default options, threads from `options`) and written in template topology; `manikin build`
+ * then makes a model from it. Scans that cannot be read or fitted are left out and listed in
+ * output_path + ".failed.csv". options: only threads, progress and payload are used (stage
+ * "scans"); the file is always rebuilt. out may be NULL; its skipped count is 0. */
+MNK_API int mnk_population_from_scans(mnk_population_summary *out, const char *shared_dir, const char *scans_dir,
+                                      const char *people_csv, const char *output_path,
+                                      const mnk_population_options *options);
+
 #ifdef __cplusplus
 }
 #endif

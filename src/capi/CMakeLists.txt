@@ -9,6 +9,7 @@ target_sources(manikin_obj PRIVATE
   model_capi.cpp
   population_capi.cpp
   render_capi.cpp
+  scan_capi.cpp
   reparam_capi.cpp
   spectrum_capi.cpp
   synth_capi.cpp

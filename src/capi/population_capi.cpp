@@ -5,6 +5,8 @@
 #include <string>
 
 #include "capi/guard.h"
+#include "population/scan_population.h"
+#include "scan/scan_fitter.h"
 #include "io/mesh_io.h"
 #include "makehuman/body_model.h"
 #include "population/density.h"
@@ -93,5 +95,46 @@ int mnk_population_report(const char* population_path, const char* csv_path, con
     const auto stats = mnk::population::item_error_stats(file);
     if (csv_path) mnk::io::write_file_bytes(csv_path, mnk::population::format_fit_report_csv(stats));
     if (markdown_path) mnk::io::write_file_bytes(markdown_path, mnk::population::format_fit_report_markdown(stats, file));
+  });
+}
+
+int mnk_population_from_scans(mnk_population_summary* out, const char* shared_dir, const char* scans_dir,
+                              const char* people_csv, const char* output_path, const mnk_population_options* options) {
+  return guard(__func__, [&] {
+    require(shared_dir, "shared_dir");
+    require(scans_dir, "scans_dir");
+    require(people_csv, "people_csv");
+    require(output_path, "output_path");
+    mnk_population_options o = MNK_POPULATION_OPTIONS_INIT;
+    if (options) {
+      mnk::capi::check_struct_version(options->version, MNK_POPULATION_OPTIONS_VERSION, "mnk_population_options");
+      o = *options;
+    }
+    if (o.threads < 1 || o.threads > 64)
+      throw mnk::InvalidInputError("threads " + std::to_string(o.threads) + " is not in 1..64");
+    if (!std::filesystem::is_directory(scans_dir))
+      throw mnk::NotFoundError(std::string(scans_dir) + " is not a folder");
+    const auto people = mnk::population::parse_scan_people(mnk::io::read_file_bytes(people_csv), people_csv);
+    mnk::scan::ScanFitOptions so;
+    so.threads = static_cast<int>(o.threads);
+    const mnk::scan::ScanFitter fitter(shared_dir, so);
+    std::function<bool(std::size_t, std::size_t)> progress;
+    if (o.progress)
+      progress = [&](std::size_t done, std::size_t total) { return o.progress("scans", done, total, o.payload) == 0; };
+    const auto s = mnk::population::build_scan_population(fitter, scans_dir, people, output_path, progress);
+    if (out) *out = mnk_population_summary{s.total, 0, s.fitted, s.seconds};
+    const std::string failed_path = std::string(output_path) + ".failed.csv";
+    if (!s.failures.empty()) {
+      std::string csv = "file,message\n";
+      for (const auto& f : s.failures) {
+        std::string m = f.message;
+        for (char& c : m)
+          if (c == '"' || c == '\n') c = '\'';
+        csv += f.file + ",\"" + m + "\"\n";
+      }
+      mnk::io::write_file_bytes(failed_path, csv);
+    } else {
+      std::filesystem::remove(failed_path);
+    }
   });
 }

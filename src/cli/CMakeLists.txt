@@ -9,6 +9,7 @@ add_executable(manikin_cli
   cli_common.cpp
   convert_command.cpp
   eval_command.cpp
+  fit_scan_command.cpp
   generate_batch.cpp
   generate_command.cpp
   generate_support.cpp

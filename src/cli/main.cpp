@@ -18,6 +18,7 @@ int eval_command(const Args& args);
 int spectrum_command(const Args& args);
 int build_command(const Args& args);
 int generate_command(const Args& args);
+int fit_scan_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -39,6 +40,7 @@ const Command kCommands[] = {
     {"eval", cli::eval_command, "accuracy of the baselines on the ANSUR II test split (CSV + Markdown)"},
     {"spectrum", cli::spectrum_command, "the MDS or Laplace-Beltrami shape spectrum of a mesh"},
     {"build", cli::build_command, "build a shape model from a population file"},
+    {"fit-scan", cli::fit_scan_command, "fit the template to a body scan of any topology (mesh or points, mm or m)"},
     {"generate", cli::generate_command, "a body from body sizes (one, or a CSV batch), with requested vs achieved"},
 };
 

@@ -1,10 +1,12 @@
 // manikin population --shared DIR -o FILE [--split train|test|all] [--limit N] [--threads N]
 //                    [--restart] [--density KG_PER_L] [--report PREFIX]
+// manikin population --scans DIR --people people.csv -o FILE [--shared DIR] [--threads N]
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "cli_common.h"
+#include "shared_dir.h"
 #include "manikin/manikin.h"
 
 namespace cli {
@@ -12,8 +14,9 @@ namespace cli {
 int population_command(const Args& args) {
   const std::string usage =
       "manikin population --shared DIR -o FILE [--split train|test|all] [--limit N] [--threads N] [--restart] "
-      "[--density KG_PER_L] [--report PREFIX]";
-  std::string shared, output, report;
+      "[--density KG_PER_L] [--report PREFIX]\n   or: manikin population --scans DIR --people people.csv -o FILE "
+      "[--shared DIR] [--threads N]";
+  std::string shared, output, report, scans, people;
   mnk_population_options o = MNK_POPULATION_OPTIONS_INIT;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -26,12 +29,18 @@ int population_command(const Args& args) {
     if (a == "--help") {
       std::printf("usage: %s\n\nFits every chosen ANSUR II subject and writes the population file. An existing FILE\n"
                   "is resumed (subjects already in it are skipped) unless --restart. --report PREFIX writes\n"
-                  "PREFIX.csv and PREFIX.md, the fit report of the file.\n", usage.c_str());
+                  "PREFIX.csv and PREFIX.md, the fit report of the file.\n"
+                  "With --scans, fits the template to every scan that people.csv lists (header\n"
+                  "file,gender,age[,item...]) and writes the population file of those bodies instead.\n", usage.c_str());
       return kOk;
     } else if (a == "--shared") {
       if (!value(shared)) return usage_error("population", "--shared needs a folder", usage);
     } else if (a == "-o" || a == "--output") {
       if (!value(output)) return usage_error("population", "-o needs a file", usage);
+    } else if (a == "--scans") {
+      if (!value(scans)) return usage_error("population", "--scans needs a folder", usage);
+    } else if (a == "--people") {
+      if (!value(people)) return usage_error("population", "--people needs a CSV file", usage);
     } else if (a == "--report") {
       if (!value(report)) return usage_error("population", "--report needs a path prefix", usage);
     } else if (a == "--split") {
@@ -54,6 +63,23 @@ int population_command(const Args& args) {
     } else {
       return usage_error("population", "unexpected argument '" + a + "'", usage);
     }
+  }
+  if (!scans.empty() || !people.empty()) {
+    if (scans.empty() || people.empty() || output.empty())
+      return usage_error("population", "--scans needs --people and -o", usage);
+    ProgressBar bar;
+    bar.unit = "scans";
+    o.progress = draw_progress;
+    o.payload = &bar;
+    mnk_population_summary s{};
+    const std::string dir = shared_dir(shared);
+    const int rc = mnk_population_from_scans(&s, dir.c_str(), scans.c_str(), people.c_str(), output.c_str(), &o);
+    end_progress(bar);
+    if (rc != MNK_OK) return report_failure("cannot build " + output + " from " + scans);
+    std::printf("%s: %llu of %llu scans fitted in %.1f s\n", output.c_str(), static_cast<unsigned long long>(s.fitted),
+                static_cast<unsigned long long>(s.total), s.seconds);
+    if (s.fitted < s.total) std::printf("the others are listed in %s.failed.csv\n", output.c_str());
+    return kOk;
   }
   if (shared.empty() || output.empty()) return usage_error("population", "needs --shared and -o", usage);
   ProgressBar bar;

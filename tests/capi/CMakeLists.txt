@@ -17,6 +17,8 @@ manikin_add_cmocka(capi_model_test model_test.c)
 set_tests_properties(capi.capi_model_test PROPERTIES FIXTURES_REQUIRED model_file ENVIRONMENT "MANIKIN_TEST_MODEL=${MANIKIN_TEST_MODEL}")
 manikin_add_cmocka(capi_population_test population_test.c)
 manikin_add_cmocka(capi_spectrum_test spectrum_test.c)
+manikin_add_cmocka(capi_scan_test scan_test.c)
+target_link_libraries(capi_scan_test PRIVATE m)
 target_link_libraries(capi_spectrum_test PRIVATE m)
 
 # The small shape model for the synthesis tests (fixture "shape_model_file"), built through

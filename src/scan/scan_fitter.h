@@ -1,0 +1,97 @@
+// Fitting the template to a scan of any topology (thesis ch. 3; docs/scan-fitting.md):
+//   1. the scan's units (mm or m) detected, normals estimated (scan_cloud.h);
+//   2. initial alignment into the body frame: from landmarks, or automatic (alignment.h);
+//   3. the shape space prior: a whole body of the scan's size and build fitted with the
+//      rigid motion (shape_prior.h), optional;
+//   4. rough registration with the embedded deformation graph (deformation_graph.h), optional;
+//   5. fine registration, a non-rigid ICP with normal compatibility and outlier rejection
+//      (fine_registration.h);
+//   6. the result in template topology, in the body frame and in the scan's frame, with the
+//      per-vertex distance to the scan and the share of the template without scan support.
+// A scan that does not fit a standing human (far residuals, most of the template without
+// support) is a failure with a reason, never a silent body.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "body/template.h"
+#include "mesh/tri_mesh.h"
+#include "scan/alignment.h"
+#include "scan/fine_registration.h"
+#include "scan/scan_cloud.h"
+#include "scan/shape_prior.h"
+
+namespace mnk::scan {
+
+struct ScanFitOptions {
+  std::optional<Units> units;            // forced; detected when empty
+  bool shape_prior = true;               // stage 3
+  int prior_samples = 300;               // MakeHuman compositions of the shape space
+  int prior_components = 80;
+  uint64_t prior_seed = 0x5ca9;
+  bool rough = false;                    // stage 4 (needs the tetgen program)
+  std::string tetgen = "tetgen";         // the program, looked up on PATH
+  PriorFitOptions prior;
+  FineOptions fine;
+  // Failure limits: the fit is refused when the median distance of the supported vertices to
+  // the scan exceeds max_median_mm or more than max_unsupported of the template has no scan
+  // support.
+  double max_median_mm = 6.0;
+  double max_unsupported = 0.35;
+  int threads = 2;                       // reader threads when loading the MakeHuman targets
+  // stage, done, total; return false to cancel (CancelledError).
+  std::function<bool(const char* stage, int done, int total)> progress;
+};
+
+struct ScanLandmark {
+  int landmark = -1;         // index into the template's landmarks
+  Eigen::Vector3d position;  // on the scan, file units
+};
+
+struct ScanFit {
+  MatrixX3d body;                  // template topology, body frame (mm, Y up, floor y = 0, faces +Z)
+  MatrixX3d in_scan;               // the same body in the scan's frame, mm
+  Rigid scan_to_body;              // scan frame (mm) -> body frame
+  Units units = Units::Millimetres;
+  bool units_detected = true;
+  std::vector<double> distance;    // #V: distance of each vertex to the nearest scan point, mm
+  std::vector<uint8_t> supported;  // #V: 1 when the vertex had an accepted scan pair at the end
+  double mean_distance = 0, median_distance = 0, p95_distance = 0;  // over supported vertices
+  double unsupported_share = 0;
+  double alignment_distance = 0;   // trimmed mean distance after the initial alignment, mm
+  double seconds = 0;
+  double stage_seconds[4] = {0, 0, 0, 0};  // align, prior, rough, fine
+  bool ok = false;
+  std::string failure;             // why not ok
+  Eigen::VectorXd prior_z;         // shape space coefficients (empty without the prior)
+};
+
+class ScanFitter {
+ public:
+  // Loads the template (and, with the prior, the MakeHuman targets of the shape space) from
+  // shared_dir. Throws what loading throws.
+  ScanFitter(const std::string& shared_dir, ScanFitOptions options);
+  // Uses an existing template and shape space (tests, the evaluation).
+  ScanFitter(body::Template t, std::shared_ptr<const ShapeSpace> space, ScanFitOptions options);
+  ~ScanFitter();
+
+  // Thread-safe. InvalidInputError/RangeError for a scan that cannot be a body (too few
+  // points, units), CancelledError when progress said stop. A fit that fails its limits is
+  // returned with ok = false and the reason.
+  ScanFit fit(const TriMesh& scan, const std::vector<ScanLandmark>& landmarks = {}) const;
+
+  const body::Template& template_body() const { return template_; }
+  const ScanFitOptions& options() const { return options_; }
+  const ShapeSpace* shape_space() const { return space_.get(); }
+
+ private:
+  body::Template template_;
+  std::shared_ptr<const ShapeSpace> space_;
+  ScanFitOptions options_;
+};
+
+}  // namespace mnk::scan

@@ -1,0 +1,139 @@
+// Scan fitting end to end on small, fast cases (the accuracy table comes from
+// bench/scan_fit_eval, not from here): the template fitted to itself, to a rigidly moved copy
+// in metres, to a proxy-mesh virtual scan of another body; and the explicit failures.
+#include <gtest/gtest.h>
+
+#include "body/template.h"
+#include "core/error.h"
+#include "makehuman/proxy_binding.h"
+#include "scan/scan_fitter.h"
+#include "scan/virtual_scan.h"
+#include "support/makehuman_bodies.h"
+#include "support/test_data.h"
+
+namespace mnk::scan {
+namespace {
+
+const body::Template& tmpl() {
+  static const body::Template t = body::load_template(test::shared_dir());
+  return t;
+}
+
+ScanFitOptions no_prior() {
+  ScanFitOptions o;
+  o.shape_prior = false;
+  return o;
+}
+
+double mean_error(const MatrixX3d& A, const MatrixX3d& B) { return (A - B).rowwise().norm().mean(); }
+
+TEST(ScanFitter, TemplateFittedToItselfIsTheTemplate) {
+  const ScanFitter f(tmpl(), nullptr, no_prior());
+  const ScanFit fit = f.fit(tmpl().mesh);
+  ASSERT_TRUE(fit.ok) << fit.failure;
+  EXPECT_EQ(fit.units, Units::Millimetres);
+  EXPECT_LT(mean_error(fit.in_scan, tmpl().mesh.V), 0.2);
+  EXPECT_LT(mean_error(fit.body, tmpl().mesh.V), 0.2);
+  EXPECT_LT(fit.unsupported_share, 0.01);
+}
+
+TEST(ScanFitter, RigidlyMovedCopyInMetres) {
+  VirtualScanOptions o;
+  o.proxy = nullptr;
+  o.points = 0;
+  Rigid m;
+  m.R = (Eigen::AngleAxisd(0.35, Eigen::Vector3d(0.8, 0, 0.6)) * Eigen::AngleAxisd(2.3, Eigen::Vector3d::UnitY()))
+            .toRotationMatrix();
+  m.t = Eigen::Vector3d(400, 100, -250);
+  TriMesh scan = tmpl().mesh;
+  scan.V = m.apply(tmpl().mesh.V) * 0.001;
+  const ScanFitter f(tmpl(), nullptr, no_prior());
+  const ScanFit fit = f.fit(scan);
+  ASSERT_TRUE(fit.ok) << fit.failure;
+  EXPECT_EQ(fit.units, Units::Metres);
+  EXPECT_TRUE(fit.units_detected);
+  EXPECT_LT(mean_error(fit.in_scan, m.apply(tmpl().mesh.V)), 0.5);
+  EXPECT_LT(mean_error(fit.body, tmpl().mesh.V), 0.5);
+}
+
+TEST(ScanFitter, ProxyMeshVirtualScanOfAnotherBody) {
+  // Truth: a MakeHuman body unlike the template (a heavy, muscular male mix); the scan is the
+  // closed 13,290-vertex proxy deformed with it, moved; ~30% of its vertices are new positions.
+  test::MakehumanMacro macro;
+  macro.gender = 1;
+  macro.muscle = 0.8;
+  macro.weight = 0.75;
+  MatrixX3d truth = body::to_body_frame(test::makehuman_body(macro), tmpl());
+  const auto proxy = makehuman::load_proxy(test::shared_dir() + "/data/makehuman-proxies", "male_muscle_13290",
+                                           static_cast<int32_t>(tmpl().mesh.V.rows()));
+  VirtualScanOptions o;
+  o.proxy = &proxy;
+  o.seed = 7;
+  const VirtualScan v = make_virtual_scan(truth, tmpl(), o);
+  const ScanFitter f(tmpl(), nullptr, no_prior());
+  const ScanFit fit = f.fit(v.scan);
+  ASSERT_TRUE(fit.ok) << fit.failure;
+  const double before = mean_error(v.motion.apply(tmpl().mesh.V), v.truth);
+  const double after = mean_error(fit.in_scan, v.truth);
+  EXPECT_GT(before, 10.0);  // the truth is far from the template
+  EXPECT_LT(after, 4.0) << "before " << before;
+}
+
+TEST(ScanFitter, SomethingThatIsNotAStandingHumanFailsWithAReason) {
+  // A 1 m cube's surface points: metres by its size, but no body.
+  TriMesh cube;
+  cube.V.resize(6 * 400, 3);
+  int r = 0;
+  for (int face = 0; face < 6; ++face)
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j) {
+        Eigen::Vector3d p(i / 19.0, j / 19.0, face % 2);
+        std::swap(p[2], p[face / 2]);
+        cube.V.row(r++) = p.transpose();
+      }
+  const ScanFitter f(tmpl(), nullptr, no_prior());
+  const ScanFit fit = f.fit(cube);
+  EXPECT_FALSE(fit.ok);
+  EXPECT_FALSE(fit.failure.empty());
+}
+
+TEST(ScanFitter, RefusesScansThatCannotBeBodies) {
+  const ScanFitter f(tmpl(), nullptr, no_prior());
+  TriMesh few;
+  few.V = tmpl().mesh.V.topRows(40);
+  EXPECT_THROW(f.fit(few), InvalidInputError);
+  TriMesh cm = tmpl().mesh;
+  cm.V *= 0.1;  // centimetres
+  EXPECT_THROW(f.fit(cm), RangeError);
+}
+
+TEST(ScanFitter, ProgressCanCancel) {
+  ScanFitOptions o = no_prior();
+  int calls = 0;
+  o.progress = [&](const char*, int, int) { return ++calls < 3; };
+  const ScanFitter f(tmpl(), nullptr, o);
+  EXPECT_THROW(f.fit(tmpl().mesh), CancelledError);
+  EXPECT_EQ(calls, 3);
+}
+
+TEST(ScanFitter, LandmarksGiveTheAlignment) {
+  Rigid m;
+  m.R = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  m.t = Eigen::Vector3d(10, 20, 30);
+  TriMesh scan = tmpl().mesh;
+  scan.V = m.apply(tmpl().mesh.V);
+  std::vector<ScanLandmark> lms;
+  for (const char* id : {"top_of_head", "crotch", "acromion_l", "acromion_r", "heel_l"}) {
+    const int i = tmpl().landmarks.index(id);
+    lms.push_back({i, m.apply(measure::landmark_position(tmpl().landmarks[static_cast<std::size_t>(i)], tmpl().mesh.V))});
+  }
+  const ScanFitter f(tmpl(), nullptr, no_prior());
+  const ScanFit fit = f.fit(scan, lms);
+  ASSERT_TRUE(fit.ok) << fit.failure;
+  EXPECT_LT(mean_error(fit.in_scan, scan.V), 0.5);
+  lms.resize(2);
+  EXPECT_THROW(f.fit(scan, lms), InvalidInputError);
+}
+
+}  // namespace
+}  // namespace mnk::scan
