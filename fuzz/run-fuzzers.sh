@@ -11,7 +11,7 @@ set -eu
 seconds=${1:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${MANIKIN_FUZZ_BUILD_DIR:-$root/build-fuzz}
-readers="obj ply stl off target model csv ansur population"
+readers="obj ply stl off target model csv ansur population landmarks"
 fuzzers=$readers
 # The synthesis fuzzer needs the ASan build of the whole library: with the sanitizer stages
 # (MANIKIN_SANITIZERS=1, scripts/test.sh) or when asked for (MANIKIN_FUZZ_SYNTH=1).

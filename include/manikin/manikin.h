@@ -23,6 +23,7 @@
 #include "manikin/table.h"
 #include "manikin/tetra.h"
 #include "manikin/adjust.h"
+#include "manikin/scan.h"
 
 #ifdef __cplusplus
 extern "C" {
