@@ -92,15 +92,14 @@ int print_report(const mnk_adjustment* adj, bool json) {
 }  // namespace
 
 int adjust_command(const Args& args) {
-  CLI::App app(
+  CLI::App app = command_app("adjust",
       "Deforms BODY (template topology, e.g. from 'manikin generate' or 'manikin template') so that\n"
       "the tape reads the values given as --ITEM VALUE flags (e.g. --waist-circumference 900\n"
       "--stature 1700; 'manikin measure --list' lists the items), each within --tolerance x its ISO\n"
       "20685 limit, while the other items keep their values (or --free them). The change is the\n"
       "smallest smooth one in a space of the template's low-frequency eigenfunctions, left/right\n"
       "symmetric. A request that cannot be met is reported per item, and the body is not written\n"
-      "unless --allow-partial.",
-      "manikin adjust");
+      "unless --allow-partial.");
   std::string in, out, shared, keep, free_list, soft;
   bool json = false, free_others = false, allow_partial = false, asymmetric = false, no_check = false;
   double tolerance = 0.25;
@@ -110,7 +109,7 @@ int adjust_command(const Args& args) {
   app.add_option("--free", free_list, "items that may change");
   app.add_flag("--free-others", free_others, "items not named may change (default: kept)");
   app.add_option("--soft", soft, "soft targets: ID=WEIGHT,... (residual r costs (WEIGHT r / tolerance)^2)");
-  app.add_option("--tolerance", tolerance, "tolerance as a fraction of each item's ISO limit (default 0.25)");
+  add_number(app, "--tolerance", tolerance, "target tolerance as a fraction of each item's ISO limit (default 0.25)");
   app.add_flag("--allow-partial", allow_partial, "write the body even when a target was missed");
   app.add_flag("--asymmetric", asymmetric, "allow left/right asymmetric changes");
   app.add_flag("--no-intersection-check", no_check, "do not check that the body does not cross itself");
@@ -120,12 +119,7 @@ int adjust_command(const Args& args) {
   // The items are options too, named by the tape: a first pass keeps unknown arguments, the
   // second adds the tape's items and parses again.
   app.allow_extras();
-  std::vector<std::string> rev(args.rbegin(), args.rend());
-  try {
-    app.parse(rev);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto exit = parse_options(app, args)) return *exit;
   mnk_template* t = nullptr;
   mnk_tape* tape = nullptr;
   if (mnk_template_load(&t, shared_dir(shared).c_str()) != MNK_OK || mnk_tape_new(&tape, t, nullptr) != MNK_OK) {
@@ -141,19 +135,14 @@ int adjust_command(const Args& args) {
     mnk_tape_item_info(tape, k, &info);
     ids[k] = info.id;
     if (std::string(info.unit) == "mm" || std::string(info.unit) == "kg")
-      given[k] = app.add_option(flag_of(ids[k]), values[k], std::string("target ") + info.name + " (" + info.unit + ")");
+      given[k] = add_number(app, flag_of(ids[k]), values[k], std::string("target ") + info.name + " (" + info.unit + ")");
   }
   app.allow_extras(false);
   int result = kOk;
   mnk_mesh* body = nullptr;
   mnk_adjuster* adjuster = nullptr;
   mnk_adjustment* adj = nullptr;
-  try {
-    rev.assign(args.rbegin(), args.rend());
-    app.parse(rev);
-  } catch (const CLI::ParseError& e) {
-    result = app.exit(e);
-  }
+  if (const auto exit = parse_options(app, args)) result = *exit;
   std::vector<mnk_adjust_item> items;
   std::map<std::string, double> weights;
   if (result == kOk) {
@@ -161,7 +150,7 @@ int adjust_command(const Args& args) {
       const auto eq = s.find('=');
       double w = 0;
       if (eq == std::string::npos || !parse_double(s.substr(eq + 1), w)) {
-        result = usage_error("adjust", "--soft takes ID=WEIGHT, not '" + s + "'", "manikin adjust --help");
+        result = usage_error("adjust", "--soft takes ID=WEIGHT, not '" + s + "'");
         break;
       }
       weights[s.substr(0, eq)] = w;
@@ -175,14 +164,13 @@ int adjust_command(const Args& args) {
         items.push_back(it);
       }
     if (!weights.empty())
-      result = usage_error("adjust", "--soft names '" + weights.begin()->first + "', which has no target",
-                           "manikin adjust --help");
+      result = usage_error("adjust", "--soft names '" + weights.begin()->first + "', which has no target");
   }
   // Ids of --keep / --free live in these strings (items point into them).
   const std::vector<std::string> kept = split_list(keep), freed = split_list(free_list);
   for (const auto& id : kept) items.push_back({id.c_str(), MNK_ADJUST_KEEP, 0.0, 0.0, 0.0});
   for (const auto& id : freed) items.push_back({id.c_str(), MNK_ADJUST_FREE, 0.0, 0.0, 0.0});
-  if (result == kOk && out.empty()) result = usage_error("adjust", "needs -o OUT", "manikin adjust --help");
+  if (result == kOk && out.empty()) result = usage_error("adjust", "needs -o OUT");
   if (result == kOk && mnk_mesh_read(&body, in.c_str(), nullptr) != MNK_OK) result = report_failure("cannot read " + in);
   mnk_adjuster_options ao = MNK_ADJUSTER_OPTIONS_INIT;
   ao.symmetric = asymmetric ? 0 : 1;
