@@ -50,7 +50,7 @@ class ItemMeasurer {
     return false;
   }
   // Index of item `id`, or -1.
-  int find(const std::string& id) const;
+  virtual int find(const std::string& id) const;
 };
 
 // The standing tape of src/measure.
@@ -60,6 +60,8 @@ class TapeMeasurer final : public ItemMeasurer {
   const std::vector<ItemInfo>& items() const override { return items_; }
   Eigen::Index vertex_count() const override { return n_vertices_; }
   std::vector<ItemValue> measure(const MatrixX3d& V, const std::vector<int>& items) const override;
+  // By id or alias (the protocol table's ANSUR II column ids have the thesis ids as aliases).
+  int find(const std::string& id) const override { return tape_->find_item(id); }
 
  private:
   std::shared_ptr<const measure::Tape> tape_;
