@@ -138,24 +138,39 @@ TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterrup
   ASSERT_EQ(whole.fitted, 24u);
   const std::string want = io::read_file_bytes(reference);
 
-  // 20 kills: the first during setup (it may hit the file's creation), the others after it, at
-  // uniform random times spread so that together they cover about the whole build.
+  // 20 kills: the first during setup (it may hit the file's creation), the others while the
+  // child fits and writes: it reports the end of its setup and each record through a pipe, and
+  // the kill comes after 0 or 1 more records plus a uniform random time of up to 1.5 records,
+  // so that together the kills cover about the whole build, at random points of a record.
   std::mt19937_64 rng(20260417);
-  const double fitting = std::max(total - setup, 1e-3);
-  std::size_t records_seen = 0, torn = 0, kills = 0;
+  const double per_record = std::max(total - setup, 1e-3) / 24;
+  std::size_t records_seen = 0, torn = 0, kills = 0, grew = 0;
   BuildOptions k = small_build(killed);
   for (int trial = 0; trial < 20; ++trial) {
     const double delay = trial == 0 ? std::uniform_real_distribution<double>(0, setup)(rng)
-                                    : setup + std::uniform_real_distribution<double>(0, 2 * fitting / 20)(rng);
+                                    : std::uniform_real_distribution<double>(0, 1.5 * per_record)(rng);
+    const int records_first = trial == 0 ? -1 : static_cast<int>(rng() % 2);
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
     const int status = in_child(
         [&] {
+          ::close(ready[0]);
+          k.progress = [&](std::size_t, std::size_t) {
+            (void)!::write(ready[1], "r", 1);  // after the setup, then after each record
+            return true;
+          };
           build_population(k, model(), standin, standin);
           return 0;
         },
         [&](pid_t pid) {
+          ::close(ready[1]);
+          char byte;
+          for (int n = 0; n <= records_first; ++n)  // the setup, then records_first records
+            if (::read(ready[0], &byte, 1) != 1) break;  // (or the child ended)
           std::this_thread::sleep_for(std::chrono::duration<double>(delay));
           ::kill(pid, SIGKILL);
         });
+    ::close(ready[0]);
     if (WIFSIGNALED(status)) {
       EXPECT_EQ(WTERMSIG(status), SIGKILL);
       ++kills;
@@ -166,6 +181,7 @@ TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterrup
     // Whatever the kill left is an unfinished build or a finished one, never a damaged file.
     try {
       const PopulationFile f = read_population(killed, true);
+      grew += f.records.size() > records_seen;
       records_seen = f.records.size();
     } catch (const CorruptError& e) {
       EXPECT_NE(std::string(e.what()).find("the last record is truncated"), std::string::npos) << e.what();
@@ -188,9 +204,11 @@ TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterrup
   }
   EXPECT_TRUE(io::read_file_bytes(killed) == want) << "the resumed file differs from the uninterrupted one";
   EXPECT_TRUE(dir.others({"reference.mnkp", "killed.mnkp"}).empty());
-  std::printf("kill-resume: 20 trials, %zu killed while running, %zu left a torn last record; setup %.2f s, "
-              "uninterrupted build %.2f s; %zu records before the last resume; final file identical: %s\n",
-              kills, torn, setup, total, records_seen, io::read_file_bytes(killed) == want ? "yes" : "no");
+  std::printf("kill-resume: 20 trials, %zu killed while running, %zu left a torn last record, %zu added records; "
+              "setup %.2f s, uninterrupted build %.2f s; %zu of 24 records before the last resume; final file "
+              "identical: %s\n",
+              kills, torn, grew, setup, total, records_seen, io::read_file_bytes(killed) == want ? "yes" : "no");
+  EXPECT_GE(grew, 5u) << "too few kills landed after a record: the trials did not cover the build";
 }
 
 TEST(PopulationCrashSafety, DiskFullWhileCreatingLeavesNoFile) {
