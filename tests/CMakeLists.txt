@@ -20,6 +20,7 @@ endfunction()
 set(MANIKIN_TEST_SHAPE_MODEL ${PROJECT_BINARY_DIR}/tests/small-shape-model.mnk)
 set(MANIKIN_TEST_SHAPE_POPULATION ${PROJECT_BINARY_DIR}/tests/small-shape-population.mnkp)
 set(MANIKIN_TEST_SHAPE_POPULATION ${MANIKIN_TEST_SHAPE_POPULATION} PARENT_SCOPE)  # bindings/csharp's progress test
+set(MANIKIN_TEST_SHAPE_MODEL ${MANIKIN_TEST_SHAPE_MODEL} PARENT_SCOPE)  # bench/'s synth.resident_memory_stays_flat
 
 add_subdirectory(mesh)
 add_subdirectory(io)
