@@ -59,6 +59,8 @@ TEST(ScanFitter, RigidlyMovedCopyInMetres) {
 TEST(ScanFitter, ProxyMeshVirtualScanOfAnotherBody) {
   // Truth: a MakeHuman body unlike the template (a heavy, muscular male mix); the scan is the
   // closed 13,290-vertex proxy deformed with it, moved; ~30% of its vertices are new positions.
+  // Without the shape prior the fine registration alone cannot reach so far a body (it
+  // rejects the far pairs: the failure test of the no-prior path).
   test::MakehumanMacro macro;
   macro.gender = 1;
   macro.muscle = 0.8;
@@ -70,13 +72,21 @@ TEST(ScanFitter, ProxyMeshVirtualScanOfAnotherBody) {
   o.proxy = &proxy;
   o.seed = 7;
   const VirtualScan v = make_virtual_scan(truth, tmpl(), o);
-  const ScanFitter f(tmpl(), nullptr, no_prior());
+  // A small shape space (16 simple macro mixes of tests/support, not containing the truth)
+  // stands in for the MakeHuman one, which takes seconds to build.
+  std::vector<MatrixX3d> bodies;
+  for (const MatrixX3d& V : test::makehuman_bodies(16)) bodies.push_back(body::to_body_frame(V, tmpl()));
+  ScanFitOptions opt;
+  const ScanFitter f(tmpl(), std::make_shared<ShapeSpace>(shape_space_of(bodies, 8)), opt);
   const ScanFit fit = f.fit(v.scan);
   ASSERT_TRUE(fit.ok) << fit.failure;
   const double before = mean_error(v.motion.apply(tmpl().mesh.V), v.truth);
   const double after = mean_error(fit.in_scan, v.truth);
   EXPECT_GT(before, 10.0);  // the truth is far from the template
   EXPECT_LT(after, 4.0) << "before " << before;
+  const ScanFit alone = ScanFitter(tmpl(), nullptr, no_prior()).fit(v.scan);
+  EXPECT_FALSE(alone.ok);
+  EXPECT_NE(alone.failure.find("no scan support"), std::string::npos) << alone.failure;
 }
 
 TEST(ScanFitter, SomethingThatIsNotAStandingHumanFailsWithAReason) {
