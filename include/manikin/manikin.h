@@ -20,6 +20,9 @@
 #include "manikin/eval.h"
 #include "manikin/spectrum.h"
 #include "manikin/synth.h"
+#include "manikin/table.h"
+#include "manikin/tetra.h"
+#include "manikin/adjust.h"
 #include "manikin/scan.h"
 
 #ifdef __cplusplus

@@ -11,6 +11,9 @@ target_sources(manikin_obj PRIVATE
   render_capi.cpp
   scan_capi.cpp
   reparam_capi.cpp
+  adjust_capi.cpp
   spectrum_capi.cpp
   synth_capi.cpp
+  table_capi.cpp
+  tetra_capi.cpp
 )

@@ -11,6 +11,7 @@ struct mnk_template {
 };
 
 struct mnk_tape {
-  std::unique_ptr<mnk::measure::Tape> tape;
+  std::shared_ptr<const mnk::measure::Tape> tape;  // shared with the adjusters made from it
   std::vector<std::string> iso_names;  // per item, so that item_info can lend C strings
+  std::vector<std::string> aliases;    // per item, space-joined, lent by item_protocol
 };
