@@ -66,9 +66,9 @@ nlohmann::json items_json(const char* shared, const mnk_mesh* body) {
 }  // namespace
 
 int fit_scan_command(const Args& args) {
-  CLI::App app{"Fits the template to a body scan of any topology (mesh or points; PLY, OBJ, STL, OFF; mm or m) "
-               "and writes the body in template topology.",
-               "manikin fit-scan"};
+  CLI::App app = command_app("fit-scan",
+                             "Fits the template to a body scan of any topology (mesh or points; PLY, OBJ, STL, "
+                             "OFF; mm or m) and writes the body in template topology.");
   std::string scan_path, output, landmarks, report, shared, units = "auto", frame = "body";
   bool no_prior = false;
   app.add_option("scan", scan_path, "the scan file")->required();
@@ -80,12 +80,7 @@ int fit_scan_command(const Args& args) {
   app.add_option("--frame", frame, "frame of the output: body (Y up, floor 0, faces +Z) or scan")
       ->check(CLI::IsMember({"body", "scan"}));
   app.add_flag("--no-prior", no_prior, "skip the shape space prior (the template alone)");
-  std::vector<std::string> rev(args.rbegin(), args.rend());
-  try {
-    app.parse(rev);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kOk : kUsage;
-  }
+  if (const auto exit = parse_options(app, args)) return *exit;
 
   shared = shared_dir(shared);
   mnk_scan_fitter_options o = MNK_SCAN_FITTER_OPTIONS_INIT;

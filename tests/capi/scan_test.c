@@ -85,7 +85,7 @@ static void fits_a_moved_copy_and_reports(void **state) {
   assert_int_equal(s.units_detected, 1);
   assert_true(s.mean_distance_mm < 0.5);
   assert_true(s.unsupported_share < 0.01);
-  assert_int_equal(mnk_scan_fit_distances(fit, NULL, 0, &nv), MNK_OK);
+  assert_int_equal(mnk_scan_fit_distances(fit, NULL, 0, &nv), MNK_EBUFS);
   assert_int_equal(nv, 13380);
   d = malloc(nv * sizeof *d);
   sup = malloc(nv);
