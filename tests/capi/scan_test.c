@@ -70,7 +70,7 @@ static void options_init_checks_version(void **state) {
 
 static void fits_a_moved_copy_and_reports(void **state) {
   mnk_scan_fitter *f = new_fitter(NULL, NULL);
-  mnk_mesh *scan = moved_template_in_metres(), *body = NULL, *in_scan = NULL;
+  mnk_mesh *scan = moved_template_in_metres(), *body = NULL, *in_scan = NULL, *bad = NULL;
   mnk_scan_fit *fit = NULL;
   mnk_scan_fit_summary s;
   size_t nv = 0, needed = 0;
@@ -95,7 +95,8 @@ static void fits_a_moved_copy_and_reports(void **state) {
   assert_true(d[100] < 1.0);
   assert_int_equal(mnk_scan_fit_body(fit, MNK_SCAN_FRAME_BODY, &body), MNK_OK);
   assert_int_equal(mnk_scan_fit_body(fit, MNK_SCAN_FRAME_SCAN, &in_scan), MNK_OK);
-  assert_int_equal(mnk_scan_fit_body(fit, 7, &in_scan), MNK_EINVAL);
+  assert_int_equal(mnk_scan_fit_body(fit, 7, &bad), MNK_EINVAL);
+  assert_null(bad);
   V = malloc(3 * nv * sizeof *V);
   W = malloc(3 * nv * sizeof *W);
   assert_int_equal(mnk_mesh_vertices(in_scan, V, 3 * nv, &needed), MNK_OK);
