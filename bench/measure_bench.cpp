@@ -5,7 +5,7 @@
 // Run: build/bench/measure_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "body/joint_points.h"
+#include "body/protocol_tape.h"
 #include "body/template.h"
 #include "measure/tape.h"
 #include "measure/volume.h"
@@ -40,8 +40,8 @@ void BM_MeasureAll29(benchmark::State& state) {
 BENCHMARK(BM_MeasureAll29)->Unit(benchmark::kMillisecond);
 
 const mnk::measure::Tape& protocol_tape() {
-  static const mnk::measure::Tape t(tmpl().mesh.F, tmpl().mesh.V.rows(), mnk::body::protocol_landmarks(tmpl()),
-                                    mnk::measure::protocol_items());
+  static const mnk::measure::Tape t =
+      mnk::body::protocol_tape(tmpl(), mnk::skeleton::load_body_rig(mnk::test::shared_dir()));
   return t;
 }
 

@@ -24,7 +24,7 @@
 #include <thread>
 #include <vector>
 
-#include "body/joint_points.h"
+#include "body/protocol_tape.h"
 #include "body/template.h"
 #include "core/error.h"
 #include "eval/linear_fit.h"
@@ -83,12 +83,12 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kGroups = {
 // The protocol tape's ANSUR II items as the fitter's measurement function (body in dm).
 class ProtocolMeasure {
  public:
-  ProtocolMeasure(std::shared_ptr<const body::Template> t, const std::vector<int>& items, double density)
+  ProtocolMeasure(std::shared_ptr<const body::Template> t, const skeleton::BodyRig& rig, const std::vector<int>& items,
+                  double density)
       : template_(std::move(t)), items_(items) {
     measure::DensityModel d;
     d.kg_per_litre = density;
-    tape_ = std::make_shared<measure::Tape>(template_->mesh.F, template_->mesh.V.rows(),
-                                            body::protocol_landmarks(*template_), measure::protocol_items(), d);
+    tape_ = std::make_shared<measure::Tape>(body::protocol_tape(*template_, rig, d));
   }
   Eigen::VectorXd operator()(const MatrixX3d& V_dm) const {
     const auto r = tape_->measure(body::to_body_frame(V_dm, *template_), items_);
@@ -162,8 +162,9 @@ int main(int argc, char** argv) {
   const std::size_t init_without_stature = index.at("crotchheight");  // the trunk-height group's fit
 
   const makehuman::BodyModel model(shared + "/data/makehuman-hm08", makehuman::fitting_modifiers());
-  const ProtocolMeasure measure_female(tmpl, items, population::kDefaultDensityFemale);
-  const ProtocolMeasure measure_male(tmpl, items, population::kDefaultDensityMale);
+  const skeleton::BodyRig rig = skeleton::load_body_rig(shared);
+  const ProtocolMeasure measure_female(tmpl, rig, items, population::kDefaultDensityFemale);
+  const ProtocolMeasure measure_male(tmpl, rig, items, population::kDefaultDensityMale);
   const fit::FitOptions opt = population::default_fit_options();
   const fit::BodyFitter fitter_female(model, measure_female, fi, opt);
   const fit::BodyFitter fitter_male(model, measure_male, fi, opt);
@@ -183,11 +184,20 @@ int main(int argc, char** argv) {
   std::vector<const io::AnsurSubject*> train;
   for (const auto& s : table.subjects)
     if (split.at(s.id) == io::Split::Train) train.push_back(&s);
-  std::vector<const io::AnsurSubject*> people;
+  std::vector<const io::AnsurSubject*> spread[2];
   std::set<int64_t> chosen;
   for (std::size_t k = 0; k < std::min(n_people, train.size()); ++k) {
-    people.push_back(train[k * train.size() / std::min(n_people, train.size())]);
-    chosen.insert(people.back()->id);
+    const auto* s = train[k * train.size() / std::min(n_people, train.size())];
+    spread[s->male].push_back(s);
+    chosen.insert(s->id);
+  }
+  // Women and men interleaved in their proportion, so that a run cut short is still a sample
+  // of both (the file lists the men first).
+  std::vector<const io::AnsurSubject*> people;
+  for (std::size_t nf = 0, nm = 0; nf + nm < spread[0].size() + spread[1].size();) {
+    const bool take_f = nm == spread[1].size() ||
+                        (nf < spread[0].size() && nf * spread[1].size() <= nm * spread[0].size());
+    people.push_back(take_f ? spread[0][nf++] : spread[1][nm++]);
   }
 
   // OLS per gender and group: the held-out group's items from the fitted items.

@@ -56,7 +56,8 @@ MNK_API int mnk_template_landmark(const mnk_template *tmpl, size_t index, mnk_la
 
 /* The item tables a tape can take. */
 #define MNK_TAPE_TABLE_THESIS   0 /* the 29 items of the anthropometry table (the model's items) */
-#define MNK_TAPE_TABLE_PROTOCOL 1 /* the 93 ANSUR II columns in their postures + the tape-only items */
+#define MNK_TAPE_TABLE_PROTOCOL 1 /* the 93 ANSUR II columns in their postures + the tape-only items;
+                                     reads the rig (data/makehuman-rig) from the template's shared_dir */
 
 #define MNK_TAPE_OPTIONS_VERSION 2
 typedef struct mnk_tape_options {

@@ -6,7 +6,7 @@
 
 #include "capi/guard.h"
 #include "capi/handles.h"
-#include "body/joint_points.h"
+#include "body/protocol_tape.h"
 #include "capi/measure_handles.h"
 #include "manikin/measure.h"
 
@@ -25,6 +25,7 @@ int mnk_template_load(mnk_template** out, const char* shared_dir) {
     require(shared_dir, "shared_dir");
     auto h = std::make_unique<mnk_template>();
     h->t = mnk::body::load_template(shared_dir);
+    h->shared_dir = shared_dir;
     *out = h.release();
   });
 }
@@ -95,9 +96,8 @@ int mnk_tape_new(mnk_tape** out, const mnk_template* tmpl, const mnk_tape_option
                                    "; expected MNK_TAPE_TABLE_THESIS (0) or MNK_TAPE_TABLE_PROTOCOL (1)");
     auto h = std::make_unique<mnk_tape>();
     if (table == MNK_TAPE_TABLE_PROTOCOL)
-      h->tape = std::make_unique<mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(),
-                                                     mnk::body::protocol_landmarks(tmpl->t),
-                                                     mnk::measure::protocol_items(), density);
+      h->tape = std::make_unique<mnk::measure::Tape>(
+          mnk::body::protocol_tape(tmpl->t, mnk::skeleton::load_body_rig(tmpl->shared_dir), density));
     else
       h->tape = std::make_unique<mnk::measure::Tape>(tmpl->t.mesh.F, tmpl->t.mesh.V.rows(), tmpl->t.landmarks,
                                                      mnk::measure::standard_items(), density);

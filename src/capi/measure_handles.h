@@ -2,12 +2,14 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "body/template.h"
 #include "measure/tape.h"
 
 struct mnk_template {
   mnk::body::Template t;
+  std::string shared_dir;  // where it was loaded from: the protocol tape reads the rig there
 };
 
 struct mnk_tape {

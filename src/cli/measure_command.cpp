@@ -130,11 +130,12 @@ int measure_command(const Args& args) {
         if (json) {
           const mnk_item_protocol p = protocol_of(tape, items[k]);
           std::printf("    {\"id\": %s, \"name\": %s, \"unit\": %s, \"ansur\": %s, \"iso_class\": %s, "
-                      "\"iso_limit\": %g, \"posture\": %s, \"instrument\": %s, \"aliases\": %s, \"value\": ",
+                      "\"iso_limit\": %g, \"posture\": %s, \"instrument\": %s, \"aliases\": %s, \"grade\": %s, "
+                      "\"how\": %s, \"value\": ",
                       json_string(info.id).c_str(), json_string(info.name).c_str(), json_string(info.unit).c_str(),
                       json_string(info.ansur_column).c_str(), json_string(info.iso_class).c_str(), info.iso_limit_mm,
                       json_string(p.posture).c_str(), json_string(p.instrument).c_str(),
-                      json_string(p.aliases).c_str());
+                      json_string(p.aliases).c_str(), json_string(p.grade).c_str(), json_string(info.how).c_str());
           if (v.status == MNK_ITEM_OK)
             std::printf("%.3f", v.value);
           else

@@ -109,11 +109,11 @@ Definition without_trunk(Definition d) {
   return d;
 }
 
-// The ear: lateral of tragion - 5 mm, within 35 mm of its height, from 45 mm behind it to 2 mm
+// The ear: lateral of tragion, within 35 mm of its height, from 45 mm behind it to 2 mm
 // in front.
 Box ear_box() {
   Box b;
-  b.lo[0] = B("tragion_l", -5);
+  b.lo[0] = B("tragion_l");
   b.lo[1] = B("tragion_l", -35);
   b.hi[1] = B("tragion_l", 35);
   b.lo[2] = B("tragion_l", -45);
@@ -121,11 +121,12 @@ Box ear_box() {
   return b;
 }
 
-// A horizontal band of the trunk at `level` (+-5 mm), between the x bounds given.
+// A horizontal band of the trunk at `level` (+-20 mm: a few rows of the mesh, so that the
+// extreme front and back vertices near the level are in it), between the x bounds given.
 Box trunk_band(const std::string& level, Bound x_lo, Bound x_hi) {
   Box b;
-  b.lo[1] = B(level, -5);
-  b.hi[1] = B(level, 5);
+  b.lo[1] = B(level, -20);
+  b.hi[1] = B(level, 20);
   b.lo[0] = std::move(x_lo);
   b.hi[0] = std::move(x_hi);
   return b;
@@ -202,7 +203,9 @@ const std::vector<ItemDef>& protocol_items() {
     add("acromialheight", "acromial height", I::Height, standing, anthro, "P", height("acromion_l"),
         "floor to acromion");
     add("acromionradialelength", "acromion-radiale length", I::SegmentLength, standing, caliper, "-",
-        distance("acromion_l", "radiale_l"), "straight distance acromion - radiale");
+        distance("acromion_l", "joint_l_elbow"),
+        "straight distance acromion - elbow joint centre (radiale, the radius head, lies on the elbow's joint "
+        "line)");
     alias("anklecircumference", "ankle_circumference", standing, tape, "P");
     add("axillaheight", "axilla height", I::Height, standing, anthro, "S", height("axilla_l"),
         "floor to the armpit apex");
@@ -234,9 +237,11 @@ const std::vector<ItemDef>& protocol_items() {
         distance("malleolus_med_l", "malleolus_lat_l", Projection::Horizontal),
         "medial to lateral malleolus, projected on the floor");
     add("bitragionchinarc", "bitragion chin arc", I::Head, standing, tape, "-",
-        path({"tragion_l", "supramenton", "tragion_r"}), "surface path tragion -> front of the chin -> tragion");
+        path({"tragion_l", "menton", "tragion_r"}), "surface path tragion -> chin (menton) -> tragion");
     add("bitragionsubmandibulararc", "bitragion submandibular arc", I::Head, standing, tape, "-",
-        path({"tragion_l", "menton", "tragion_r"}), "surface path tragion -> under the chin (menton) -> tragion");
+        path({"tragion_l", "menton", "tragion_r"}),
+        "surface path tragion -> menton -> tragion: the chin arc's path (no landmark marks the chin-neck "
+        "junction it passes under)");
     alias("bizygomaticbreadth", "bizygomatic_breadth", standing, caliper, "P");
     {
       Definition d = without_arms(horizontal_girth("buttock_l"));
@@ -246,7 +251,7 @@ const std::vector<ItemDef>& protocol_items() {
     }
     add("buttockdepth", "buttock depth", I::Depth, standing, caliper, "-",
         breadth(Axis::Z, trunk_band("buttock_point", B("trochanterion_r"), B("trochanterion_l"))),
-        "front-to-back extent of the trunk within 5 mm of the buttocks' rearmost point's height");
+        "front-to-back extent of the trunk within 20 mm of the buttocks' rearmost point's height");
     add("buttockheight", "buttock height", I::Height, standing, anthro, "-", height("buttock_point"),
         "floor to the rearmost point of the buttocks");
     add("buttockkneelength", "buttock-knee length", I::SegmentLength, seated, anthro, "P1",
@@ -267,20 +272,21 @@ const std::vector<ItemDef>& protocol_items() {
         "floor to cervicale");
     add("chestbreadth", "chest breadth", I::Breadth, standing, caliper, "-",
         breadth(Axis::X, trunk_band("bust_point_l", B("axilla_r", -20), B("axilla_l", 20))),
-        "left-right extent of the trunk within 5 mm of bust point height, up to 20 mm lateral of the armpits");
+        "left-right extent of the trunk within 20 mm of bust point height, up to 20 mm lateral of the armpits");
     alias("chestcircumference", "chest_circumference", standing, tape, "P");
     add("chestdepth", "chest depth", I::Depth, standing, caliper, "-",
         breadth(Axis::Z, trunk_band("bust_point_l", B("axilla_r", -20), B("axilla_l", 20))),
-        "front-to-back extent of the trunk within 5 mm of bust point height");
+        "front-to-back extent of the trunk within 20 mm of bust point height");
     add("chestheight", "chest height", I::Height, standing, anthro, "P1", height("bust_point_l"),
         "floor to the chest (bust) point");
     alias("crotchheight", "crotch_height", standing, anthro, "P");
     add("crotchlengthomphalion", "crotch length (omphalion)", I::SegmentLength, standing, tape, "-",
-        with(path({"omphalion", "crotch", "buttock_point"}), {seg(1, "buttock_point", "omphalion", 1)}),
-        "surface path omphalion -> crotch -> buttock point, + buttock point up to omphalion height (y)");
+        with(path({"omphalion", "crotch", "buttock_l"}), {seg(1, "buttock_l", "omphalion", 1)}),
+        "surface path omphalion -> crotch -> over the buttock (its rearmost point), + from there up to omphalion "
+        "height (y)");
     add("crotchlengthposterioromphalion", "crotch length, posterior (omphalion)", I::SegmentLength, standing, tape,
-        "-", with(path({"crotch", "buttock_point"}), {seg(1, "buttock_point", "omphalion", 1)}),
-        "surface path crotch -> buttock point, + buttock point up to omphalion height (y)");
+        "-", with(path({"crotch", "buttock_l"}), {seg(1, "buttock_l", "omphalion", 1)}),
+        "surface path crotch -> over the buttock (its rearmost point), + from there up to omphalion height (y)");
     add("earbreadth", "ear breadth", I::Head, standing, caliper, "-", breadth(Axis::Z, ear_box()),
         "front-to-back extent of the ear (lateral of tragion - 5 mm, within 35 mm of its height)");
     add("earlength", "ear length", I::Head, standing, caliper, "-", breadth(Axis::Y, ear_box()),
@@ -323,9 +329,10 @@ const std::vector<ItemDef>& protocol_items() {
         "largest hull girth of the forearm perpendicular to its axis, 20 mm below the elbow joint to 120 mm above "
         "the wrist joint");
     add("forearmforearmbreadth", "forearm-forearm breadth", I::Breadth, "seated_elbow_flexed", caliper, "S",
-        chain({seg(1, "joint_r_shoulder", "joint_l_shoulder", 0), seg(1, "joint_l_elbow", "radiale_l"),
-               seg(1, "joint_r_elbow", "radiale_r")}),
-        "upper arms hanging, forearms forward: shoulder joint breadth (x) + elbow joint to radiale, both sides");
+        with(breadth(Axis::X, trunk_band("omphalion", B("acromion_r"), B("acromion_l"))),
+             {seg(1, "humeral_epicondyle_med_l", "radiale_l"), seg(1, "humeral_epicondyle_med_r", "radiale_r")}),
+        "upper arms hanging against the trunk, forearms forward: the trunk's breadth at omphalion height (where "
+        "the elbows rest) + each elbow's breadth (medial epicondyle - radiale)");
     add("forearmhandlength", "forearm-hand length", I::SegmentLength, elbow, caliper, "-",
         chain({seg(1, "olecranon_l", "joint_l_elbow"), seg(1, "joint_l_elbow", "joint_l_hand"),
                seg(1, "joint_l_hand", "dactylion_l")}),
@@ -416,8 +423,9 @@ const std::vector<ItemDef>& protocol_items() {
         "patella)");
     alias("mentonsellionlength", "face_length", standing, caliper, "P");
     add("neckcircumference", "neck circumference", I::SmallGirth, standing, tape, "-",
-        limb_girth(mean({"joint_neck", "joint_head"}), "joint_neck", "joint_head"),
-        "hull girth of the neck perpendicular to its axis (neck joint -> head joint), halfway up");
+        limb_girth(mean({"joint_neck", "joint_neck", "joint_head"}), "joint_neck", "joint_head"),
+        "hull girth of the neck perpendicular to its axis (neck joint -> head joint), a third of the way up (below "
+        "the jaw)");
     alias("neckcircumferencebase", "neck_base_circumference", standing, tape, "P");
     add("overheadfingertipreachsitting", "overhead fingertip reach, sitting", I::SegmentLength, "seated_arm_raised",
         anthro, "-",
@@ -431,7 +439,8 @@ const std::vector<ItemDef>& protocol_items() {
         with(height("joint_l_knee"), {seg(-1, "knee_crease_l", "joint_l_knee", 2)}),
         "shank vertical, thigh horizontal: knee joint above the floor - knee joint to the back of the knee (z)");
     add("radialestylionlength", "radiale-stylion length", I::SegmentLength, standing, caliper, "-",
-        distance("radiale_l", "wrist_radial_l"), "straight distance radiale - stylion");
+        distance("joint_l_elbow", "joint_l_hand"),
+        "straight distance elbow - wrist joint centres (radiale and stylion are the radius' ends at those joints)");
     {
       Definition d = horizontal_girth("acromion_l", -60);
       d.hull_all = true;
@@ -497,9 +506,8 @@ const std::vector<ItemDef>& protocol_items() {
     alias("weightkg", "weight", standing, "scale", "P1");
     v.back().ansur_scale = 0.1;
     add("wristcircumference", "wrist circumference", I::SmallGirth, standing, tape, "-",
-        searched_limb_girth(P("joint_l_hand"), "joint_l_elbow", "joint_l_hand", Search::Min, B("joint_l_hand", -50),
-                            B("joint_l_hand", -5)),
-        "smallest hull girth of the forearm perpendicular to its axis within 50 mm above the wrist joint");
+        limb_girth(P("joint_l_hand"), "joint_l_elbow", "joint_l_hand", -10),
+        "hull girth of the forearm perpendicular to its axis 10 mm above the wrist joint (the styloid level)");
     add("wristheight", "wrist height", I::Height, standing, anthro, "-",
         with(height("joint_l_shoulder"), {seg(-1, "joint_l_shoulder", "joint_l_elbow"),
                                           seg(-1, "joint_l_elbow", "joint_l_hand")}),
@@ -508,7 +516,6 @@ const std::vector<ItemDef>& protocol_items() {
     // The body parts each girth and breadth takes (with the rig's part labels).
     const std::map<std::string, std::vector<std::string>> parts = {
         {"abdominalextensiondepthsitting", {"torso"}},
-        {"anklecircumference", {"shank_l", "foot_l"}},
         {"balloffootcircumference", {"foot_l"}},
         {"bicepscircumferenceflexed", {"upper_arm_l", "shoulder_l"}},
         {"buttockcircumference", kHips},
@@ -521,7 +528,6 @@ const std::vector<ItemDef>& protocol_items() {
         {"earlength", {"head"}},
         {"earprotrusion", {"head"}},
         {"forearmcircumferenceflexed", {"forearm_l"}},
-        {"handcircumference", {"hand_l"}},
         {"heelanklecircumference", {"foot_l", "shank_l"}},
         {"heelbreadth", {"foot_l"}},
         {"hipbreadth", kHips},
@@ -533,6 +539,7 @@ const std::vector<ItemDef>& protocol_items() {
         {"waistbreadth", {"torso"}},
         {"waistcircumference", {"torso"}},
         {"waistdepth", {"torso"}},
+        {"forearmforearmbreadth", {"torso"}},
         {"wristcircumference", {"forearm_l", "hand_l"}},
     };
     for (auto& it : v) {

@@ -146,7 +146,18 @@ struct detail::TapeImpl {
       if (!d.loop_region.lo[a].point.landmarks.empty()) r.loop_lo[a] = ref(d.loop_region.lo[a].point, item.id, r);
       if (!d.loop_region.hi[a].point.landmarks.empty()) r.loop_hi[a] = ref(d.loop_region.hi[a].point, item.id, r);
     }
-    for (const auto& [s0, s1] : d.excluded_segments) r.excluded.emplace_back(ref(s0, item.id, r), ref(s1, item.id, r));
+    if (!d.parts.empty() && (d.kind == Kind::Girth || d.kind == Kind::Breadth) && !vertex_bit.empty()) {
+      for (const auto& name : d.parts) {
+        const auto at = std::find(parts.names.begin(), parts.names.end(), name);
+        if (at == parts.names.end())
+          throw NotFoundError("item " + item.id + " names body part '" + name + "', which the part labels lack");
+        r.part_mask |= 1u << (at - parts.names.begin());
+      }
+    }
+    // With part labels the parts keep other limbs out; the excluded segments (and the landmarks
+    // they need) are the fallback of a tape without labels.
+    if (!r.part_mask)
+      for (const auto& [s0, s1] : d.excluded_segments) r.excluded.emplace_back(ref(s0, item.id, r), ref(s1, item.id, r));
     for (const auto& sg : d.segments) {
       if ((sg.sign != 1 && sg.sign != -1) || sg.axis < -1 || sg.axis > 2)
         throw InvalidInputError("item " + item.id + ": a segment needs sign +-1 and axis -1, 0, 1 or 2");
@@ -192,14 +203,6 @@ struct detail::TapeImpl {
         break;
       default:
         break;
-    }
-    if (!d.parts.empty() && (d.kind == Kind::Girth || d.kind == Kind::Breadth) && !vertex_bit.empty()) {
-      for (const auto& name : d.parts) {
-        const auto at = std::find(parts.names.begin(), parts.names.end(), name);
-        if (at == parts.names.end())
-          throw NotFoundError("item " + item.id + " names body part '" + name + "', which the part labels lack");
-        r.part_mask |= 1u << (at - parts.names.begin());
-      }
     }
     std::sort(r.surface_landmarks.begin(), r.surface_landmarks.end());
     r.surface_landmarks.erase(std::unique(r.surface_landmarks.begin(), r.surface_landmarks.end()),
@@ -539,6 +542,7 @@ ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r) {
   switch (item.def.kind) {
     case Kind::Height:
     case Kind::Distance:
+    case Kind::Breadth:
     case Kind::SurfacePath:
     case Kind::SeatedHeight:
       res = plus_segments(std::move(res), b, item.def, r);

@@ -14,7 +14,7 @@ set_tests_properties(cli_template PROPERTIES FIXTURES_SETUP template_obj)
 set_tests_properties(cli_measure cli_measure_items cli_measure_unknown_item cli_render PROPERTIES FIXTURES_REQUIRED template_obj)
 set_tests_properties(cli_template cli_measure cli_measure_items cli_measure_unknown_item cli_render PROPERTIES
                      ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
-set_tests_properties(cli_measure PROPERTIES PASS_REGULAR_EXPRESSION "\"id\": \"stature\", \"name\": \"stature\", \"unit\": \"mm\", \"ansur\": \"stature\", \"iso_class\": \"height\", \"iso_limit\": 4, \"posture\": \"standing\", \"instrument\": \"anthropometer\", \"aliases\": \"\", \"value\": 1665\\.89")
+set_tests_properties(cli_measure PROPERTIES PASS_REGULAR_EXPRESSION "\"id\": \"stature\", \"name\": \"stature\", \"unit\": \"mm\", \"ansur\": \"stature\", \"iso_class\": \"height\", \"iso_limit\": 4, \"posture\": \"standing\", \"instrument\": \"anthropometer\", \"aliases\": \"\", \"grade\": \"P\", \"how\": \"floor to the top of the head\", \"value\": 1665\\.89")
 set_tests_properties(cli_measure_items PROPERTIES PASS_REGULAR_EXPRESSION "weightkg +54\\.9 kg")
 set_tests_properties(cli_measure_unknown_item PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_measure_list COMMAND manikin_cli measure --list --table thesis)

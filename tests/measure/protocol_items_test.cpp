@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "body/joint_points.h"
+#include "body/protocol_tape.h"
 #include "body/template.h"
 #include "io/ansur_table.h"
 #include "manikin/manikin.h"
@@ -63,7 +64,7 @@ mnk::TriMesh cylinder() { return mnk::test::elliptic_cylinder(100, 100, 64, 10, 
 
 std::vector<Landmark> corners(const mnk::TriMesh& m) {
   return {virtual_near(m, "a", {100, 0, 0}), virtual_near(m, "b", {-100, 0, 0}),
-          virtual_near(m, "c", {-100, 300, 0}), virtual_near(m, "mid", {-100, 150, 0})};
+          virtual_near(m, "c", {-100, 300, 0}), virtual_near(m, "mid", {-100, 120, 0})};  // unstaggered rows
 }
 
 TEST(ProtocolKinds, ChainAddsAndSubtractsSegments) {
@@ -95,7 +96,7 @@ TEST(ProtocolKinds, HeightPlusSegments) {
   it.def.segments = {seg(-1, "b", "mid")};
   const auto r = measure_one(m, corners(m), it);
   ASSERT_EQ(r.status, ItemStatus::Ok) << r.message;
-  EXPECT_NEAR(r.value, 300 - 150, 1e-9);
+  EXPECT_NEAR(r.value, 300 - 120, 1e-9);
 }
 
 TEST(ProtocolKinds, SeatedHeightIsHeightAboveTheHipPlusTheSeatDepth) {
@@ -106,10 +107,10 @@ TEST(ProtocolKinds, SeatedHeightIsHeightAboveTheHipPlusTheSeatDepth) {
   it.def.points = {PointRef{{"c"}}, PointRef{{"mid"}}};
   // The seat region: the bottom rows; its least z is -100 (the cylinder's back).
   it.def.region.hi[1] = Bound{PointRef{{"a"}}, 40};
-  // hip = "mid" (x -100, y 150, z 0): c.y - hip.y + (hip.z - (-100)) = 150 + 100.
+  // hip = "mid" (x -100, y 120, z 0): c.y - hip.y + (hip.z - (-100)) = 180 + 100.
   const auto r = measure_one(m, L, it);
   ASSERT_EQ(r.status, ItemStatus::Ok) << r.message;
-  EXPECT_NEAR(r.value, 150 + 100, 0.5);
+  EXPECT_NEAR(r.value, 180 + 100, 1e-9);
 }
 
 TEST(ProtocolKinds, GirthNormalToATiltedLimbIsItsCircumference) {
@@ -228,8 +229,12 @@ struct Template : testing::Test {
     static const mnk::body::Template tt = mnk::body::load_template(mnk::test::shared_dir());
     return tt;
   }
+  static const mnk::skeleton::BodyRig& rig() {
+    static const auto r = mnk::skeleton::load_body_rig(mnk::test::shared_dir());
+    return r;
+  }
   static const Tape& tape() {
-    static const Tape tp(t().mesh.F, t().mesh.V.rows(), mnk::body::protocol_landmarks(t()), protocol_items());
+    static const Tape tp = mnk::body::protocol_tape(t(), rig());
     return tp;
   }
 };
@@ -313,7 +318,8 @@ TEST_F(Template, LeftAndRightAgree) {
     items.push_back(m);
   }
   ASSERT_GE(items.size(), 120u);
-  const Tape tp(t().mesh.F, t().mesh.V.rows(), mnk::body::protocol_landmarks(t()), items);
+  const Tape tp(t().mesh.F, t().mesh.V.rows(), mnk::body::protocol_landmarks(t()), items, {},
+                mnk::body::part_labels(rig().parts));
   const auto r = tp.measure(t().mesh.V);
   for (std::size_t k = 0; k < items.size(); k += 2) {
     ASSERT_EQ(r.results[k].status, ItemStatus::Ok) << items[k].id;
@@ -325,15 +331,13 @@ TEST_F(Template, LeftAndRightAgree) {
 }
 
 TEST_F(Template, AnItemTheBodyCannotProvideSaysWhyAndTheOthersStand) {
-  // Collapse the left hand onto its wrist joint: its faces have no area, so the hand items
-  // cannot be taken; the rest of the body is untouched.
+  // Collapse the left hand (the rig's hand_l part) onto its wrist joint: its faces have no
+  // area, so the items on its landmarks cannot be taken; the items elsewhere stand.
   mnk::MatrixX3d V = t().mesh.V;
   const auto L = tape().landmark_positions(V);
   const Eigen::RowVector3d wrist = L.row(tape().landmarks().index("joint_l_hand"));
-  const Eigen::RowVector3d elbow = L.row(tape().landmarks().index("joint_l_elbow"));
-  const Eigen::RowVector3d axis = (wrist - elbow).normalized();
   for (Eigen::Index v = 0; v < V.rows(); ++v)
-    if ((V.row(v) - wrist).dot(axis) > 10 && (V.row(v) - wrist).norm() < 250) V.row(v) = wrist;
+    if (rig().parts.vertex_part[static_cast<std::size_t>(v)] == mnk::skeleton::BodyPart::HandL) V.row(v) = wrist;
   const auto r = tape().measure(V);
   for (const char* id : {"handlength", "handbreadth", "handcircumference"}) {
     const int k = tape().find_item(id);
@@ -341,7 +345,7 @@ TEST_F(Template, AnItemTheBodyCannotProvideSaysWhyAndTheOthersStand) {
     EXPECT_TRUE(std::isnan(r.results[static_cast<std::size_t>(k)].value)) << id;
     EXPECT_FALSE(r.results[static_cast<std::size_t>(k)].message.empty()) << id;
   }
-  for (const char* id : {"stature", "chestcircumference", "footlength", "headcircumference"})
+  for (const char* id : {"stature", "waistcircumference", "footlength", "headcircumference", "sittingheight"})
     EXPECT_EQ(r.results[static_cast<std::size_t>(tape().find_item(id))].status, ItemStatus::Ok) << id;
 }
 
@@ -349,7 +353,8 @@ TEST_F(Template, TextFormReadsBackToTheSameMeasurements) {
   const std::string text = format_items(protocol_items());
   const auto parsed = parse_items(text, "protocol");
   EXPECT_EQ(format_items(parsed), text);
-  const Tape again(t().mesh.F, t().mesh.V.rows(), mnk::body::protocol_landmarks(t()), parsed);
+  const Tape again(t().mesh.F, t().mesh.V.rows(), mnk::body::protocol_landmarks(t()), parsed, {},
+                   mnk::body::part_labels(rig().parts));
   const auto a = tape().measure(t().mesh.V), b = again.measure(t().mesh.V);
   for (std::size_t k = 0; k < a.results.size(); ++k) EXPECT_EQ(a.results[k].value, b.results[k].value) << k;
   // The thesis items' text has none of the new keys: a model file written before reads the same.

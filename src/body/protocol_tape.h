@@ -1,0 +1,18 @@
+// The tape of the protocol table (measure::protocol_items) for the template topology: the
+// protocol landmarks and the rig's body part of each vertex, so that girths and breadths take
+// only their own parts (the chest girth never an arm, a thigh girth never the other thigh).
+#pragma once
+
+#include "body/template.h"
+#include "measure/tape.h"
+#include "skeleton/body_rig.h"
+
+namespace mnk::body {
+
+// The rig's vertex parts as the tape's part labels (names as skeleton::body_part_name).
+measure::PartLabels part_labels(const skeleton::BodyPartMap& parts);
+
+// InvalidInputError when the rig's vertex count is not the template's.
+measure::Tape protocol_tape(const Template& t, const skeleton::BodyRig& rig, measure::DensityModel density = {});
+
+}  // namespace mnk::body
