@@ -104,7 +104,8 @@ struct Definition {
   // Girth: +1 keeps the part of the loop with x >= 0, -1 the part with x <= 0, closing it along
   // the mid-sagittal plane (two touching thighs slice as one loop; a tape goes between them).
   int clip_side = 0;
-  // Added to the value of a Height, Distance, SurfacePath, Chain or SeatedHeight item.
+  // Added to the value of a Height, Distance, Breadth, SurfacePath or SeatedHeight item; the
+  // whole value of a Chain.
   std::vector<Segment> segments;
   // Girth: the hull of every loop of the plane, not just the one nearest the anchor (a tape
   // around the shoulders and both upper arms).
