@@ -107,6 +107,8 @@ int measure_command(const Args& args) {
                            {"posture", p.posture},
                            {"instrument", p.instrument},
                            {"aliases", p.aliases},
+                           {"grade", p.grade},
+                           {"how", info.how},
                            {"value", json_number(v.status == MNK_ITEM_OK ? v.value : NAN)},
                            {"status", mnk_item_status_string(v.status)},
                            {"message", v.message}});
