@@ -78,6 +78,23 @@ namespace Manikin.Interop {
     internal const uint MNK_SYNTH_REQUEST_VERSION = 1;
     internal const uint MNK_TAPE_OPTIONS_VERSION = 1;
     internal const uint MNK_WRITE_OPTIONS_VERSION = 1;
+    internal const uint MNK_ADJUSTER_OPTIONS_VERSION = 1;
+    internal const uint MNK_ADJUST_REQUEST_VERSION = 1;
+    internal const uint MNK_ADJUST_SUMMARY_VERSION = 1;
+    internal const uint MNK_ADJUST_ITEM_REPORT_VERSION = 1;
+    internal const int MNK_TAPE_TABLE_THESIS = 0;
+    internal const int MNK_TAPE_TABLE_PROTOCOL = 1;
+    internal const uint MNK_ITEM_PROTOCOL_VERSION = 1;
+    internal const int MNK_SCAN_UNITS_AUTO = 0;
+    internal const int MNK_SCAN_UNITS_MM = 1;
+    internal const int MNK_SCAN_UNITS_M = 2;
+    internal const uint MNK_SCAN_FITTER_OPTIONS_VERSION = 1;
+    internal const int MNK_SCAN_FRAME_BODY = 0;
+    internal const int MNK_SCAN_FRAME_SCAN = 1;
+    internal const uint MNK_SCAN_FIT_SUMMARY_VERSION = 1;
+    internal const int MNK_TETRA_MIN_QUALITY = 1;
+    internal const int MNK_TETRA_DEFAULT_QUALITY = 2;
+    internal const uint MNK_TETRA_OPTIONS_VERSION = 1;
 
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
     internal static extern IntPtr mnk_error_last();
@@ -325,6 +342,102 @@ namespace Manikin.Interop {
     internal static extern int mnk_version_number();
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
     internal static extern IntPtr mnk_build_info();
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_mesh_warning_count(MeshHandle mesh);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_mesh_warning(MeshHandle mesh, UIntPtr index, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_tape_item_protocol(TapeHandle tape, UIntPtr index, ref mnk_item_protocol @out);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_population_from_scans(out mnk_population_summary @out, byte[] shared_dir, byte[] scans_dir, byte[] people_csv, byte[] output_path, ref mnk_population_options options);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_table_read(out TableHandle @out, byte[] path);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_table_parse(out TableHandle @out, byte[] bytes, UIntPtr size, byte[] name);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern void mnk_table_free(IntPtr table);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_table_record_count(TableHandle table);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_table_field_count(TableHandle table, UIntPtr record);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern IntPtr mnk_table_field(TableHandle table, UIntPtr record, UIntPtr field);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern ulong mnk_table_line(TableHandle table, UIntPtr record);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern ulong mnk_table_column(TableHandle table, UIntPtr record, UIntPtr field);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_tetra_options_init(ref mnk_tetra_options opts, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_tetrahedralize(out TetmeshHandle @out, MeshHandle surface, ref mnk_tetra_options opts);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern void mnk_tetmesh_free(IntPtr mesh);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_tetmesh_vertex_count(TetmeshHandle mesh);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_tetmesh_tet_count(TetmeshHandle mesh);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_tetmesh_boundary_face_count(TetmeshHandle mesh);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_tetmesh_vertices(TetmeshHandle mesh, [Out] double[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_tetmesh_tets(TetmeshHandle mesh, [Out] int[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_tetmesh_boundary_faces(TetmeshHandle mesh, [Out] int[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern double mnk_tetmesh_volume(TetmeshHandle mesh);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_tetmesh_write(TetmeshHandle mesh, byte[] path);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjuster_options_init(ref mnk_adjuster_options opts, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjuster_new(out AdjusterHandle @out, TemplateHandle tmpl, TapeHandle tape, ref mnk_adjuster_options opts);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern void mnk_adjuster_free(IntPtr adjuster);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjust_request_init(ref mnk_adjust_request req, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjust_mesh(out AdjustmentHandle @out, AdjusterHandle adjuster, MeshHandle body, ref mnk_adjust_request req);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern void mnk_adjustment_free(IntPtr adjustment);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjustment_reached(AdjustmentHandle adjustment);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjustment_mesh(out MeshHandle @out, AdjustmentHandle adjustment);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjust_summary_init(ref mnk_adjust_summary summary, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjustment_summary(AdjustmentHandle adjustment, ref mnk_adjust_summary @out);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern IntPtr mnk_adjustment_problem(AdjustmentHandle adjustment, UIntPtr index);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_adjustment_item_count(AdjustmentHandle adjustment);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjust_item_report_init(ref mnk_adjust_item_report report, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_adjustment_item(AdjustmentHandle adjustment, UIntPtr index, ref mnk_adjust_item_report @out);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_scan_fitter_options_init(ref mnk_scan_fitter_options opts, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_scan_fitter_new(out ScanFitterHandle @out, byte[] shared_dir, ref mnk_scan_fitter_options opts);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern void mnk_scan_fitter_free(IntPtr fitter);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_scan_landmarks_read(ScanFitterHandle fitter, byte[] path, [Out] mnk_scan_landmark[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_scan_fitter_fit(ScanFitterHandle fitter, MeshHandle scan, mnk_scan_landmark[] landmarks, UIntPtr n_landmarks, out ScanFitHandle @out);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern void mnk_scan_fit_free(IntPtr fit);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_scan_fit_body(ScanFitHandle fit, int frame, out MeshHandle @out);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_scan_fit_summary_init(ref mnk_scan_fit_summary summary, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_scan_fit_get_summary(ScanFitHandle fit, ref mnk_scan_fit_summary summary);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_scan_fit_distances(ScanFitHandle fit, [Out] double[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_scan_fit_support(ScanFitHandle fit, [Out] byte[] buffer, UIntPtr capacity, out UIntPtr needed);
   }
 
   [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
@@ -632,6 +745,110 @@ namespace Manikin.Interop {
     [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] position;
   }
 
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_item_protocol {
+    public uint version;
+    public IntPtr posture;
+    public IntPtr instrument;
+    public IntPtr aliases;
+    public IntPtr grade;
+    public double ansur_scale;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_tetra_options {
+    public uint version;
+    public double quality;
+    public double max_volume;
+    public int keep_surface;
+    public double timeout_seconds;
+    public IntPtr program;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_adjuster_options {
+    public uint version;
+    public int eigenfunctions;
+    public int symmetric;
+    public int energy_order;
+    public double max_energy;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_adjust_item {
+    public IntPtr id;
+    public int mode;
+    public double value;
+    public double weight;
+    public double tolerance;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_adjust_request {
+    public uint version;
+    public IntPtr items;
+    public UIntPtr item_count;
+    public int unnamed;
+    public double tolerance_fraction;
+    public int max_iterations;
+    public int check_intersections;
+    public int allow_partial;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_adjust_summary {
+    public uint version;
+    public int reached;
+    public int iterations;
+    public double energy;
+    public int energy_bounded;
+    public double max_displacement_mm;
+    public double rms_displacement_mm;
+    public int intersections_introduced;
+    public UIntPtr problem_count;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_adjust_item_report {
+    public uint version;
+    public IntPtr id;
+    public int mode;
+    public double target;
+    public double before;
+    public double after;
+    public double tolerance;
+    public double weight;
+    public int reached;
+    public IntPtr note;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_scan_fitter_options {
+    public uint version;
+    public int units;
+    public int shape_prior;
+    public uint prior_components;
+    public int rough_registration;
+    public IntPtr tetgen_program;
+    public double max_median_mm;
+    public double max_unsupported;
+    public uint threads;
+    public IntPtr progress;
+    public IntPtr payload;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_scan_landmark {
+    public UIntPtr landmark;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] position;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_scan_fit_summary {
+    public uint version;
+    public int ok;
+    public int units;
+    public int units_detected;
+    public double mean_distance_mm;
+    public double median_distance_mm;
+    public double p95_distance_mm;
+    public double unsupported_share;
+    public double alignment_distance_mm;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] scan_to_body;
+    public double seconds;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 240)] public byte[] failure;
+  }
   internal sealed class BodyHandle : SafeHandle {
     internal BodyHandle() : base(IntPtr.Zero, true) {}
     public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
@@ -686,5 +903,35 @@ namespace Manikin.Interop {
     internal TemplateHandle() : base(IntPtr.Zero, true) {}
     public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
     protected override bool ReleaseHandle() { Native.mnk_template_free(handle); return true; }
+  }
+  internal sealed class AdjusterHandle : SafeHandle {
+    internal AdjusterHandle() : base(IntPtr.Zero, true) {}
+    public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+    protected override bool ReleaseHandle() { Native.mnk_adjuster_free(handle); return true; }
+  }
+  internal sealed class AdjustmentHandle : SafeHandle {
+    internal AdjustmentHandle() : base(IntPtr.Zero, true) {}
+    public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+    protected override bool ReleaseHandle() { Native.mnk_adjustment_free(handle); return true; }
+  }
+  internal sealed class ScanFitHandle : SafeHandle {
+    internal ScanFitHandle() : base(IntPtr.Zero, true) {}
+    public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+    protected override bool ReleaseHandle() { Native.mnk_scan_fit_free(handle); return true; }
+  }
+  internal sealed class ScanFitterHandle : SafeHandle {
+    internal ScanFitterHandle() : base(IntPtr.Zero, true) {}
+    public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+    protected override bool ReleaseHandle() { Native.mnk_scan_fitter_free(handle); return true; }
+  }
+  internal sealed class TableHandle : SafeHandle {
+    internal TableHandle() : base(IntPtr.Zero, true) {}
+    public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+    protected override bool ReleaseHandle() { Native.mnk_table_free(handle); return true; }
+  }
+  internal sealed class TetmeshHandle : SafeHandle {
+    internal TetmeshHandle() : base(IntPtr.Zero, true) {}
+    public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+    protected override bool ReleaseHandle() { Native.mnk_tetmesh_free(handle); return true; }
   }
 }

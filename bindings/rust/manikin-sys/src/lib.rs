@@ -68,6 +68,12 @@ opaque! {
     mnk_synth,
     mnk_tape,
     mnk_template,
+    mnk_adjuster,
+    mnk_adjustment,
+    mnk_scan_fit,
+    mnk_scan_fitter,
+    mnk_table,
+    mnk_tetmesh,
 }
 
 c_constants! {
@@ -133,6 +139,23 @@ c_constants! {
     MNK_SYNTH_REQUEST_VERSION: u32 = 1;
     MNK_TAPE_OPTIONS_VERSION: u32 = 1;
     MNK_WRITE_OPTIONS_VERSION: u32 = 1;
+    MNK_ADJUSTER_OPTIONS_VERSION: u32 = 1;
+    MNK_ADJUST_REQUEST_VERSION: u32 = 1;
+    MNK_ADJUST_SUMMARY_VERSION: u32 = 1;
+    MNK_ADJUST_ITEM_REPORT_VERSION: u32 = 1;
+    MNK_TAPE_TABLE_THESIS: c_int = 0;
+    MNK_TAPE_TABLE_PROTOCOL: c_int = 1;
+    MNK_ITEM_PROTOCOL_VERSION: u32 = 1;
+    MNK_SCAN_UNITS_AUTO: c_int = 0;
+    MNK_SCAN_UNITS_MM: c_int = 1;
+    MNK_SCAN_UNITS_M: c_int = 2;
+    MNK_SCAN_FITTER_OPTIONS_VERSION: u32 = 1;
+    MNK_SCAN_FRAME_BODY: c_int = 0;
+    MNK_SCAN_FRAME_SCAN: c_int = 1;
+    MNK_SCAN_FIT_SUMMARY_VERSION: u32 = 1;
+    MNK_TETRA_MIN_QUALITY: c_int = 1;
+    MNK_TETRA_DEFAULT_QUALITY: c_int = 2;
+    MNK_TETRA_OPTIONS_VERSION: u32 = 1;
 }
 
 c_structs! {
@@ -405,6 +428,100 @@ c_structs! {
         pub id: *const c_char,
         pub position: [f64; 3],
     }
+    pub struct mnk_item_protocol {
+        pub version: u32,
+        pub posture: *const c_char,
+        pub instrument: *const c_char,
+        pub aliases: *const c_char,
+        pub grade: *const c_char,
+        pub ansur_scale: f64,
+    }
+    pub struct mnk_tetra_options {
+        pub version: u32,
+        pub quality: f64,
+        pub max_volume: f64,
+        pub keep_surface: c_int,
+        pub timeout_seconds: f64,
+        pub program: *const c_char,
+    }
+    pub struct mnk_adjuster_options {
+        pub version: u32,
+        pub eigenfunctions: c_int,
+        pub symmetric: c_int,
+        pub energy_order: c_int,
+        pub max_energy: f64,
+    }
+    pub struct mnk_adjust_item {
+        pub id: *const c_char,
+        pub mode: c_int,
+        pub value: f64,
+        pub weight: f64,
+        pub tolerance: f64,
+    }
+    pub struct mnk_adjust_request {
+        pub version: u32,
+        pub items: *const mnk_adjust_item,
+        pub item_count: usize,
+        pub unnamed: c_int,
+        pub tolerance_fraction: f64,
+        pub max_iterations: c_int,
+        pub check_intersections: c_int,
+        pub allow_partial: c_int,
+    }
+    pub struct mnk_adjust_summary {
+        pub version: u32,
+        pub reached: c_int,
+        pub iterations: c_int,
+        pub energy: f64,
+        pub energy_bounded: c_int,
+        pub max_displacement_mm: f64,
+        pub rms_displacement_mm: f64,
+        pub intersections_introduced: c_int,
+        pub problem_count: usize,
+    }
+    pub struct mnk_adjust_item_report {
+        pub version: u32,
+        pub id: *const c_char,
+        pub mode: c_int,
+        pub target: f64,
+        pub before: f64,
+        pub after: f64,
+        pub tolerance: f64,
+        pub weight: f64,
+        pub reached: c_int,
+        pub note: *const c_char,
+    }
+    pub struct mnk_scan_fitter_options {
+        pub version: u32,
+        pub units: c_int,
+        pub shape_prior: c_int,
+        pub prior_components: u32,
+        pub rough_registration: c_int,
+        pub tetgen_program: *const c_char,
+        pub max_median_mm: f64,
+        pub max_unsupported: f64,
+        pub threads: u32,
+        pub progress: mnk_progress_cb,
+        pub payload: *mut c_void,
+    }
+    pub struct mnk_scan_landmark {
+        pub landmark: usize,
+        pub position: [f64; 3],
+    }
+    pub struct mnk_scan_fit_summary {
+        pub version: u32,
+        pub ok: c_int,
+        pub units: c_int,
+        pub units_detected: c_int,
+        pub mean_distance_mm: f64,
+        pub median_distance_mm: f64,
+        pub p95_distance_mm: f64,
+        pub unsupported_share: f64,
+        pub alignment_distance_mm: f64,
+        pub scan_to_body: [f64; 16],
+        pub seconds: f64,
+        pub failure: [c_char; 240],
+    }
 }
 
 c_functions! {
@@ -531,4 +648,52 @@ c_functions! {
     pub fn mnk_version() -> *const c_char;
     pub fn mnk_version_number() -> c_int;
     pub fn mnk_build_info() -> *const c_char;
+    pub fn mnk_mesh_warning_count(mesh: *const mnk_mesh) -> usize;
+    pub fn mnk_mesh_warning(mesh: *const mnk_mesh, index: usize, buffer: *mut c_char, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_tape_item_protocol(tape: *const mnk_tape, index: usize, out: *mut mnk_item_protocol) -> c_int;
+    pub fn mnk_population_from_scans(out: *mut mnk_population_summary, shared_dir: *const c_char, scans_dir: *const c_char, people_csv: *const c_char, output_path: *const c_char, options: *const mnk_population_options) -> c_int;
+    pub fn mnk_table_read(out: *mut *mut mnk_table, path: *const c_char) -> c_int;
+    pub fn mnk_table_parse(out: *mut *mut mnk_table, bytes: *const c_char, size: usize, name: *const c_char) -> c_int;
+    pub fn mnk_table_free(table: *mut mnk_table);
+    pub fn mnk_table_record_count(table: *const mnk_table) -> usize;
+    pub fn mnk_table_field_count(table: *const mnk_table, record: usize) -> usize;
+    pub fn mnk_table_field(table: *const mnk_table, record: usize, field: usize) -> *const c_char;
+    pub fn mnk_table_line(table: *const mnk_table, record: usize) -> u64;
+    pub fn mnk_table_column(table: *const mnk_table, record: usize, field: usize) -> u64;
+    pub fn mnk_tetra_options_init(opts: *mut mnk_tetra_options, version: u32) -> c_int;
+    pub fn mnk_tetrahedralize(out: *mut *mut mnk_tetmesh, surface: *const mnk_mesh, opts: *const mnk_tetra_options) -> c_int;
+    pub fn mnk_tetmesh_free(mesh: *mut mnk_tetmesh);
+    pub fn mnk_tetmesh_vertex_count(mesh: *const mnk_tetmesh) -> usize;
+    pub fn mnk_tetmesh_tet_count(mesh: *const mnk_tetmesh) -> usize;
+    pub fn mnk_tetmesh_boundary_face_count(mesh: *const mnk_tetmesh) -> usize;
+    pub fn mnk_tetmesh_vertices(mesh: *const mnk_tetmesh, buffer: *mut f64, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_tetmesh_tets(mesh: *const mnk_tetmesh, buffer: *mut i32, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_tetmesh_boundary_faces(mesh: *const mnk_tetmesh, buffer: *mut i32, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_tetmesh_volume(mesh: *const mnk_tetmesh) -> f64;
+    pub fn mnk_tetmesh_write(mesh: *const mnk_tetmesh, path: *const c_char) -> c_int;
+    pub fn mnk_adjuster_options_init(opts: *mut mnk_adjuster_options, version: u32) -> c_int;
+    pub fn mnk_adjuster_new(out: *mut *mut mnk_adjuster, tmpl: *const mnk_template, tape: *const mnk_tape, opts: *const mnk_adjuster_options) -> c_int;
+    pub fn mnk_adjuster_free(adjuster: *mut mnk_adjuster);
+    pub fn mnk_adjust_request_init(req: *mut mnk_adjust_request, version: u32) -> c_int;
+    pub fn mnk_adjust_mesh(out: *mut *mut mnk_adjustment, adjuster: *const mnk_adjuster, body: *const mnk_mesh, req: *const mnk_adjust_request) -> c_int;
+    pub fn mnk_adjustment_free(adjustment: *mut mnk_adjustment);
+    pub fn mnk_adjustment_reached(adjustment: *const mnk_adjustment) -> c_int;
+    pub fn mnk_adjustment_mesh(out: *mut *mut mnk_mesh, adjustment: *const mnk_adjustment) -> c_int;
+    pub fn mnk_adjust_summary_init(summary: *mut mnk_adjust_summary, version: u32) -> c_int;
+    pub fn mnk_adjustment_summary(adjustment: *const mnk_adjustment, out: *mut mnk_adjust_summary) -> c_int;
+    pub fn mnk_adjustment_problem(adjustment: *const mnk_adjustment, index: usize) -> *const c_char;
+    pub fn mnk_adjustment_item_count(adjustment: *const mnk_adjustment) -> usize;
+    pub fn mnk_adjust_item_report_init(report: *mut mnk_adjust_item_report, version: u32) -> c_int;
+    pub fn mnk_adjustment_item(adjustment: *const mnk_adjustment, index: usize, out: *mut mnk_adjust_item_report) -> c_int;
+    pub fn mnk_scan_fitter_options_init(opts: *mut mnk_scan_fitter_options, version: u32) -> c_int;
+    pub fn mnk_scan_fitter_new(out: *mut *mut mnk_scan_fitter, shared_dir: *const c_char, opts: *const mnk_scan_fitter_options) -> c_int;
+    pub fn mnk_scan_fitter_free(fitter: *mut mnk_scan_fitter);
+    pub fn mnk_scan_landmarks_read(fitter: *const mnk_scan_fitter, path: *const c_char, buffer: *mut mnk_scan_landmark, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_scan_fitter_fit(fitter: *const mnk_scan_fitter, scan: *const mnk_mesh, landmarks: *const mnk_scan_landmark, n_landmarks: usize, out: *mut *mut mnk_scan_fit) -> c_int;
+    pub fn mnk_scan_fit_free(fit: *mut mnk_scan_fit);
+    pub fn mnk_scan_fit_body(fit: *const mnk_scan_fit, frame: c_int, out: *mut *mut mnk_mesh) -> c_int;
+    pub fn mnk_scan_fit_summary_init(summary: *mut mnk_scan_fit_summary, version: u32) -> c_int;
+    pub fn mnk_scan_fit_get_summary(fit: *const mnk_scan_fit, summary: *mut mnk_scan_fit_summary) -> c_int;
+    pub fn mnk_scan_fit_distances(fit: *const mnk_scan_fit, buffer: *mut f64, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_scan_fit_support(fit: *const mnk_scan_fit, buffer: *mut u8, capacity: usize, needed: *mut usize) -> c_int;
 }

@@ -116,6 +116,23 @@ public final class Capi {
   public static final int MNK_SYNTH_REQUEST_VERSION = 1;
   public static final int MNK_TAPE_OPTIONS_VERSION = 1;
   public static final int MNK_WRITE_OPTIONS_VERSION = 1;
+  public static final int MNK_ADJUSTER_OPTIONS_VERSION = 1;
+  public static final int MNK_ADJUST_REQUEST_VERSION = 1;
+  public static final int MNK_ADJUST_SUMMARY_VERSION = 1;
+  public static final int MNK_ADJUST_ITEM_REPORT_VERSION = 1;
+  public static final int MNK_TAPE_TABLE_THESIS = 0;
+  public static final int MNK_TAPE_TABLE_PROTOCOL = 1;
+  public static final int MNK_ITEM_PROTOCOL_VERSION = 1;
+  public static final int MNK_SCAN_UNITS_AUTO = 0;
+  public static final int MNK_SCAN_UNITS_MM = 1;
+  public static final int MNK_SCAN_UNITS_M = 2;
+  public static final int MNK_SCAN_FITTER_OPTIONS_VERSION = 1;
+  public static final int MNK_SCAN_FRAME_BODY = 0;
+  public static final int MNK_SCAN_FRAME_SCAN = 1;
+  public static final int MNK_SCAN_FIT_SUMMARY_VERSION = 1;
+  public static final int MNK_TETRA_MIN_QUALITY = 1;
+  public static final int MNK_TETRA_DEFAULT_QUALITY = 2;
+  public static final int MNK_TETRA_OPTIONS_VERSION = 1;
 
   @Structure.FieldOrder({"code", "message"})
   public static class mnk_error extends CStruct {
@@ -418,6 +435,110 @@ public final class Capi {
     public Pointer id;
     public double[] position = new double[3];
   }
+  @Structure.FieldOrder({"version", "posture", "instrument", "aliases", "grade", "ansur_scale"})
+  public static class mnk_item_protocol extends CStruct {
+    public int version;
+    public Pointer posture;
+    public Pointer instrument;
+    public Pointer aliases;
+    public Pointer grade;
+    public double ansur_scale;
+  }
+  @Structure.FieldOrder({"version", "quality", "max_volume", "keep_surface", "timeout_seconds", "program"})
+  public static class mnk_tetra_options extends CStruct {
+    public int version;
+    public double quality;
+    public double max_volume;
+    public int keep_surface;
+    public double timeout_seconds;
+    public Pointer program;
+  }
+  @Structure.FieldOrder({"version", "eigenfunctions", "symmetric", "energy_order", "max_energy"})
+  public static class mnk_adjuster_options extends CStruct {
+    public int version;
+    public int eigenfunctions;
+    public int symmetric;
+    public int energy_order;
+    public double max_energy;
+  }
+  @Structure.FieldOrder({"id", "mode", "value", "weight", "tolerance"})
+  public static class mnk_adjust_item extends CStruct {
+    public Pointer id;
+    public int mode;
+    public double value;
+    public double weight;
+    public double tolerance;
+  }
+  @Structure.FieldOrder({"version", "items", "item_count", "unnamed", "tolerance_fraction", "max_iterations", "check_intersections", "allow_partial"})
+  public static class mnk_adjust_request extends CStruct {
+    public int version;
+    public Pointer items;
+    public long item_count;
+    public int unnamed;
+    public double tolerance_fraction;
+    public int max_iterations;
+    public int check_intersections;
+    public int allow_partial;
+  }
+  @Structure.FieldOrder({"version", "reached", "iterations", "energy", "energy_bounded", "max_displacement_mm", "rms_displacement_mm", "intersections_introduced", "problem_count"})
+  public static class mnk_adjust_summary extends CStruct {
+    public int version;
+    public int reached;
+    public int iterations;
+    public double energy;
+    public int energy_bounded;
+    public double max_displacement_mm;
+    public double rms_displacement_mm;
+    public int intersections_introduced;
+    public long problem_count;
+  }
+  @Structure.FieldOrder({"version", "id", "mode", "target", "before", "after", "tolerance", "weight", "reached", "note"})
+  public static class mnk_adjust_item_report extends CStruct {
+    public int version;
+    public Pointer id;
+    public int mode;
+    public double target;
+    public double before;
+    public double after;
+    public double tolerance;
+    public double weight;
+    public int reached;
+    public Pointer note;
+  }
+  @Structure.FieldOrder({"version", "units", "shape_prior", "prior_components", "rough_registration", "tetgen_program", "max_median_mm", "max_unsupported", "threads", "progress", "payload"})
+  public static class mnk_scan_fitter_options extends CStruct {
+    public int version;
+    public int units;
+    public int shape_prior;
+    public int prior_components;
+    public int rough_registration;
+    public Pointer tetgen_program;
+    public double max_median_mm;
+    public double max_unsupported;
+    public int threads;
+    public mnk_progress_cb progress;
+    public Pointer payload;
+  }
+  @Structure.FieldOrder({"landmark", "position"})
+  public static class mnk_scan_landmark extends CStruct {
+    public long landmark;
+    public double[] position = new double[3];
+  }
+  @Structure.FieldOrder({"version", "ok", "units", "units_detected", "mean_distance_mm", "median_distance_mm", "p95_distance_mm", "unsupported_share", "alignment_distance_mm", "scan_to_body", "seconds", "failure"})
+  public static class mnk_scan_fit_summary extends CStruct {
+    public int version;
+    public int ok;
+    public int units;
+    public int units_detected;
+    public double mean_distance_mm;
+    public double median_distance_mm;
+    public double p95_distance_mm;
+    public double unsupported_share;
+    public double alignment_distance_mm;
+    public double[] scan_to_body = new double[16];
+    public double seconds;
+    public byte[] failure = new byte[240];
+  }
 
   public static native Pointer mnk_error_last();
   public static native void mnk_error_clear();
@@ -544,4 +665,52 @@ public final class Capi {
   public static native String mnk_version();
   public static native int mnk_version_number();
   public static native String mnk_build_info();
+  public static native long mnk_mesh_warning_count(Pointer mesh);
+  public static native int mnk_mesh_warning(Pointer mesh, long index, byte[] buffer, long capacity, LongByReference needed);
+  public static native int mnk_tape_item_protocol(Pointer tape, long index, mnk_item_protocol out);
+  public static native int mnk_population_from_scans(mnk_population_summary out, String shared_dir, String scans_dir, String people_csv, String output_path, mnk_population_options options /* or Pointer for an array */);
+  public static native int mnk_table_read(PointerByReference out, String path);
+  public static native int mnk_table_parse(PointerByReference out, String bytes, long size, String name);
+  public static native void mnk_table_free(Pointer table);
+  public static native long mnk_table_record_count(Pointer table);
+  public static native long mnk_table_field_count(Pointer table, long record);
+  public static native String mnk_table_field(Pointer table, long record, long field);
+  public static native long mnk_table_line(Pointer table, long record);
+  public static native long mnk_table_column(Pointer table, long record, long field);
+  public static native int mnk_tetra_options_init(mnk_tetra_options opts, int version);
+  public static native int mnk_tetrahedralize(PointerByReference out, Pointer surface, mnk_tetra_options opts);
+  public static native void mnk_tetmesh_free(Pointer mesh);
+  public static native long mnk_tetmesh_vertex_count(Pointer mesh);
+  public static native long mnk_tetmesh_tet_count(Pointer mesh);
+  public static native long mnk_tetmesh_boundary_face_count(Pointer mesh);
+  public static native int mnk_tetmesh_vertices(Pointer mesh, DoubleBuffer buffer, long capacity, LongByReference needed);
+  public static native int mnk_tetmesh_tets(Pointer mesh, IntBuffer buffer, long capacity, LongByReference needed);
+  public static native int mnk_tetmesh_boundary_faces(Pointer mesh, IntBuffer buffer, long capacity, LongByReference needed);
+  public static native double mnk_tetmesh_volume(Pointer mesh);
+  public static native int mnk_tetmesh_write(Pointer mesh, String path);
+  public static native int mnk_adjuster_options_init(mnk_adjuster_options opts, int version);
+  public static native int mnk_adjuster_new(PointerByReference out, Pointer tmpl, Pointer tape, mnk_adjuster_options opts);
+  public static native void mnk_adjuster_free(Pointer adjuster);
+  public static native int mnk_adjust_request_init(mnk_adjust_request req, int version);
+  public static native int mnk_adjust_mesh(PointerByReference out, Pointer adjuster, Pointer body, mnk_adjust_request req);
+  public static native void mnk_adjustment_free(Pointer adjustment);
+  public static native int mnk_adjustment_reached(Pointer adjustment);
+  public static native int mnk_adjustment_mesh(PointerByReference out, Pointer adjustment);
+  public static native int mnk_adjust_summary_init(mnk_adjust_summary summary, int version);
+  public static native int mnk_adjustment_summary(Pointer adjustment, mnk_adjust_summary out);
+  public static native String mnk_adjustment_problem(Pointer adjustment, long index);
+  public static native long mnk_adjustment_item_count(Pointer adjustment);
+  public static native int mnk_adjust_item_report_init(mnk_adjust_item_report report, int version);
+  public static native int mnk_adjustment_item(Pointer adjustment, long index, mnk_adjust_item_report out);
+  public static native int mnk_scan_fitter_options_init(mnk_scan_fitter_options opts, int version);
+  public static native int mnk_scan_fitter_new(PointerByReference out, String shared_dir, mnk_scan_fitter_options opts);
+  public static native void mnk_scan_fitter_free(Pointer fitter);
+  public static native int mnk_scan_landmarks_read(Pointer fitter, String path, Pointer buffer, long capacity, LongByReference needed);
+  public static native int mnk_scan_fitter_fit(Pointer fitter, Pointer scan, Pointer landmarks, long n_landmarks, PointerByReference out);
+  public static native void mnk_scan_fit_free(Pointer fit);
+  public static native int mnk_scan_fit_body(Pointer fit, int frame, PointerByReference out);
+  public static native int mnk_scan_fit_summary_init(mnk_scan_fit_summary summary, int version);
+  public static native int mnk_scan_fit_get_summary(Pointer fit, mnk_scan_fit_summary summary);
+  public static native int mnk_scan_fit_distances(Pointer fit, DoubleBuffer buffer, long capacity, LongByReference needed);
+  public static native int mnk_scan_fit_support(Pointer fit, IntBuffer buffer, long capacity, LongByReference needed);
 }
