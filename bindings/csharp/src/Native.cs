@@ -76,7 +76,7 @@ namespace Manikin.Interop {
     internal const int MNK_SPLIT_TEST = 2;
     internal const int MNK_SPLIT_TRAIN = 1;
     internal const uint MNK_SYNTH_REQUEST_VERSION = 1;
-    internal const uint MNK_TAPE_OPTIONS_VERSION = 1;
+    internal const uint MNK_TAPE_OPTIONS_VERSION = 2;
     internal const uint MNK_WRITE_OPTIONS_VERSION = 1;
     internal const uint MNK_ADJUSTER_OPTIONS_VERSION = 1;
     internal const uint MNK_ADJUST_REQUEST_VERSION = 1;
@@ -495,6 +495,7 @@ namespace Manikin.Interop {
   internal struct mnk_tape_options {
     public uint version;
     public double density_kg_per_l;
+    public uint table;
   }
   [StructLayout(LayoutKind.Sequential)]
   internal struct mnk_item_info {

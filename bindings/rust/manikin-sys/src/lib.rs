@@ -137,7 +137,7 @@ c_constants! {
     MNK_SPLIT_TEST: c_int = 2;
     MNK_SPLIT_TRAIN: c_int = 1;
     MNK_SYNTH_REQUEST_VERSION: u32 = 1;
-    MNK_TAPE_OPTIONS_VERSION: u32 = 1;
+    MNK_TAPE_OPTIONS_VERSION: u32 = 2;
     MNK_WRITE_OPTIONS_VERSION: u32 = 1;
     MNK_ADJUSTER_OPTIONS_VERSION: u32 = 1;
     MNK_ADJUST_REQUEST_VERSION: u32 = 1;
@@ -205,6 +205,7 @@ c_structs! {
     pub struct mnk_tape_options {
         pub version: u32,
         pub density_kg_per_l: f64,
+        pub table: u32,
     }
     pub struct mnk_item_info {
         pub id: *const c_char,

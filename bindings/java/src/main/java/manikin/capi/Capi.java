@@ -114,7 +114,7 @@ public final class Capi {
   public static final int MNK_SPLIT_TEST = 2;
   public static final int MNK_SPLIT_TRAIN = 1;
   public static final int MNK_SYNTH_REQUEST_VERSION = 1;
-  public static final int MNK_TAPE_OPTIONS_VERSION = 1;
+  public static final int MNK_TAPE_OPTIONS_VERSION = 2;
   public static final int MNK_WRITE_OPTIONS_VERSION = 1;
   public static final int MNK_ADJUSTER_OPTIONS_VERSION = 1;
   public static final int MNK_ADJUST_REQUEST_VERSION = 1;
@@ -182,10 +182,11 @@ public final class Capi {
     public double[] bary = new double[3];
     public double[] position = new double[3];
   }
-  @Structure.FieldOrder({"version", "density_kg_per_l"})
+  @Structure.FieldOrder({"version", "density_kg_per_l", "table"})
   public static class mnk_tape_options extends CStruct {
     public int version;
     public double density_kg_per_l;
+    public int table;
   }
   @Structure.FieldOrder({"id", "name", "unit", "ansur_column", "iso_class", "iso_limit_mm", "how"})
   public static class mnk_item_info extends CStruct {
