@@ -21,6 +21,7 @@
 #include "manikin/spectrum.h"
 #include "manikin/synth.h"
 #include "manikin/tetra.h"
+#include "manikin/families.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -5,10 +5,12 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(manikin_cli
   main.cpp
+  body_batch.cpp
   build_command.cpp
   cli_common.cpp
   convert_command.cpp
   eval_command.cpp
+  family_command.cpp
   generate_batch.cpp
   generate_command.cpp
   generate_support.cpp
@@ -17,6 +19,7 @@ add_executable(manikin_cli
   model_info_command.cpp
   population_command.cpp
   render_command.cpp
+  sample_command.cpp
   spectrum_command.cpp
   template_command.cpp
   tetra_command.cpp

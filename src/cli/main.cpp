@@ -19,6 +19,8 @@ int spectrum_command(const Args& args);
 int build_command(const Args& args);
 int generate_command(const Args& args);
 int tetra_command(const Args& args);
+int sample_command(const Args& args);
+int family_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -41,6 +43,8 @@ const Command kCommands[] = {
     {"spectrum", cli::spectrum_command, "the MDS or Laplace-Beltrami shape spectrum of a mesh"},
     {"build", cli::build_command, "build a shape model from a population file"},
     {"generate", cli::generate_command, "a body from body sizes (one, or a CSV batch), with requested vs achieved"},
+    {"sample", cli::sample_command, "people drawn from the model's population, and their bodies (all cores)"},
+    {"family", cli::family_command, "percentile or boundary manikins (summary CSV, contact-sheet PNG)"},
     {"tetra", cli::tetra_command, "a tetrahedral volume mesh (VTK, TetGen) of a closed surface, by tetgen"},
 };
 

@@ -135,9 +135,13 @@ Gaussian with_marginals(const Gaussian& g, const std::vector<MarginalTarget>& ta
   return out;
 }
 
-Eigen::MatrixXd draw(const Gaussian& g, std::size_t n, uint64_t seed, const Eigen::VectorXd* lo,
-                     const Eigen::VectorXd* hi, std::size_t* rejected) {
-  check_gaussian(g);
+namespace {
+
+// Draws n rows; `pick` (may be null) sets item `item` of a draw before the rest is drawn
+// conditionally on it through `slope` (the regression of every item on it).
+Eigen::MatrixXd draw_rows(const Gaussian& g, std::size_t n, uint64_t seed, const Eigen::VectorXd* lo,
+                          const Eigen::VectorXd* hi, std::size_t* rejected, int item, const Eigen::VectorXd* pool,
+                          const Eigen::VectorXd* pool_slope) {
   const Eigen::Index p = g.mean.size();
   if ((lo && lo->size() != p) || (hi && hi->size() != p)) throw InvalidInputError("range bounds need p values");
   // Symmetric square root: works for the semi-definite covariance of a conditioned Gaussian.
@@ -150,9 +154,15 @@ Eigen::MatrixXd draw(const Gaussian& g, std::size_t n, uint64_t seed, const Eige
   Eigen::MatrixXd out(static_cast<Eigen::Index>(n), p);
   Eigen::VectorXd z(p);
   std::size_t redrawn = 0;
+  const Eigen::VectorXd slope = pool_slope ? *pool_slope : Eigen::VectorXd::Zero(p);
   for (std::size_t i = 0; i < n;) {
     for (Eigen::Index k = 0; k < p; ++k) z[k] = standard_normal(rng, spare, has_spare);
-    const Eigen::VectorXd x = g.mean + root * z;
+    Eigen::VectorXd x = g.mean + root * z;
+    if (pool) {
+      const double v = (*pool)[static_cast<Eigen::Index>(rng.below(static_cast<uint64_t>(pool->size())))];
+      x += slope * (v - g.mean[item]);
+      x[item] = v;
+    }
     const bool inside = (!lo || (x.array() >= lo->array()).all()) && (!hi || (x.array() <= hi->array()).all());
     if (!inside) {
       if (++redrawn > 1000 * (n + 1)) throw RangeError("fewer than 1 in 1000 draws fall inside the item ranges");
@@ -162,6 +172,28 @@ Eigen::MatrixXd draw(const Gaussian& g, std::size_t n, uint64_t seed, const Eige
   }
   if (rejected) *rejected = redrawn;
   return out;
+}
+
+}  // namespace
+
+Eigen::MatrixXd draw(const Gaussian& g, std::size_t n, uint64_t seed, const Eigen::VectorXd* lo,
+                     const Eigen::VectorXd* hi, std::size_t* rejected) {
+  check_gaussian(g);
+  return draw_rows(g, n, seed, lo, hi, rejected, -1, nullptr, nullptr);
+}
+
+Eigen::MatrixXd draw_with_pool(const Gaussian& g, int item, const Eigen::VectorXd& pool, std::size_t n,
+                               uint64_t seed, const Eigen::VectorXd* lo, const Eigen::VectorXd* hi,
+                               std::size_t* rejected) {
+  check_gaussian(g);
+  if (item < 0 || item >= g.mean.size()) throw InvalidInputError("pool item out of range");
+  if (pool.size() == 0 || !pool.allFinite()) throw InvalidInputError("the pool is empty or not finite");
+  if (!(g.cov(item, item) > 0)) throw InvalidInputError("the pool item has no variance");
+  // The conditional Gaussian given the item: its covariance is the same for every value.
+  Gaussian c = g;
+  c.cov -= g.cov.col(item) * g.cov.row(item) / g.cov(item, item);
+  const Eigen::VectorXd slope = g.cov.col(item) / g.cov(item, item);
+  return draw_rows(c, n, seed, lo, hi, rejected, item, &pool, &slope);
 }
 
 double mahalanobis_squared(const Gaussian& g, const Eigen::VectorXd& x) {

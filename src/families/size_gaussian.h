@@ -41,6 +41,14 @@ Gaussian with_marginals(const Gaussian& g, const std::vector<MarginalTarget>& ta
 Eigen::MatrixXd draw(const Gaussian& g, std::size_t n, uint64_t seed, const Eigen::VectorXd* lo = nullptr,
                      const Eigen::VectorXd* hi = nullptr, std::size_t* rejected = nullptr);
 
+// The same, except that item `item` is drawn from `pool` (uniformly, e.g. the population's own
+// ages, whose distribution is far from normal) and the other items from their conditional
+// Gaussian given it. The first and second moments are those of g when the pool's mean and
+// variance are g's (the pool of the people g was fitted to); the item's marginal is the pool's.
+Eigen::MatrixXd draw_with_pool(const Gaussian& g, int item, const Eigen::VectorXd& pool, std::size_t n,
+                               uint64_t seed, const Eigen::VectorXd* lo = nullptr, const Eigen::VectorXd* hi = nullptr,
+                               std::size_t* rejected = nullptr);
+
 // (x - mean)^T cov^{-1} (x - mean) over the items `items` (a sub-Gaussian).
 double mahalanobis_squared(const Gaussian& g, const Eigen::VectorXd& x);
 

@@ -37,3 +37,8 @@ set_tests_properties(capi.capi_synth_test PROPERTIES FIXTURES_REQUIRED "shape_mo
 add_executable(capi_build_options_defaults_test build_options_defaults_test.cpp)
 target_link_libraries(capi_build_options_defaults_test PRIVATE manikin_test_support manikin_warnings)
 add_test(NAME capi.build_options_defaults COMMAND capi_build_options_defaults_test)
+
+manikin_add_cmocka(capi_families_test families_test.c)
+target_link_libraries(capi_families_test PRIVATE m)
+set_tests_properties(capi.capi_families_test PROPERTIES FIXTURES_REQUIRED shape_model_file
+  ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR};MANIKIN_TEST_SHAPE_MODEL=${MANIKIN_TEST_SHAPE_MODEL}")

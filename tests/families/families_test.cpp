@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/splitmix64.h"
 #include "families/boundary.h"
 #include "families/distributions.h"
 #include "families/size_gaussian.h"
@@ -88,6 +89,18 @@ void expect_statistics(const Eigen::MatrixXd& X, const Gaussian& g) {
 TEST(Samples, MarginalsAndCorrelationsMatchThePopulation) {
   const Gaussian g = body_like();
   expect_statistics(draw(g, 5000, 1), g);
+}
+
+TEST(Samples, APooledItemKeepsItsOwnMarginalAndTheMomentsOfTheGaussian) {
+  const Gaussian g = body_like();
+  // A skewed pool for item 3 with the Gaussian's mean and variance: 70 + 12 (e - 1), e ~ Exp(1).
+  SplitMix64 rng(11);
+  Eigen::VectorXd pool(20000);
+  for (Eigen::Index i = 0; i < pool.size(); ++i) pool[i] = 70 + 12 * (-std::log(0.5 - rng.centered_unit()) - 1);
+  pool = (pool.array() - pool.mean()) / std::sqrt((pool.array() - pool.mean()).square().mean()) * 12 + 70;
+  const Eigen::MatrixXd X = draw_with_pool(g, 3, pool, 20000, 4);
+  expect_statistics(X, g);
+  for (Eigen::Index r = 0; r < 50; ++r) EXPECT_TRUE((pool.array() == X(r, 3)).any());
 }
 
 TEST(Samples, AreReproducibleFromTheSeed) {

@@ -1,0 +1,38 @@
+// Bodies for many size vectors at once (population samples, families): one synthesizer per
+// thread, a shared progress bar, every body's achieved items, and a contact sheet.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "manikin/manikin.h"
+
+namespace cli {
+
+struct BodyJob {
+  int gender = MNK_GENDER_FEMALE;
+  std::vector<std::string> ids;  // requested item ids
+  std::vector<double> values;    // their values
+  std::string file;              // the mesh to write (its extension picks the format); "" = none
+  double extrapolation = 0;      // mnk_synth_request.extrapolation
+};
+
+struct BodyOutcome {
+  std::string error;            // "" when the body was made
+  std::vector<double> achieved; // per model size item (mnk_model_item_id order), NaN when not measured
+  std::vector<double> target;   // the same items' targets: requested, or completed (conditional mean)
+  mnk_mesh* mesh = nullptr;     // kept when keep_meshes (caller frees), else NULL
+};
+
+// Makes every job's body on `threads` threads (0 = all cores); `stage` names the progress bar.
+std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<BodyJob>& jobs, unsigned threads,
+                                     bool keep_meshes, const char* stage);
+
+// The meshes side by side along x (gap mm apart) as one front-view PNG. false (message printed)
+// on failure.
+bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string& path, double gap = 150);
+
+// "%.2f" or "" for NaN, for CSV cells.
+std::string csv_number(double v);
+
+}  // namespace cli
