@@ -20,8 +20,11 @@
 #include "manikin/eval.h"
 #include "manikin/spectrum.h"
 #include "manikin/synth.h"
+#include "manikin/table.h"
 #include "manikin/tetra.h"
 #include "manikin/families.h"
+#include "manikin/adjust.h"
+#include "manikin/scan.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -6,11 +6,13 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(manikin_cli
   main.cpp
   body_batch.cpp
+  adjust_command.cpp
   build_command.cpp
   cli_common.cpp
   convert_command.cpp
   eval_command.cpp
   family_command.cpp
+  fit_scan_command.cpp
   generate_batch.cpp
   generate_command.cpp
   generate_support.cpp

@@ -47,9 +47,8 @@ int family_command(const Args& args) {
   double accommodation = 90, extrapolation = 0.2;
   bool diagonals = false;
   unsigned threads = 0;
-  CLI::App app{"Percentile manikins or a boundary family (multivariate accommodation) of the model's population, "
-               "with a summary CSV and a contact-sheet PNG.",
-               "manikin family"};
+  CLI::App app = command_app("family", "Percentile manikins or a boundary family (multivariate accommodation) of the model's population, "
+               "with a summary CSV and a contact-sheet PNG.");
   app.add_option("kind", kind, "percentile or boundary")->required()->check(CLI::IsMember({"percentile", "boundary"}));
   app.add_option("--gender", gender_text, "female, male (or both, for percentile manikins)")->required();
   app.add_option("--items", items_text, "comma-separated item ids: the percentile items or the boundary key items")->required();
@@ -62,18 +61,13 @@ int family_command(const Args& args) {
                  "the share of each item's range a manikin may lie beyond it (as generate; default 0.2)");
   app.add_option("--threads", threads, "threads (default 0: all cores)");
   app.add_option("--model", model_option, "the model (default: $MANIKIN_MODEL or the built-in default)");
-  try {
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kOk : kUsage;
-  }
+  if (const auto exit = parse_options(app, args)) return *exit;
   std::vector<int> genders;
   if (gender_text == "both" && kind == "percentile") genders = {MNK_GENDER_FEMALE, MNK_GENDER_MALE};
   else if (parse_gender(gender_text) >= 0) genders = {parse_gender(gender_text)};
-  else return usage_error("family", "--gender must be female or male (or both for percentile)", "manikin family --help");
+  else return usage_error("family", "--gender must be female or male (or both for percentile)");
   const std::vector<std::string> items = split_list(items_text);
-  if (items.empty()) return usage_error("family", "--items names no item", "manikin family --help");
+  if (items.empty()) return usage_error("family", "--items names no item");
 
   mnk_model* model = open_shape_model(model_path(model_option));
   if (!model) return kFailure;
@@ -94,7 +88,7 @@ int family_command(const Args& args) {
         double pc = 0;
         if (!parse_double(pt, pc)) {
           mnk_model_free(model);
-          return usage_error("family", "percentile '" + pt + "' is not a number", "manikin family --help");
+          return usage_error("family", "percentile '" + pt + "' is not a number");
         }
         BodyJob job;
         job.gender = g;

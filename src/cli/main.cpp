@@ -21,6 +21,8 @@ int generate_command(const Args& args);
 int tetra_command(const Args& args);
 int sample_command(const Args& args);
 int family_command(const Args& args);
+int adjust_command(const Args& args);
+int fit_scan_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -42,10 +44,12 @@ const Command kCommands[] = {
     {"eval", cli::eval_command, "accuracy of the baselines on the ANSUR II test split (CSV + Markdown)"},
     {"spectrum", cli::spectrum_command, "the MDS or Laplace-Beltrami shape spectrum of a mesh"},
     {"build", cli::build_command, "build a shape model from a population file"},
+    {"fit-scan", cli::fit_scan_command, "fit the template to a body scan of any topology (mesh or points, mm or m)"},
     {"generate", cli::generate_command, "a body from body sizes (one, or a CSV batch), with requested vs achieved"},
     {"sample", cli::sample_command, "people drawn from the model's population, and their bodies (all cores)"},
     {"family", cli::family_command, "percentile or boundary manikins (summary CSV, contact-sheet PNG)"},
     {"tetra", cli::tetra_command, "a tetrahedral volume mesh (VTK, TetGen) of a closed surface, by tetgen"},
+    {"adjust", cli::adjust_command, "deform a body so that the tape reads the values asked for (keeping the rest)"},
 };
 
 void print_help(std::FILE* to) {

@@ -82,9 +82,8 @@ int sample_command(const Args& args) {
   unsigned threads = 0;
   bool sizes_only = false, no_range = false;
   double extrapolation = 0.2;
-  CLI::App app{"Draws people from the model's population (its body-size Gaussian: new people, not copies of "
-               "the model's sample people) and makes their bodies in parallel.",
-               "manikin sample"};
+  CLI::App app = command_app("sample", "Draws people from the model's population (its body-size Gaussian: new people, not copies of "
+               "the model's sample people) and makes their bodies in parallel.");
   app.add_option("--gender", gender_text, "female or male")->required();
   app.add_option("--n", n, "how many people (default 10)");
   app.add_option("--seed", seed, "the same seed gives the same people (default 1)");
@@ -98,15 +97,10 @@ int sample_command(const Args& args) {
                  "the share of each item's range people may lie beyond it (as generate; default 0.2)");
   app.add_flag("--no-range", no_range, "keep people outside the synthesizer's item ranges (they will fail)");
   app.add_option("--model", model_option, "the model (default: $MANIKIN_MODEL or the built-in default)");
-  try {
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kOk : kUsage;
-  }
+  if (const auto exit = parse_options(app, args)) return *exit;
   const int gender = parse_gender(gender_text);
-  if (gender < 0) return usage_error("sample", "--gender must be female or male", "manikin sample --help");
-  if (n < 1) return usage_error("sample", "--n must be at least 1", "manikin sample --help");
+  if (gender < 0) return usage_error("sample", "--gender must be female or male");
+  if (n < 1) return usage_error("sample", "--n must be at least 1");
 
   std::vector<std::string> given_ids;
   std::vector<mnk_synth_item> given;
@@ -114,7 +108,7 @@ int sample_command(const Args& args) {
     const auto eq = g.find('=');
     double v = 0;
     if (eq == std::string::npos || !parse_double(g.substr(eq + 1), v))
-      return usage_error("sample", "--given needs ITEM=VALUE, got '" + g + "'", "manikin sample --help");
+      return usage_error("sample", "--given needs ITEM=VALUE, got '" + g + "'");
     given_ids.push_back(dashes_to_underscores(g.substr(0, eq)));
     given.push_back({nullptr, v});
   }

@@ -42,10 +42,9 @@ int tetra_command(const Args& args) {
   std::string in, out, program;
   mnk_tetra_options o = MNK_TETRA_OPTIONS_INIT;
   bool keep_surface = false, json = false;
-  CLI::App app{"A tetrahedral volume mesh of a closed surface (for FE work), made by running Debian's "
+  CLI::App app = command_app("tetra", "A tetrahedral volume mesh of a closed surface (for FE work), made by running Debian's "
                "`tetgen` program (AGPL, never linked). Writes OUT (.vtk, legacy VTK) and OUT's stem "
-               ".node/.ele/.face (TetGen, 0-based).",
-               "manikin tetra"};
+               ".node/.ele/.face (TetGen, 0-based).");
   app.add_option("surface", in, "the closed surface (OBJ, PLY, STL, OFF)")->required();
   app.add_option("-o,--output", out, "the VTK file to write (.vtk)")->required();
   app.add_option("--quality", o.quality, "max radius-edge ratio (0 = off, else >= 1; default 2)");
@@ -54,12 +53,7 @@ int tetra_command(const Args& args) {
   app.add_option("--timeout", o.timeout_seconds, "seconds before tetgen is stopped (default 600)");
   app.add_option("--tetgen", program, "the tetgen program (default: tetgen on PATH)");
   app.add_flag("--json", json, "print the result as JSON");
-  try {
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kOk : kUsage;
-  }
+  if (const auto exit = parse_options(app, args)) return *exit;
   o.keep_surface = keep_surface ? 1 : 0;
   if (!program.empty()) o.program = program.c_str();
 
