@@ -22,6 +22,7 @@
 #include "manikin/synth.h"
 #include "manikin/table.h"
 #include "manikin/tetra.h"
+#include "manikin/families.h"
 #include "manikin/adjust.h"
 #include "manikin/scan.h"
 

@@ -5,11 +5,13 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(manikin_cli
   main.cpp
+  body_batch.cpp
   adjust_command.cpp
   build_command.cpp
   cli_common.cpp
   convert_command.cpp
   eval_command.cpp
+  family_command.cpp
   fit_scan_command.cpp
   generate_batch.cpp
   generate_command.cpp
@@ -19,6 +21,7 @@ add_executable(manikin_cli
   model_info_command.cpp
   population_command.cpp
   render_command.cpp
+  sample_command.cpp
   spectrum_command.cpp
   template_command.cpp
   tetra_command.cpp
