@@ -51,7 +51,7 @@ TEST(AnsurCsv, MalformedInputNamesLineAndColumn) {
   EXPECT_NE(expect_parse_error(kHeader).find("no subject rows"), std::string::npos);
   EXPECT_NE(expect_parse_error("id,stature,Gender,Age,DODRace\r\n").find("subjectid"), std::string::npos);
   EXPECT_NE(expect_parse_error("SubjectId,stature,Age,DODRace\r\n").find("Gender"), std::string::npos);
-  EXPECT_NE(expect_parse_error(kHeader + "1,1755,\"81\"5,Male,41,1,x\r\n").find("t.csv:2:11: text after the closing quote"),
+  EXPECT_NE(expect_parse_error(kHeader + "1,1755,\"81\"5,Male,41,1,x\r\n").find("t.csv:2:12: text after the closing quote"),
             std::string::npos);
   EXPECT_NE(expect_parse_error(kHeader + "-4,1,1,Male,41,1,x\r\n").find("positive integer"), std::string::npos);
 }
