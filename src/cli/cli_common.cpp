@@ -46,7 +46,8 @@ CLI::Option* add_number(CLI::App& app, const std::string& name, double& out, con
             if (!parse_double(text, out)) throw CLI::ValidationError(name + " needs a number, not '" + text + "'");
           },
           help)
-      ->type_name("NUMBER");
+      ->type_name("NUMBER")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 CLI::Option* add_count(CLI::App& app, const std::string& name, uint32_t& out, const std::string& help, uint32_t min,
@@ -65,7 +66,8 @@ CLI::Option* add_count(CLI::App& app, const std::string& name, uint32_t& out, co
             out = v;
           },
           help)
-      ->type_name("N");
+      ->type_name("N")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 CLI::Option* add_count(CLI::App& app, const std::string& name, uint64_t& out, const std::string& help) {
@@ -77,7 +79,8 @@ CLI::Option* add_count(CLI::App& app, const std::string& name, uint64_t& out, co
               throw CLI::ValidationError(name + " needs a non-negative integer, not '" + text + "'");
           },
           help)
-      ->type_name("N");
+      ->type_name("N")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 nlohmann::ordered_json json_number(double v) {

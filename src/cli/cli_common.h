@@ -34,7 +34,8 @@ std::optional<int> parse_options(CLI::App& app, const Args& args);
 
 // Options whose text is read exactly, all of it, and refused with a message naming the option and
 // the text: a decimal number (strtod, as the library's readers), a decimal count in [min, max]
-// (no signs, octal or hex as CLI11's own integer conversion would accept).
+// (no signs, octal or hex as CLI11's own integer conversion would accept). Given twice, the
+// last value counts (`manikin build ... --neighbors 8 ... --neighbors 2`), as for choices.
 CLI::Option* add_number(CLI::App& app, const std::string& name, double& out, const std::string& help);
 CLI::Option* add_count(CLI::App& app, const std::string& name, uint32_t& out, const std::string& help,
                        uint32_t min = 0, uint32_t max = UINT32_MAX);
@@ -60,7 +61,7 @@ CLI::Option* add_choice(CLI::App& app, const std::string& name, T& out, std::vec
       help);
   std::string type;
   for (const auto& c : choices) type += (type.empty() ? "" : "|") + c.first;
-  opt->type_name(type);
+  opt->type_name(type)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   return opt;
 }
 

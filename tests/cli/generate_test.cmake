@@ -132,7 +132,7 @@ elseif(CASE STREQUAL "generate_bad_rows")
        "female,tall,30,\n"                  # 4 text in a number
        "\n"                                 #   a blank line is no row
        "female,3000,40,\n"                  # 5 (line 7) out of range
-       "\"male\",\" ${stature} \",,\n"   # 6 good: quoted, spaces around the number
+       "\"female\",\" ${stature} \",,\n" # 6 good: quoted, spaces around the number
        "male,1700,30,,9\n")                 # 7 a cell too many
   run(1 "${MANIKIN}" generate --model "${MODEL}" --batch "${WORK}/people.csv" --out-dir "${WORK}/out")
   expect_match("${err}" "column 'shoe_size' is no size item of the model" "the unknown column is named once, up front")
@@ -165,7 +165,7 @@ elseif(CASE STREQUAL "generate_bad_rows")
   expect_match("${row3}" "^3,4,.*column 8 \\(shoe_size\\) holds '42' but is no size item" "a value in an unknown column")
   expect_match("${row4}" "^4,5,.*column 8 \\(stature\\): 'tall' is not a number" "text in a number")
   expect_match("${row5}" "^5,7,female,,.*stature = 3000 is outside the range" "an out-of-range value")
-  expect_match("${row6}" "^6,8,male,[^,]+6\\.stl,.*,$" "a quoted row with spaces is good")
+  expect_match("${row6}" "^6,8,female,[^,]+6\\.stl,.*,$" "a quoted row with spaces is good")
   expect_match("${row7}" "^7,9,,,.*has 5 cells, the header 4" "a cell too many")
   run(0 "${MANIKIN}" info "${WORK}/out/6.stl")
   expect_match("${out}" "watertight +yes\n" "the quoted row's body is closed")
