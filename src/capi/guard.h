@@ -42,6 +42,27 @@ T* require(T* p, const char* argument) {
 // A caller's versioned struct: version must be in [1, newest]. Throws VersionError.
 void check_struct_version(uint32_t version, uint32_t newest, const char* struct_name);
 
+// The whole of an mnk_*_init(struct, version) function: `s` (the argument `argument`) gets the
+// struct's _INIT defaults, with the caller's version (in [1, newest]).
+template <class Struct>
+int init_struct(const char* function, Struct* s, const char* argument, uint32_t version, uint32_t newest,
+                const char* struct_name, const Struct& defaults) noexcept {
+  return guard(function, [&] {
+    require(s, argument);
+    check_struct_version(version, newest, struct_name);
+    *s = defaults;
+    s->version = version;
+  });
+}
+
+// A caller's options struct, or `defaults` for NULL; its version must be in [1, newest].
+template <class Struct>
+Struct options_or_defaults(const Struct* options, uint32_t newest, const char* struct_name, const Struct& defaults) {
+  if (!options) return defaults;
+  check_struct_version(options->version, newest, struct_name);
+  return *options;
+}
+
 // Copies n elements into a caller buffer with MNK_EBUFS semantics. `needed` may be NULL.
 // Returns the status itself (an EBUFS is recorded as the thread's last error as well).
 template <class T>

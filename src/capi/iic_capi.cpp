@@ -251,30 +251,18 @@ int mnk_iic_blend(mnk_iic_coords** out, const mnk_iic_coords* const* sets, const
 }
 
 int mnk_iic_decode_options_init(mnk_iic_decode_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_IIC_DECODE_OPTIONS_VERSION, "mnk_iic_decode_options");
-    *opts = mnk_iic_decode_options MNK_IIC_DECODE_OPTIONS_INIT;
-    opts->version = version;
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_IIC_DECODE_OPTIONS_VERSION,
+                                "mnk_iic_decode_options", mnk_iic_decode_options MNK_IIC_DECODE_OPTIONS_INIT);
 }
 
 int mnk_iic_handles_init(mnk_iic_handles* handles, uint32_t version) {
-  return guard(__func__, [&] {
-    require(handles, "handles");
-    mnk::capi::check_struct_version(version, MNK_IIC_HANDLES_VERSION, "mnk_iic_handles");
-    *handles = mnk_iic_handles MNK_IIC_HANDLES_INIT;
-    handles->version = version;
-  });
+  return mnk::capi::init_struct(__func__, handles, "handles", version, MNK_IIC_HANDLES_VERSION,
+                                "mnk_iic_handles", mnk_iic_handles MNK_IIC_HANDLES_INIT);
 }
 
 int mnk_iic_decode_report_init(mnk_iic_decode_report* report, uint32_t version) {
-  return guard(__func__, [&] {
-    require(report, "report");
-    mnk::capi::check_struct_version(version, MNK_IIC_DECODE_REPORT_VERSION, "mnk_iic_decode_report");
-    *report = mnk_iic_decode_report MNK_IIC_DECODE_REPORT_INIT;
-    report->version = version;
-  });
+  return mnk::capi::init_struct(__func__, report, "report", version, MNK_IIC_DECODE_REPORT_VERSION,
+                                "mnk_iic_decode_report", mnk_iic_decode_report MNK_IIC_DECODE_REPORT_INIT);
 }
 
 int mnk_iic_decoder_new(mnk_iic_decoder** out, const mnk_iic_topology* t) {

@@ -59,21 +59,13 @@ const mnk::manifold::ShapeManifold& of(const mnk_manifold* m) { return require(m
 extern "C" {
 
 int mnk_manifold_options_init(mnk_manifold_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_MANIFOLD_OPTIONS_VERSION, "mnk_manifold_options");
-    *opts = mnk_manifold_options MNK_MANIFOLD_OPTIONS_INIT;
-    opts->version = version;
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_MANIFOLD_OPTIONS_VERSION,
+                                "mnk_manifold_options", mnk_manifold_options MNK_MANIFOLD_OPTIONS_INIT);
 }
 
 int mnk_manifold_info_init(mnk_manifold_info* info, uint32_t version) {
-  return guard(__func__, [&] {
-    require(info, "info");
-    mnk::capi::check_struct_version(version, MNK_MANIFOLD_INFO_VERSION, "mnk_manifold_info");
-    *info = mnk_manifold_info MNK_MANIFOLD_INFO_INIT;
-    info->version = version;
-  });
+  return mnk::capi::init_struct(__func__, info, "info", version, MNK_MANIFOLD_INFO_VERSION,
+                                "mnk_manifold_info", mnk_manifold_info MNK_MANIFOLD_INFO_INIT);
 }
 
 int mnk_manifold_learn(mnk_manifold** out, const double* samples, size_t n_samples, size_t dimension,

@@ -69,12 +69,8 @@ int mnk_template_landmark(const mnk_template* tmpl, size_t index, mnk_landmark_i
 }
 
 int mnk_tape_options_init(mnk_tape_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_TAPE_OPTIONS_VERSION, "mnk_tape_options");
-    *opts = mnk_tape_options MNK_TAPE_OPTIONS_INIT;
-    opts->version = version;
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_TAPE_OPTIONS_VERSION,
+                                "mnk_tape_options", mnk_tape_options MNK_TAPE_OPTIONS_INIT);
 }
 
 int mnk_tape_new(mnk_tape** out, const mnk_template* tmpl, const mnk_tape_options* opts) {

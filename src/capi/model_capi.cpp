@@ -75,21 +75,13 @@ mnk::model::BuildOptions to_build_options(const mnk_model_build_options& o) {
 extern "C" {
 
 int mnk_model_options_init(mnk_model_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_MODEL_OPTIONS_VERSION, "mnk_model_options");
-    *opts = mnk_model_options MNK_MODEL_OPTIONS_INIT;
-    opts->version = version;
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_MODEL_OPTIONS_VERSION,
+                                "mnk_model_options", mnk_model_options MNK_MODEL_OPTIONS_INIT);
 }
 
 int mnk_model_section_info_init(mnk_model_section_info* info, uint32_t version) {
-  return guard(__func__, [&] {
-    require(info, "info");
-    mnk::capi::check_struct_version(version, MNK_MODEL_SECTION_INFO_VERSION, "mnk_model_section_info");
-    *info = mnk_model_section_info MNK_MODEL_SECTION_INFO_INIT;
-    info->version = version;
-  });
+  return mnk::capi::init_struct(__func__, info, "info", version, MNK_MODEL_SECTION_INFO_VERSION,
+                                "mnk_model_section_info", mnk_model_section_info MNK_MODEL_SECTION_INFO_INIT);
 }
 
 int mnk_model_open(mnk_model** out, const char* path, const mnk_model_options* opts) {
@@ -200,12 +192,8 @@ int mnk_model_item_id(const mnk_model* model, size_t index, char* buffer, size_t
 }
 
 int mnk_model_item_info_init(mnk_model_item_info* info, uint32_t version) {
-  return guard(__func__, [&] {
-    require(info, "info");
-    mnk::capi::check_struct_version(version, MNK_MODEL_ITEM_INFO_VERSION, "mnk_model_item_info");
-    *info = mnk_model_item_info MNK_MODEL_ITEM_INFO_INIT;
-    info->version = version;
-  });
+  return mnk::capi::init_struct(__func__, info, "info", version, MNK_MODEL_ITEM_INFO_VERSION,
+                                "mnk_model_item_info", mnk_model_item_info MNK_MODEL_ITEM_INFO_INIT);
 }
 
 int mnk_model_item_describe(const mnk_model* model, size_t index, mnk_model_item_info* info) {
@@ -245,12 +233,8 @@ int mnk_model_sample_count(const mnk_model* model, int gender, size_t* out) {
 // ---- Building a shape model ----
 
 int mnk_model_build_options_init(mnk_model_build_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_MODEL_BUILD_OPTIONS_VERSION, "mnk_model_build_options");
-    *opts = mnk_model_build_options MNK_MODEL_BUILD_OPTIONS_INIT;
-    opts->version = version;
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_MODEL_BUILD_OPTIONS_VERSION,
+                                "mnk_model_build_options", mnk_model_build_options MNK_MODEL_BUILD_OPTIONS_INIT);
 }
 
 int mnk_model_build(const char* population_path, const char* shared_dir, const char* output_path,
@@ -259,11 +243,8 @@ int mnk_model_build(const char* population_path, const char* shared_dir, const c
     require(population_path, "population_path");
     require(shared_dir, "shared_dir");
     require(output_path, "output_path");
-    mnk_model_build_options o = MNK_MODEL_BUILD_OPTIONS_INIT;
-    if (opts) {
-      mnk::capi::check_struct_version(opts->version, MNK_MODEL_BUILD_OPTIONS_VERSION, "mnk_model_build_options");
-      o = *opts;
-    }
+    const mnk_model_build_options o = mnk::capi::options_or_defaults(opts, MNK_MODEL_BUILD_OPTIONS_VERSION,
+                                                             "mnk_model_build_options", mnk_model_build_options MNK_MODEL_BUILD_OPTIONS_INIT);
     mnk::model::BuildOptions b = to_build_options(o);
     b.shared_dir = shared_dir;  // its fingerprint goes into the provenance
     mnk::model::check_build_options(b);

@@ -16,12 +16,8 @@ using mnk::capi::guard;
 using mnk::capi::require;
 
 int mnk_population_options_init(mnk_population_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_POPULATION_OPTIONS_VERSION, "mnk_population_options");
-    *opts = mnk_population_options MNK_POPULATION_OPTIONS_INIT;
-    opts->version = version;
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_POPULATION_OPTIONS_VERSION,
+                                "mnk_population_options", mnk_population_options MNK_POPULATION_OPTIONS_INIT);
 }
 
 double mnk_population_default_density(int male) {
@@ -33,11 +29,8 @@ int mnk_population_build(mnk_population_summary* out, const char* shared_dir, co
   return guard(__func__, [&] {
     require(shared_dir, "shared_dir");
     require(output_path, "output_path");
-    mnk_population_options o = MNK_POPULATION_OPTIONS_INIT;
-    if (options) {
-      mnk::capi::check_struct_version(options->version, MNK_POPULATION_OPTIONS_VERSION, "mnk_population_options");
-      o = *options;
-    }
+    const mnk_population_options o = mnk::capi::options_or_defaults(options, MNK_POPULATION_OPTIONS_VERSION,
+                                                             "mnk_population_options", mnk_population_options MNK_POPULATION_OPTIONS_INIT);
     if (o.split != MNK_SPLIT_ALL && o.split != MNK_SPLIT_TRAIN && o.split != MNK_SPLIT_TEST)
       throw mnk::InvalidInputError("split " + std::to_string(o.split) + " is not an MNK_SPLIT_* value");
     if (o.threads < 1 || o.threads > 64)

@@ -12,12 +12,8 @@ using mnk::capi::require;
 extern "C" {
 
 int mnk_render_options_init(mnk_render_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_RENDER_OPTIONS_VERSION, "mnk_render_options");
-    *opts = mnk_render_options MNK_RENDER_OPTIONS_INIT;
-    opts->version = version;
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_RENDER_OPTIONS_VERSION,
+                                "mnk_render_options", mnk_render_options MNK_RENDER_OPTIONS_INIT);
 }
 
 int mnk_render_png(const mnk_mesh* mesh, const char* path, const mnk_render_options* opts) {

@@ -49,21 +49,13 @@ const mnk_reparam& of(const mnk_reparam* r) { return *require(r, "reparam"); }
 extern "C" {
 
 int mnk_reparam_options_init(mnk_reparam_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_REPARAM_OPTIONS_VERSION, "mnk_reparam_options");
-    *opts = mnk_reparam_options MNK_REPARAM_OPTIONS_INIT;
-    opts->version = version;
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_REPARAM_OPTIONS_VERSION,
+                                "mnk_reparam_options", mnk_reparam_options MNK_REPARAM_OPTIONS_INIT);
 }
 
 int mnk_reparam_report_init(mnk_reparam_report* report, uint32_t version) {
-  return guard(__func__, [&] {
-    require(report, "report");
-    mnk::capi::check_struct_version(version, MNK_REPARAM_REPORT_VERSION, "mnk_reparam_report");
-    *report = mnk_reparam_report MNK_REPARAM_REPORT_INIT;
-    report->version = version;
-  });
+  return mnk::capi::init_struct(__func__, report, "report", version, MNK_REPARAM_REPORT_VERSION,
+                                "mnk_reparam_report", mnk_reparam_report MNK_REPARAM_REPORT_INIT);
 }
 
 int mnk_reparam_fit(mnk_reparam** out, const mnk_manifold* manifold, const double* body_sizes, size_t n_samples,

@@ -36,23 +36,16 @@ mnk::spectrum::SpectrumOptions to_options(const mnk_spectrum_options& o) {
 extern "C" {
 
 int mnk_spectrum_options_init(mnk_spectrum_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_SPECTRUM_OPTIONS_VERSION, "mnk_spectrum_options");
-    *opts = mnk_spectrum_options MNK_SPECTRUM_OPTIONS_INIT;
-    opts->version = version;
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_SPECTRUM_OPTIONS_VERSION,
+                                "mnk_spectrum_options", mnk_spectrum_options MNK_SPECTRUM_OPTIONS_INIT);
 }
 
 int mnk_mesh_spectrum(const mnk_mesh* mesh, const mnk_spectrum_options* opts, double* buffer,
                       size_t capacity, size_t* needed) {
   return guard(__func__, [&] {
     require(mesh, "mesh");
-    mnk_spectrum_options o = MNK_SPECTRUM_OPTIONS_INIT;
-    if (opts) {
-      mnk::capi::check_struct_version(opts->version, MNK_SPECTRUM_OPTIONS_VERSION, "mnk_spectrum_options");
-      o = *opts;
-    }
+    const mnk_spectrum_options o = mnk::capi::options_or_defaults(opts, MNK_SPECTRUM_OPTIONS_VERSION,
+                                                             "mnk_spectrum_options", mnk_spectrum_options MNK_SPECTRUM_OPTIONS_INIT);
     const mnk::spectrum::SpectrumOptions so = to_options(o);
     const std::size_t n = static_cast<std::size_t>(so.k) + (o.raw ? 2 : 0);
     if (!buffer || capacity < n) {  // size query or too small: answer before the expensive part

@@ -38,16 +38,16 @@ mnk::synth::Request to_request(const mnk_synth_request& r) {
   return q;
 }
 
+// The checks of an mnk_body_* accessor once the body is known: entry `index` of `count` entries
+// named `what`, and the caller's info struct (version in [1, newest]).
 template <class Info>
-void check_info(Info* info, uint32_t newest, const char* name) {
-  require(info, "info");
-  mnk::capi::check_struct_version(info->version, newest, name);
-}
-
-void check_index(std::size_t index, std::size_t count, const char* what) {
+void check_entry(std::size_t index, std::size_t count, const char* what, const Info* info, uint32_t newest,
+                 const char* info_name) {
   if (index >= count)
     throw mnk::InvalidInputError(std::string(what) + " index " + std::to_string(index) + " is not below the count " +
                                  std::to_string(count));
+  require(info, "info");
+  mnk::capi::check_struct_version(info->version, newest, info_name);
 }
 
 }  // namespace
@@ -66,12 +66,8 @@ int mnk_synth_new(mnk_synth** out, const mnk_model* model) {
 void mnk_synth_free(mnk_synth* synth) { delete synth; }
 
 int mnk_synth_request_init(mnk_synth_request* req, uint32_t version) {
-  return guard(__func__, [&] {
-    require(req, "req");
-    mnk::capi::check_struct_version(version, MNK_SYNTH_REQUEST_VERSION, "mnk_synth_request");
-    *req = mnk_synth_request MNK_SYNTH_REQUEST_INIT;
-    req->version = version;
-  });
+  return mnk::capi::init_struct(__func__, req, "req", version, MNK_SYNTH_REQUEST_VERSION,
+                                "mnk_synth_request", mnk_synth_request MNK_SYNTH_REQUEST_INIT);
 }
 
 int mnk_synth_generate(mnk_body** out, mnk_synth* synth, const mnk_synth_request* req) {
@@ -111,19 +107,14 @@ int mnk_body_mesh(mnk_mesh** out, const mnk_body* body) {
 size_t mnk_body_item_count(const mnk_body* body) { return body ? body->result.items.size() : 0; }
 
 int mnk_body_item_info_init(mnk_body_item_info* info, uint32_t version) {
-  return guard(__func__, [&] {
-    require(info, "info");
-    mnk::capi::check_struct_version(version, MNK_BODY_ITEM_INFO_VERSION, "mnk_body_item_info");
-    *info = mnk_body_item_info MNK_BODY_ITEM_INFO_INIT;
-    info->version = version;
-  });
+  return mnk::capi::init_struct(__func__, info, "info", version, MNK_BODY_ITEM_INFO_VERSION,
+                                "mnk_body_item_info", mnk_body_item_info MNK_BODY_ITEM_INFO_INIT);
 }
 
 int mnk_body_item(const mnk_body* body, size_t index, mnk_body_item_info* info) {
   return guard(__func__, [&] {
     require(body, "body");
-    check_index(index, body->result.items.size(), "item");
-    check_info(info, MNK_BODY_ITEM_INFO_VERSION, "mnk_body_item_info");
+    check_entry(index, body->result.items.size(), "item", info, MNK_BODY_ITEM_INFO_VERSION, "mnk_body_item_info");
     const mnk::synth::ItemOutcome& o = body->result.items[index];
     info->id = o.id.c_str();
     // Result::items follows the model's item table.
@@ -142,19 +133,15 @@ size_t mnk_body_landmark_count(const mnk_body* body) {
 }
 
 int mnk_body_landmark_info_init(mnk_body_landmark_info* info, uint32_t version) {
-  return guard(__func__, [&] {
-    require(info, "info");
-    mnk::capi::check_struct_version(version, MNK_BODY_LANDMARK_INFO_VERSION, "mnk_body_landmark_info");
-    *info = mnk_body_landmark_info MNK_BODY_LANDMARK_INFO_INIT;
-    info->version = version;
-  });
+  return mnk::capi::init_struct(__func__, info, "info", version, MNK_BODY_LANDMARK_INFO_VERSION,
+                                "mnk_body_landmark_info", mnk_body_landmark_info MNK_BODY_LANDMARK_INFO_INIT);
 }
 
 int mnk_body_landmark(const mnk_body* body, size_t index, mnk_body_landmark_info* info) {
   return guard(__func__, [&] {
     require(body, "body");
-    check_index(index, static_cast<std::size_t>(body->landmarks.rows()), "landmark");
-    check_info(info, MNK_BODY_LANDMARK_INFO_VERSION, "mnk_body_landmark_info");
+    check_entry(index, static_cast<std::size_t>(body->landmarks.rows()), "landmark", info,
+                MNK_BODY_LANDMARK_INFO_VERSION, "mnk_body_landmark_info");
     info->id = body->model->landmarks[index].id.c_str();
     for (int c = 0; c < 3; ++c) info->position[c] = body->landmarks(static_cast<Eigen::Index>(index), c);
   });

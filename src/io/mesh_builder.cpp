@@ -1,6 +1,7 @@
 #include "io/mesh_builder.h"
 
 #include "io/read_errors.h"
+#include "io/text_scan.h"
 
 namespace mnk::io {
 
@@ -41,6 +42,15 @@ TriMesh MeshBuilder::build() const {
   mesh.V = Eigen::Map<const MatrixX3d>(coords_.data(), static_cast<Eigen::Index>(vertex_count()), 3);
   mesh.F = Eigen::Map<const MatrixX3i>(corners_.data(), static_cast<Eigen::Index>(triangle_count()), 3);
   return mesh;
+}
+
+void append_ascii_vertices_and_triangles(std::string& out, const TriMesh& mesh) {
+  out.reserve(out.size() + mesh.vertex_count() * 64 + mesh.face_count() * 24);
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
+    out += format_double(mesh.V(v, 0)) + ' ' + format_double(mesh.V(v, 1)) + ' ' + format_double(mesh.V(v, 2)) + '\n';
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    out += "3 " + std::to_string(mesh.F(f, 0)) + ' ' + std::to_string(mesh.F(f, 1)) + ' ' +
+           std::to_string(mesh.F(f, 2)) + '\n';
 }
 
 }  // namespace mnk::io

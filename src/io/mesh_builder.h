@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "mesh/tri_mesh.h"
@@ -35,5 +36,9 @@ class MeshBuilder {
   std::vector<double> coords_;
   std::vector<int32_t> corners_;
 };
+
+// Appends one "x y z" line per vertex (exact round trip), then "3 a b c" per triangle: the body
+// shared by the ASCII OFF and PLY writers.
+void append_ascii_vertices_and_triangles(std::string& out, const TriMesh& mesh);
 
 }  // namespace mnk::io

@@ -128,12 +128,7 @@ TriMesh parse_off(std::string_view bytes, std::string_view name) {
 
 std::string format_off(const TriMesh& mesh) {
   std::string out = "OFF\n" + std::to_string(mesh.vertex_count()) + ' ' + std::to_string(mesh.face_count()) + " 0\n";
-  out.reserve(out.size() + mesh.vertex_count() * 64 + mesh.face_count() * 24);
-  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
-    out += format_double(mesh.V(v, 0)) + ' ' + format_double(mesh.V(v, 1)) + ' ' + format_double(mesh.V(v, 2)) + '\n';
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    out += "3 " + std::to_string(mesh.F(f, 0)) + ' ' + std::to_string(mesh.F(f, 1)) + ' ' +
-           std::to_string(mesh.F(f, 2)) + '\n';
+  append_ascii_vertices_and_triangles(out, mesh);
   return out;
 }
 

@@ -388,12 +388,7 @@ std::string format_ply(const TriMesh& mesh, Encoding encoding) {
          "\nproperty double x\nproperty double y\nproperty double z\n";
   out += "element face " + std::to_string(mesh.face_count()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   if (encoding == Encoding::Ascii) {
-    out.reserve(out.size() + mesh.vertex_count() * 64 + mesh.face_count() * 24);
-    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
-      out += format_double(mesh.V(v, 0)) + ' ' + format_double(mesh.V(v, 1)) + ' ' + format_double(mesh.V(v, 2)) + '\n';
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-      out += "3 " + std::to_string(mesh.F(f, 0)) + ' ' + std::to_string(mesh.F(f, 1)) + ' ' +
-             std::to_string(mesh.F(f, 2)) + '\n';
+    append_ascii_vertices_and_triangles(out, mesh);
     return out;
   }
   const bool big = encoding == Encoding::BinaryBE;

@@ -6,7 +6,7 @@
 #include "core/error.h"
 
 #if defined(MANIKIN_WITH_CHOLMOD)
-#include <cholmod.h>
+#include "linalg/cholmod_glue.h"
 #else
 #include <Eigen/SparseCholesky>
 #endif
@@ -16,36 +16,14 @@ namespace mnk::linalg {
 #if defined(MANIKIN_WITH_CHOLMOD)
 
 struct SparseCholesky::Impl {
-  cholmod_common common;
+  cholmod_glue::Common quiet;  // first: finished after the factor is freed
+  cholmod_common& common = quiet.c;
   cholmod_factor* factor = nullptr;
   Eigen::Index n = 0;
   bool numeric = false;
 
-  Impl() {
-    cholmod_start(&common);
-    common.print = 0;
-    common.error_handler = nullptr;
-  }
   ~Impl() {
     if (factor) cholmod_free_factor(&factor, &common);
-    cholmod_finish(&common);
-  }
-  // A view of an Eigen CSC matrix; CHOLMOD reads only the upper triangle (stype = 1).
-  static cholmod_sparse view(const SparseMatrix& A) {
-    cholmod_sparse s{};
-    s.nrow = static_cast<size_t>(A.rows());
-    s.ncol = static_cast<size_t>(A.cols());
-    s.nzmax = static_cast<size_t>(A.nonZeros());
-    s.p = const_cast<int*>(A.outerIndexPtr());
-    s.i = const_cast<int*>(A.innerIndexPtr());
-    s.x = const_cast<double*>(A.valuePtr());
-    s.stype = 1;
-    s.itype = CHOLMOD_INT;
-    s.xtype = CHOLMOD_REAL;
-    s.dtype = CHOLMOD_DOUBLE;
-    s.sorted = 1;
-    s.packed = 1;
-    return s;
   }
 };
 
@@ -55,10 +33,7 @@ void SparseCholesky::analyze(const SparseMatrix& A) {
   if (A.rows() != A.cols()) throw InvalidInputError("Cholesky needs a square matrix");
   if (!A.isCompressed()) throw InternalError("Cholesky input must be compressed");
   if (impl_->factor) cholmod_free_factor(&impl_->factor, &impl_->common);
-  cholmod_sparse s = Impl::view(A);
-  impl_->factor = cholmod_analyze(&s, &impl_->common);
-  if (!impl_->factor || impl_->common.status < CHOLMOD_OK)
-    throw SolverError("CHOLMOD analysis failed (status " + std::to_string(impl_->common.status) + ")");
+  impl_->factor = cholmod_glue::analyze(A, impl_->common);
   impl_->n = A.rows();
   impl_->numeric = false;
 }
@@ -66,7 +41,7 @@ void SparseCholesky::analyze(const SparseMatrix& A) {
 void SparseCholesky::factorize(const SparseMatrix& A) {
   if (!impl_->factor) throw InternalError("factorize() before analyze()");
   if (A.rows() != impl_->n) throw InvalidInputError("matrix size differs from the analysed one");
-  cholmod_sparse s = Impl::view(A);
+  cholmod_sparse s = cholmod_glue::upper_view(A);
   cholmod_factorize(&s, impl_->factor, &impl_->common);
   impl_->numeric = false;
   if (impl_->common.status == CHOLMOD_NOT_POSDEF)
@@ -78,23 +53,8 @@ void SparseCholesky::factorize(const SparseMatrix& A) {
 }
 
 void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
-  if (!impl_->numeric) throw InternalError("solve() before a successful factorize()");
-  if (B.rows() != impl_->n) throw InvalidInputError("right-hand side has the wrong number of rows");
-  if (B.cols() == 0) return;
-  cholmod_dense b{};
-  b.nrow = static_cast<size_t>(B.rows());
-  b.ncol = static_cast<size_t>(B.cols());
-  b.nzmax = b.nrow * b.ncol;
-  b.d = static_cast<size_t>(B.outerStride());
-  b.x = B.data();
-  b.xtype = CHOLMOD_REAL;
-  b.dtype = CHOLMOD_DOUBLE;
-  cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->factor, &b, &impl_->common);
-  if (!x) throw SolverError("CHOLMOD solve failed (status " + std::to_string(impl_->common.status) + ")");
-  const double* xv = static_cast<const double*>(x->x);
-  for (Eigen::Index c = 0; c < B.cols(); ++c)
-    for (Eigen::Index r = 0; r < B.rows(); ++r) B(r, c) = xv[c * static_cast<Eigen::Index>(x->d) + r];
-  cholmod_free_dense(&x, &impl_->common);
+  SolveWorkspace once;
+  solve_in_place(B, once);
 }
 
 LdltRowSolver SparseCholesky::row_solver() const {
@@ -130,43 +90,16 @@ LdltRowSolver SparseCholesky::row_solver() const {
 }
 
 struct SolveWorkspace::Impl {
-  cholmod_common common;
-  cholmod_dense* x = nullptr;
-  cholmod_dense* y = nullptr;
-  cholmod_dense* e = nullptr;
-  Impl() {
-    cholmod_start(&common);
-    common.print = 0;
-    common.error_handler = nullptr;
-  }
-  ~Impl() {
-    cholmod_free_dense(&x, &common);
-    cholmod_free_dense(&y, &common);
-    cholmod_free_dense(&e, &common);
-    cholmod_finish(&common);
-  }
+  cholmod_glue::Common quiet;
+  cholmod_glue::SolveBuffers buffers;
+  ~Impl() { buffers.release(quiet.c); }
 };
 
 void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B, SolveWorkspace& workspace) const {
   if (!impl_->numeric) throw InternalError("solve() before a successful factorize()");
   if (B.rows() != impl_->n) throw InvalidInputError("right-hand side has the wrong number of rows");
-  if (B.cols() == 0) return;
   SolveWorkspace::Impl& w = *workspace.impl_;
-  cholmod_dense b{};
-  b.nrow = static_cast<size_t>(B.rows());
-  b.ncol = static_cast<size_t>(B.cols());
-  b.nzmax = b.nrow * b.ncol;
-  b.d = static_cast<size_t>(B.outerStride());
-  b.x = B.data();
-  b.xtype = CHOLMOD_REAL;
-  b.dtype = CHOLMOD_DOUBLE;
-  // cholmod_solve2 reuses x, y and e when their sizes fit, so repeated solves do not allocate.
-  if (!cholmod_solve2(CHOLMOD_A, impl_->factor, &b, nullptr, &w.x, nullptr, &w.y, &w.e, &w.common))
-    throw SolverError("CHOLMOD solve failed (status " + std::to_string(w.common.status) + ")");
-  const double* xv = static_cast<const double*>(w.x->x);
-  const auto ld = static_cast<Eigen::Index>(w.x->d);
-  for (Eigen::Index c = 0; c < B.cols(); ++c)
-    for (Eigen::Index r = 0; r < B.rows(); ++r) B(r, c) = xv[c * ld + r];
+  cholmod_glue::solve_in_place(impl_->factor, B, w.buffers, w.quiet.c);
 }
 
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }

@@ -7,7 +7,7 @@
 #include "core/error.h"
 
 #if defined(MANIKIN_WITH_CHOLMOD)
-#include <cholmod.h>
+#include "linalg/cholmod_glue.h"
 #else
 #include <Eigen/SparseCholesky>
 #endif
@@ -43,48 +43,22 @@ PivotStats pivot_stats(Eigen::Index n, Get d) {
 #if defined(MANIKIN_WITH_CHOLMOD)
 
 struct SparseLdlt::Impl {
-  cholmod_common common;
+  cholmod_glue::Common quiet;  // first: finished after the factor is freed
+  cholmod_common& common = quiet.c;
   cholmod_factor* factor = nullptr;
   // Reused solve workspaces (cholmod_solve2), so the solves of an eigensolver do not allocate.
-  cholmod_dense* x = nullptr;
-  cholmod_dense* y = nullptr;
-  cholmod_dense* e = nullptr;
+  cholmod_glue::SolveBuffers buffers;
   Eigen::Index n = 0;
   bool numeric = false;
   PivotStats pivots;
 
   Impl() {
-    cholmod_start(&common);
-    common.print = 0;
-    common.error_handler = nullptr;
     common.supernodal = CHOLMOD_SIMPLICIAL;  // LDL' without pivoting: simplicial only
     common.final_ll = 0;
   }
   ~Impl() {
-    free_workspace();
+    buffers.release(common);
     if (factor) cholmod_free_factor(&factor, &common);
-    cholmod_finish(&common);
-  }
-  void free_workspace() {
-    if (x) cholmod_free_dense(&x, &common);
-    if (y) cholmod_free_dense(&y, &common);
-    if (e) cholmod_free_dense(&e, &common);
-  }
-  static cholmod_sparse view(const SparseMatrix& A) {
-    cholmod_sparse s{};
-    s.nrow = static_cast<size_t>(A.rows());
-    s.ncol = static_cast<size_t>(A.cols());
-    s.nzmax = static_cast<size_t>(A.nonZeros());
-    s.p = const_cast<int*>(A.outerIndexPtr());
-    s.i = const_cast<int*>(A.innerIndexPtr());
-    s.x = const_cast<double*>(A.valuePtr());
-    s.stype = 1;  // upper triangle
-    s.itype = CHOLMOD_INT;
-    s.xtype = CHOLMOD_REAL;
-    s.dtype = CHOLMOD_DOUBLE;
-    s.sorted = 1;
-    s.packed = 1;
-    return s;
   }
 };
 
@@ -93,12 +67,9 @@ SparseLdlt::SparseLdlt() : impl_(std::make_unique<Impl>()) {}
 void SparseLdlt::analyze(const SparseMatrix& A) {
   if (A.rows() != A.cols()) throw InvalidInputError("LDL' needs a square matrix");
   if (!A.isCompressed()) throw InternalError("LDL' input must be compressed");
-  impl_->free_workspace();
+  impl_->buffers.release(impl_->common);
   if (impl_->factor) cholmod_free_factor(&impl_->factor, &impl_->common);
-  cholmod_sparse s = Impl::view(A);
-  impl_->factor = cholmod_analyze(&s, &impl_->common);
-  if (!impl_->factor || impl_->common.status < CHOLMOD_OK)
-    throw SolverError("CHOLMOD analysis failed (status " + std::to_string(impl_->common.status) + ")");
+  impl_->factor = cholmod_glue::analyze(A, impl_->common);
   impl_->n = A.rows();
   impl_->numeric = false;
 }
@@ -107,7 +78,7 @@ void SparseLdlt::factorize(const SparseMatrix& A) {
   if (!impl_->factor) throw InternalError("factorize() before analyze()");
   if (A.rows() != impl_->n || A.cols() != impl_->n)
     throw InvalidInputError("matrix size differs from the analysed one");
-  cholmod_sparse s = Impl::view(A);
+  cholmod_sparse s = cholmod_glue::upper_view(A);
   impl_->numeric = false;
   cholmod_factorize(&s, impl_->factor, &impl_->common);
   if (impl_->common.status < CHOLMOD_OK)
@@ -126,22 +97,7 @@ void SparseLdlt::factorize(const SparseMatrix& A) {
 void SparseLdlt::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
   if (!impl_->numeric) throw InternalError("solve() before a successful factorize()");
   if (B.rows() != impl_->n) throw InvalidInputError("right-hand side has the wrong number of rows");
-  if (B.cols() == 0) return;
-  cholmod_dense b{};
-  b.nrow = static_cast<size_t>(B.rows());
-  b.ncol = static_cast<size_t>(B.cols());
-  b.nzmax = b.nrow * b.ncol;
-  b.d = static_cast<size_t>(B.outerStride());
-  b.x = B.data();
-  b.xtype = CHOLMOD_REAL;
-  b.dtype = CHOLMOD_DOUBLE;
-  if (!cholmod_solve2(CHOLMOD_A, impl_->factor, &b, nullptr, &impl_->x, nullptr, &impl_->y, &impl_->e,
-                      &impl_->common))
-    throw SolverError("CHOLMOD solve failed (status " + std::to_string(impl_->common.status) + ")");
-  const double* xv = static_cast<const double*>(impl_->x->x);
-  const auto ld = static_cast<Eigen::Index>(impl_->x->d);
-  for (Eigen::Index c = 0; c < B.cols(); ++c)
-    B.col(c) = Eigen::Map<const Eigen::VectorXd>(xv + c * ld, B.rows());
+  cholmod_glue::solve_in_place(impl_->factor, B, impl_->buffers, impl_->common);
 }
 
 Eigen::Index SparseLdlt::rows() const { return impl_->n; }

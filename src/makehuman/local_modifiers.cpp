@@ -28,25 +28,33 @@ std::vector<LocalModifier> make_fitting_modifiers() {
                            "napetowaist-dist", "waisttohip-dist", "shoulder-dist", "hips-circ",
                            "upperleg-height", "thigh-circ", "lowerleg-height", "ankle-circ"})
     m.push_back(pair("measure", std::string("measure-") + item));
-  // Trunk breadth/depth and shape: chest, waist, hip girths, shoulder breadth, trunk length.
-  m.push_back(pair("torso", "torso-scale-depth"));
-  m.push_back(pair("torso", "torso-scale-horiz"));
-  m.push_back(pair("torso", "torso-vshape"));
-  m.push_back(pair("hip", "hip-scale-depth"));
-  m.push_back(pair("hip", "hip-scale-horiz"));
-  m.push_back(pair("stomach", "stomach-pregnant"));
-  m.push_back(pair("buttocks", "buttocks-volume"));
-  m.push_back(pair("breast", "breast-volume-vert", "down", "up"));
-  // Head breadth, length and height, face length, neck base.
-  m.push_back(pair("head", "head-scale-depth"));
-  m.push_back(pair("head", "head-scale-horiz"));
-  m.push_back(pair("head", "head-scale-vert"));
-  m.push_back(pair("chin", "chin-height"));
-  m.push_back(pair("neck", "neck-scale-horiz"));
+  struct Slider {
+    const char* group;
+    const char* name;
+    const char* lo = "decr";
+    const char* hi = "incr";
+  };
+  const Slider sliders[] = {
+      // Trunk breadth/depth and shape: chest, waist, hip girths, shoulder breadth, trunk length.
+      {"torso", "torso-scale-depth"},
+      {"torso", "torso-scale-horiz"},
+      {"torso", "torso-vshape"},
+      {"hip", "hip-scale-depth"},
+      {"hip", "hip-scale-horiz"},
+      {"stomach", "stomach-pregnant"},
+      {"buttocks", "buttocks-volume"},
+      {"breast", "breast-volume-vert", "down", "up"},
+      // Head breadth, length and height, face length, neck base.
+      {"head", "head-scale-depth"},
+      {"head", "head-scale-horiz"},
+      {"head", "head-scale-vert"},
+      {"chin", "chin-height"},
+      {"neck", "neck-scale-horiz"},
+  };
+  for (const Slider& s : sliders) m.push_back(pair(s.group, s.name, s.lo, s.hi));
   // Foot length, arm breadth (bideltoid), leg length split.
-  m.push_back(both_sides("armslegs", "foot-scale-depth"));
-  m.push_back(both_sides("armslegs", "upperarm-shoulder-muscle"));
-  m.push_back(both_sides("armslegs", "lowerleg-scale-vert"));
+  for (const char* part : {"foot-scale-depth", "upperarm-shoulder-muscle", "lowerleg-scale-vert"})
+    m.push_back(both_sides("armslegs", part));
   return m;
 }
 

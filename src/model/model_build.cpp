@@ -30,22 +30,8 @@ void parallel_for(std::size_t n, int threads, const BuildProgress& progress, con
   std::atomic<bool> stop{false};
   std::exception_ptr error;
   std::mutex mutex;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < n && !stop; i = next++) {
-      try {
-        body(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        stop = true;
-      }
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(worker);
-  // The calling thread works too, and reports progress between its own items.
-  for (std::size_t i = next++; i < n && !stop; i = next++) {
+  // One item; the first exception is kept and stops every thread.
+  auto run = [&](std::size_t i) {
     try {
       body(i);
     } catch (...) {
@@ -54,6 +40,15 @@ void parallel_for(std::size_t n, int threads, const BuildProgress& progress, con
       stop = true;
     }
     ++done;
+  };
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n && !stop; i = next++) run(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(worker);
+  // The calling thread works too, and reports progress between its own items.
+  for (std::size_t i = next++; i < n && !stop; i = next++) {
+    run(i);
     if (progress && !progress(stage, done, n)) stop = true;
   }
   for (auto& t : pool) t.join();
