@@ -19,12 +19,16 @@ endfunction()
 # builds; the synthesis tests of capi, cli and eval read them.
 set(MANIKIN_TEST_SHAPE_MODEL ${PROJECT_BINARY_DIR}/tests/small-shape-model.mnk)
 set(MANIKIN_TEST_SHAPE_POPULATION ${PROJECT_BINARY_DIR}/tests/small-shape-population.mnkp)
+set(MANIKIN_TEST_SHAPE_POPULATION ${MANIKIN_TEST_SHAPE_POPULATION} PARENT_SCOPE)  # bindings/csharp's progress test
+set(MANIKIN_TEST_SHAPE_MODEL ${MANIKIN_TEST_SHAPE_MODEL} PARENT_SCOPE)  # bench/'s synth.resident_memory_stays_flat
 
 add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)
 add_subdirectory(spectrum)
 add_subdirectory(body)
+add_subdirectory(skeleton)
+add_subdirectory(pose)
 add_subdirectory(measure)
 add_subdirectory(render)
 add_subdirectory(model)
@@ -33,10 +37,15 @@ add_subdirectory(fit)
 add_subdirectory(population)
 add_subdirectory(eval)
 add_subdirectory(synth)
+add_subdirectory(tetra)
+add_subdirectory(gltf)
+add_subdirectory(families)
+add_subdirectory(adjust)
+add_subdirectory(scan)
 add_subdirectory(capi)
 add_subdirectory(header)
 add_subdirectory(cli)
-if(NOT MANIKIN_SANITIZE)  # the consumer would need the sanitizer runtime too
+if(NOT MANIKIN_SANITIZE AND NOT MANIKIN_SANITIZE_THREAD)  # the consumer would need the sanitizer runtime too
   add_subdirectory(install)
 endif()
 add_subdirectory(abi)
