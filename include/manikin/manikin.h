@@ -11,6 +11,7 @@
 #include "manikin/common.h"
 #include "manikin/mesh.h"
 #include "manikin/measure.h"
+#include "manikin/pose.h"
 #include "manikin/render.h"
 #include "manikin/model.h"
 #include "manikin/manifold.h"

@@ -8,6 +8,7 @@ target_sources(manikin_obj PRIVATE
   mesh_capi.cpp
   model_capi.cpp
   population_capi.cpp
+  pose_capi.cpp
   render_capi.cpp
   reparam_capi.cpp
   spectrum_capi.cpp

@@ -16,6 +16,7 @@ add_executable(manikin_cli
   measure_command.cpp
   model_info_command.cpp
   population_command.cpp
+  pose_command.cpp
   render_command.cpp
   spectrum_command.cpp
   template_command.cpp

@@ -18,6 +18,7 @@ int eval_command(const Args& args);
 int spectrum_command(const Args& args);
 int build_command(const Args& args);
 int generate_command(const Args& args);
+int pose_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -40,6 +41,7 @@ const Command kCommands[] = {
     {"spectrum", cli::spectrum_command, "the MDS or Laplace-Beltrami shape spectrum of a mesh"},
     {"build", cli::build_command, "build a shape model from a population file"},
     {"generate", cli::generate_command, "a body from body sizes (one, or a CSV batch), with requested vs achieved"},
+    {"pose", cli::pose_command, "pose a body: a named posture (seated, standing, span, ...) and/or joint angles"},
 };
 
 void print_help(std::FILE* to) {

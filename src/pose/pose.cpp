@@ -69,6 +69,7 @@ std::vector<Eigen::Isometry3d> Poser::bone_motions(const BodySkeleton& s, const 
         }
         case RuleKind::Keep: Db = Eigen::Matrix3d::Identity(); break;
         case RuleKind::Rotate: Db = Dp * s.frames[b] * euler_xyz(r->value) * s.frames[b].transpose(); break;
+        case RuleKind::Turn: Db = Eigen::AngleAxisd(r->degrees * kDegree, r->value).toRotationMatrix() * Dp; break;
       }
     }
     D[b] = Db * extra[b];

@@ -28,7 +28,7 @@ struct JointRotation {
 };
 
 struct PoseOptions {
-  Skinning skinning = Skinning::LinearBlend;
+  Skinning skinning = Skinning::DualQuaternion;  // the measured choice: docs/skeleton.md
   // Move the posed body vertically so that its lowest vertex is as high as the rest body's (the
   // feet stay on the floor when the legs bend). Part of every bone's motion, so still linear.
   bool keep_floor = true;

@@ -69,8 +69,15 @@ std::vector<Posture> parse_postures(std::string_view text, std::string_view name
     } else if (f[2] == "rotate") {
       r.kind = RuleKind::Rotate;
       r.value = numbers(3, "'rotate rx ry rz'");
+    } else if (f[2] == "turn") {
+      r.kind = RuleKind::Turn;
+      if (f.size() != 7 || !io::parse_double(f[6], r.degrees)) fail("expected 'turn ax ay az degrees'");
+      f.pop_back();
+      r.value = numbers(3, "'turn ax ay az degrees'");
+      if (!(r.value.norm() > 0)) fail("the turn axis is zero");
+      r.value.normalize();
     } else {
-      fail("unknown rule '" + std::string(f[2]) + "' (aim, keep, rotate)");
+      fail("unknown rule '" + std::string(f[2]) + "' (aim, keep, rotate, turn)");
     }
     if (ends_with(r.bone, ".X") || r.bone.find(".X") != std::string::npos) {
       PostureRule left = r, right = r;
@@ -79,7 +86,7 @@ std::vector<Posture> parse_postures(std::string_view text, std::string_view name
       right.bone = side_name(r.bone, 'R');
       right.joint = side_name(r.joint, 'R');
       if (r.kind == RuleKind::Aim) right.value.x() = -right.value.x();
-      if (r.kind == RuleKind::Rotate) right.value.tail<2>() = -right.value.tail<2>();
+      if (r.kind == RuleKind::Rotate || r.kind == RuleKind::Turn) right.value.tail<2>() = -right.value.tail<2>();
       out.back().rules.push_back(std::move(left));
       out.back().rules.push_back(std::move(right));
     } else {

@@ -9,13 +9,14 @@
 
 namespace mnk::pose {
 
-enum class RuleKind { Aim, Keep, Rotate };
+enum class RuleKind { Aim, Keep, Rotate, Turn };
 
 struct PostureRule {
   std::string bone;             // a single side (.X already expanded)
   RuleKind kind = RuleKind::Keep;
   std::string joint;            // Aim: the joint the bone's head aims at
-  Eigen::Vector3d value = Eigen::Vector3d::Zero();  // Aim: direction (unit); Rotate: degrees
+  Eigen::Vector3d value = Eigen::Vector3d::Zero();  // Aim: direction (unit); Rotate: degrees; Turn: axis (unit)
+  double degrees = 0;                               // Turn: the angle
 };
 
 struct Posture {

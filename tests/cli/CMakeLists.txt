@@ -17,3 +17,9 @@ foreach(case generate_stl generate_json generate_batch generate_bad_rows generat
   set_tests_properties(cli_${case} PROPERTIES FIXTURES_REQUIRED shape_model_file
     ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
 endforeach()
+
+# `manikin pose` (tests/cli/pose_test.cmake).
+add_test(NAME cli_pose
+  COMMAND ${CMAKE_COMMAND} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_pose
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/pose_test.cmake)
+set_tests_properties(cli_pose PROPERTIES ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")

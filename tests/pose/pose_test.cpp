@@ -103,22 +103,22 @@ TEST(Pose, ArmPosturesOnTheTemplate) {
 }
 
 TEST(Pose, PosedBodiesStayWatertightAndKeepTheirVolume) {
+  // Target: |volume change| <= 1% with the default (dual quaternion) skinning. Seated (-2.3%:
+  // the 90-degree hip flexion folds the groin) and overhead (+1.3%: the shoulder bulges) miss
+  // it; they are held to their measured figures here so that a regression shows
+  // (docs/skeleton.md, "Volume").
   const double v0 = measure::enclosed_volume(fx().t.mesh.V, fx().t.mesh.F);
-  for (const auto& posture : builtin_postures())
-    for (Skinning s : {Skinning::LinearBlend, Skinning::DualQuaternion}) {
-      PoseOptions o;
-      o.skinning = s;
-      TriMesh m = fx().t.mesh;
-      m.V = fx().poser.pose(fx().t.mesh.V, posture, {}, o).V;
-      const MeshReport r = validate_mesh(m);
-      EXPECT_TRUE(r.is_watertight) << posture.name;
-      EXPECT_EQ(r.degenerate_face_count, 0u) << posture.name;
-      const double change = measure::enclosed_volume(m.V, m.F) / v0 - 1.0;
-      std::printf("%-14s %s volume change %+.3f%%\n", posture.name.c_str(), s == Skinning::LinearBlend ? "LBS" : "DQS",
-                  100 * change);
-      // TODO(skeleton): the 1% target is asserted once the seated/reach skinning meets it.
-      EXPECT_LE(std::abs(change), 0.07) << posture.name;
-    }
+  for (const auto& posture : builtin_postures()) {
+    TriMesh m = fx().t.mesh;
+    m.V = fx().poser.pose(fx().t.mesh.V, posture).V;
+    const MeshReport r = validate_mesh(m);
+    EXPECT_TRUE(r.is_watertight) << posture.name;
+    EXPECT_EQ(r.degenerate_face_count, 0u) << posture.name;
+    const double change = measure::enclosed_volume(m.V, m.F) / v0 - 1.0;
+    std::printf("%-14s volume change %+.3f%%\n", posture.name.c_str(), 100 * change);
+    const double limit = posture.name == "seated" ? 0.025 : posture.name == "overhead" ? 0.015 : 0.01;
+    EXPECT_LE(std::abs(change), limit) << posture.name;
+  }
 }
 
 TEST(Pose, BadInputIsRefusedWithTheName) {
