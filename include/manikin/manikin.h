@@ -22,6 +22,9 @@
 #include "manikin/spectrum.h"
 #include "manikin/synth.h"
 #include "manikin/table.h"
+#include "manikin/tetra.h"
+#include "manikin/adjust.h"
+#include "manikin/scan.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -10,8 +10,11 @@ target_sources(manikin_obj PRIVATE
   population_capi.cpp
   pose_capi.cpp
   render_capi.cpp
+  scan_capi.cpp
   reparam_capi.cpp
+  adjust_capi.cpp
   spectrum_capi.cpp
   synth_capi.cpp
   table_capi.cpp
+  tetra_capi.cpp
 )

@@ -5,10 +5,12 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(manikin_cli
   main.cpp
+  adjust_command.cpp
   build_command.cpp
   cli_common.cpp
   convert_command.cpp
   eval_command.cpp
+  fit_scan_command.cpp
   generate_batch.cpp
   generate_command.cpp
   generate_support.cpp
@@ -20,6 +22,7 @@ add_executable(manikin_cli
   render_command.cpp
   spectrum_command.cpp
   template_command.cpp
+  tetra_command.cpp
 )
 set_target_properties(manikin_cli PROPERTIES OUTPUT_NAME manikin)
 target_link_libraries(manikin_cli PRIVATE manikin manikin_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -19,6 +19,9 @@ int spectrum_command(const Args& args);
 int build_command(const Args& args);
 int generate_command(const Args& args);
 int pose_command(const Args& args);
+int tetra_command(const Args& args);
+int adjust_command(const Args& args);
+int fit_scan_command(const Args& args);
 }  // namespace cli
 
 namespace {
@@ -40,8 +43,11 @@ const Command kCommands[] = {
     {"eval", cli::eval_command, "accuracy of the baselines on the ANSUR II test split (CSV + Markdown)"},
     {"spectrum", cli::spectrum_command, "the MDS or Laplace-Beltrami shape spectrum of a mesh"},
     {"build", cli::build_command, "build a shape model from a population file"},
+    {"fit-scan", cli::fit_scan_command, "fit the template to a body scan of any topology (mesh or points, mm or m)"},
     {"generate", cli::generate_command, "a body from body sizes (one, or a CSV batch), with requested vs achieved"},
     {"pose", cli::pose_command, "pose a body: a named posture (seated, standing, span, ...) and/or joint angles"},
+    {"tetra", cli::tetra_command, "a tetrahedral volume mesh (VTK, TetGen) of a closed surface, by tetgen"},
+    {"adjust", cli::adjust_command, "deform a body so that the tape reads the values asked for (keeping the rest)"},
 };
 
 void print_help(std::FILE* to) {

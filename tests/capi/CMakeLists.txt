@@ -20,7 +20,11 @@ manikin_add_cmocka(capi_pose_test pose_test.c)
 target_link_libraries(capi_pose_test PRIVATE m)
 manikin_add_cmocka(capi_table_test table_test.c)
 manikin_add_cmocka(capi_spectrum_test spectrum_test.c)
+manikin_add_cmocka(capi_scan_test scan_test.c)
+target_link_libraries(capi_scan_test PRIVATE m)
 target_link_libraries(capi_spectrum_test PRIVATE m)
+manikin_add_cmocka(capi_tetra_test tetra_test.c)
+target_link_libraries(capi_tetra_test PRIVATE m)
 
 # The small shape model for the synthesis tests (fixture "shape_model_file"), built through
 # mnk_model_build; then the synthesis C API on it.
