@@ -55,27 +55,27 @@ std::vector<int> parents_first(const std::vector<int>& parent, const std::vector
 
 }  // namespace
 
-int Rig::find_bone(std::string_view name) const {
+int Rig::find_bone(std::string_view wanted) const {
   for (std::size_t i = 0; i < bones.size(); ++i)
-    if (bones[i].name == name) return static_cast<int>(i);
+    if (bones[i].name == wanted) return static_cast<int>(i);
   return -1;
 }
 
-int Rig::find_joint(std::string_view name) const {
+int Rig::find_joint(std::string_view wanted) const {
   for (std::size_t i = 0; i < joints.size(); ++i)
-    if (joints[i].name == name) return static_cast<int>(i);
+    if (joints[i].name == wanted) return static_cast<int>(i);
   return -1;
 }
 
-int Rig::bone(std::string_view name) const {
-  const int i = find_bone(name);
-  if (i < 0) throw NotFoundError("the skeleton has no bone '" + std::string(name) + "'");
+int Rig::bone(std::string_view wanted) const {
+  const int i = find_bone(wanted);
+  if (i < 0) throw NotFoundError("the skeleton has no bone '" + std::string(wanted) + "'");
   return i;
 }
 
-int Rig::joint(std::string_view name) const {
-  const int i = find_joint(name);
-  if (i < 0) throw NotFoundError("the skeleton has no joint '" + std::string(name) + "'");
+int Rig::joint(std::string_view wanted) const {
+  const int i = find_joint(wanted);
+  if (i < 0) throw NotFoundError("the skeleton has no joint '" + std::string(wanted) + "'");
   return i;
 }
 
