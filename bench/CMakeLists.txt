@@ -29,6 +29,8 @@ manikin_add_benchmark(scan_fit_eval scan_fit_eval.cpp)
 target_compile_definitions(iic_blend_eval PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 manikin_add_benchmark(family_coverage_eval family_coverage_eval.cpp)
 target_compile_definitions(family_coverage_eval PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+manikin_add_benchmark(pose_bench pose_bench.cpp)
+manikin_add_benchmark(skinning_eval skinning_eval.cpp)
 
 # Resident memory of a 10,000-body synthesis loop (a plain program on the C API, not a Google
 # Benchmark); its short form is a test: 300 bodies of the small shape model keep RSS flat.

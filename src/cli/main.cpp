@@ -18,6 +18,7 @@ int eval_command(const Args& args);
 int spectrum_command(const Args& args);
 int build_command(const Args& args);
 int generate_command(const Args& args);
+int pose_command(const Args& args);
 int tetra_command(const Args& args);
 int sample_command(const Args& args);
 int family_command(const Args& args);
@@ -48,6 +49,7 @@ const Command kCommands[] = {
     {"generate", cli::generate_command, "a body from body sizes (one, or a CSV batch), with requested vs achieved"},
     {"sample", cli::sample_command, "people drawn from the model's population, and their bodies (all cores)"},
     {"family", cli::family_command, "percentile or boundary manikins (summary CSV, contact-sheet PNG)"},
+    {"pose", cli::pose_command, "pose a body: a named posture (seated, standing, span, ...) and/or joint angles"},
     {"tetra", cli::tetra_command, "a tetrahedral volume mesh (VTK, TetGen) of a closed surface, by tetgen"},
     {"adjust", cli::adjust_command, "deform a body so that the tape reads the values asked for (keeping the rest)"},
 };
