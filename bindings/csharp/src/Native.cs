@@ -95,6 +95,9 @@ namespace Manikin.Interop {
     internal const int MNK_TETRA_MIN_QUALITY = 1;
     internal const int MNK_TETRA_DEFAULT_QUALITY = 2;
     internal const uint MNK_TETRA_OPTIONS_VERSION = 1;
+    internal const uint MNK_BOUNDARY_OPTIONS_VERSION = 1;
+    internal const uint MNK_SAMPLE_OPTIONS_VERSION = 1;
+    internal const uint MNK_POSE_OPTIONS_VERSION = 1;
 
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
     internal static extern IntPtr mnk_error_last();
@@ -438,6 +441,52 @@ namespace Manikin.Interop {
     internal static extern int mnk_scan_fit_distances(ScanFitHandle fit, [Out] double[] buffer, UIntPtr capacity, out UIntPtr needed);
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
     internal static extern int mnk_scan_fit_support(ScanFitHandle fit, [Out] byte[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_poser_new(out PoserHandle @out, byte[] shared_dir);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern void mnk_poser_free(IntPtr poser);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_poser_posture_count(PoserHandle poser);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern IntPtr mnk_poser_posture_name(PoserHandle poser, UIntPtr index);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_poser_bone_count(PoserHandle poser);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern UIntPtr mnk_poser_joint_count(PoserHandle poser);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_poser_bone(PoserHandle poser, UIntPtr index, out mnk_bone_info @out);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern IntPtr mnk_poser_joint_name(PoserHandle poser, UIntPtr index);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_pose_options_init(ref mnk_pose_options opts  /* or [Out] mnk_pose_options[] for an array */, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_body_pose(out PosedBodyHandle @out, PoserHandle poser, MeshHandle body, ref mnk_pose_options opts  /* or [Out] mnk_pose_options[] for an array */);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern void mnk_posed_body_free(IntPtr posed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_posed_body_mesh(out MeshHandle @out, PosedBodyHandle posed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_posed_body_joints(PosedBodyHandle posed, [Out] double[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_posed_body_rest_joints(PosedBodyHandle posed, [Out] double[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_posed_body_vertex_transforms(PosedBodyHandle posed, [Out] double[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_posed_body_landmarks(PosedBodyHandle posed, TemplateHandle tmpl, [Out] double[] buffer, UIntPtr capacity, out UIntPtr needed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern double mnk_posed_body_seat_height(PosedBodyHandle posed);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_model_size_gaussian(ModelHandle model, int gender, [Out] double[] mean, UIntPtr mean_capacity, [Out] double[] covariance, UIntPtr covariance_capacity, [Out] UIntPtr[] p);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_percentile_value(ModelHandle model, int gender, byte[] id, double percent, [Out] double[] value);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_boundary_options_init(ref mnk_boundary_options opts  /* or [Out] mnk_boundary_options[] for an array */, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_boundary_family(ModelHandle model, ref mnk_boundary_options opts  /* or [Out] mnk_boundary_options[] for an array */, [Out] double[] points, UIntPtr capacity, out UIntPtr needed, [Out] double[] radius);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_sample_options_init(ref mnk_sample_options opts  /* or [Out] mnk_sample_options[] for an array */, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_sample_sizes(ModelHandle model, ref mnk_sample_options opts  /* or [Out] mnk_sample_options[] for an array */, [Out] double[] sizes, UIntPtr capacity, out UIntPtr needed, [Out] UIntPtr[] rejected);
   }
 
   [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
@@ -790,6 +839,7 @@ namespace Manikin.Interop {
     public int max_iterations;
     public int check_intersections;
     public int allow_partial;
+    public double keep_tolerance_fraction;
   }
   [StructLayout(LayoutKind.Sequential)]
   internal struct mnk_adjust_summary {
@@ -849,6 +899,55 @@ namespace Manikin.Interop {
     [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public double[] scan_to_body;
     public double seconds;
     [MarshalAs(UnmanagedType.ByValArray, SizeConst = 240)] public byte[] failure;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_bone_info {
+    public IntPtr name;
+    public int parent;
+    public int head;
+    public int tail;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_joint_rotation {
+    public IntPtr bone;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] degrees;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_pose_options {
+    public uint version;
+    public IntPtr posture;
+    public IntPtr rotations;
+    public UIntPtr n_rotations;
+    public int skinning;
+    public int keep_floor;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_boundary_options {
+    public uint version;
+    public int gender;
+    public IntPtr items;
+    public UIntPtr item_count;
+    public double accommodation;
+    public int diagonals;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_marginal_target {
+    public IntPtr id;
+    public double mean;
+    public double sd;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_sample_options {
+    public uint version;
+    public int gender;
+    public UIntPtr count;
+    public ulong seed;
+    public IntPtr given;
+    public UIntPtr given_count;
+    public IntPtr targets;
+    public UIntPtr target_count;
+    public int within_range;
+    public double extrapolation;
   }
   internal sealed class BodyHandle : SafeHandle {
     internal BodyHandle() : base(IntPtr.Zero, true) {}
@@ -934,5 +1033,15 @@ namespace Manikin.Interop {
     internal TetmeshHandle() : base(IntPtr.Zero, true) {}
     public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
     protected override bool ReleaseHandle() { Native.mnk_tetmesh_free(handle); return true; }
+  }
+  internal sealed class PosedBodyHandle : SafeHandle {
+    internal PosedBodyHandle() : base(IntPtr.Zero, true) {}
+    public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+    protected override bool ReleaseHandle() { Native.mnk_posed_body_free(handle); return true; }
+  }
+  internal sealed class PoserHandle : SafeHandle {
+    internal PoserHandle() : base(IntPtr.Zero, true) {}
+    public override bool IsInvalid { get { return handle == IntPtr.Zero; } }
+    protected override bool ReleaseHandle() { Native.mnk_poser_free(handle); return true; }
   }
 }

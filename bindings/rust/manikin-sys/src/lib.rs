@@ -74,6 +74,8 @@ opaque! {
     mnk_scan_fitter,
     mnk_table,
     mnk_tetmesh,
+    mnk_posed_body,
+    mnk_poser,
 }
 
 c_constants! {
@@ -156,6 +158,9 @@ c_constants! {
     MNK_TETRA_MIN_QUALITY: c_int = 1;
     MNK_TETRA_DEFAULT_QUALITY: c_int = 2;
     MNK_TETRA_OPTIONS_VERSION: u32 = 1;
+    MNK_BOUNDARY_OPTIONS_VERSION: u32 = 1;
+    MNK_SAMPLE_OPTIONS_VERSION: u32 = 1;
+    MNK_POSE_OPTIONS_VERSION: u32 = 1;
 }
 
 c_structs! {
@@ -468,6 +473,7 @@ c_structs! {
         pub max_iterations: c_int,
         pub check_intersections: c_int,
         pub allow_partial: c_int,
+        pub keep_tolerance_fraction: f64,
     }
     pub struct mnk_adjust_summary {
         pub version: u32,
@@ -522,6 +528,49 @@ c_structs! {
         pub scan_to_body: [f64; 16],
         pub seconds: f64,
         pub failure: [c_char; 240],
+    }
+    pub struct mnk_bone_info {
+        pub name: *const c_char,
+        pub parent: i32,
+        pub head: i32,
+        pub tail: i32,
+    }
+    pub struct mnk_joint_rotation {
+        pub bone: *const c_char,
+        pub degrees: [f64; 3],
+    }
+    pub struct mnk_pose_options {
+        pub version: u32,
+        pub posture: *const c_char,
+        pub rotations: *const mnk_joint_rotation,
+        pub n_rotations: usize,
+        pub skinning: c_int,
+        pub keep_floor: c_int,
+    }
+    pub struct mnk_boundary_options {
+        pub version: u32,
+        pub gender: c_int,
+        pub items: *const *const c_char,
+        pub item_count: usize,
+        pub accommodation: f64,
+        pub diagonals: c_int,
+    }
+    pub struct mnk_marginal_target {
+        pub id: *const c_char,
+        pub mean: f64,
+        pub sd: f64,
+    }
+    pub struct mnk_sample_options {
+        pub version: u32,
+        pub gender: c_int,
+        pub count: usize,
+        pub seed: u64,
+        pub given: *const mnk_synth_item,
+        pub given_count: usize,
+        pub targets: *const mnk_marginal_target,
+        pub target_count: usize,
+        pub within_range: c_int,
+        pub extrapolation: f64,
     }
 }
 
@@ -697,4 +746,27 @@ c_functions! {
     pub fn mnk_scan_fit_get_summary(fit: *const mnk_scan_fit, summary: *mut mnk_scan_fit_summary) -> c_int;
     pub fn mnk_scan_fit_distances(fit: *const mnk_scan_fit, buffer: *mut f64, capacity: usize, needed: *mut usize) -> c_int;
     pub fn mnk_scan_fit_support(fit: *const mnk_scan_fit, buffer: *mut u8, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_poser_new(out: *mut *mut mnk_poser, shared_dir: *const c_char) -> c_int;
+    pub fn mnk_poser_free(poser: *mut mnk_poser);
+    pub fn mnk_poser_posture_count(poser: *const mnk_poser) -> usize;
+    pub fn mnk_poser_posture_name(poser: *const mnk_poser, index: usize) -> *const c_char;
+    pub fn mnk_poser_bone_count(poser: *const mnk_poser) -> usize;
+    pub fn mnk_poser_joint_count(poser: *const mnk_poser) -> usize;
+    pub fn mnk_poser_bone(poser: *const mnk_poser, index: usize, out: *mut mnk_bone_info) -> c_int;
+    pub fn mnk_poser_joint_name(poser: *const mnk_poser, index: usize) -> *const c_char;
+    pub fn mnk_pose_options_init(opts: *mut mnk_pose_options, version: u32) -> c_int;
+    pub fn mnk_body_pose(out: *mut *mut mnk_posed_body, poser: *const mnk_poser, body: *const mnk_mesh, opts: *const mnk_pose_options) -> c_int;
+    pub fn mnk_posed_body_free(posed: *mut mnk_posed_body);
+    pub fn mnk_posed_body_mesh(out: *mut *mut mnk_mesh, posed: *const mnk_posed_body) -> c_int;
+    pub fn mnk_posed_body_joints(posed: *const mnk_posed_body, buffer: *mut f64, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_posed_body_rest_joints(posed: *const mnk_posed_body, buffer: *mut f64, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_posed_body_vertex_transforms(posed: *const mnk_posed_body, buffer: *mut f64, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_posed_body_landmarks(posed: *const mnk_posed_body, tmpl: *const mnk_template, buffer: *mut f64, capacity: usize, needed: *mut usize) -> c_int;
+    pub fn mnk_posed_body_seat_height(posed: *const mnk_posed_body) -> f64;
+    pub fn mnk_model_size_gaussian(model: *const mnk_model, gender: c_int, mean: *mut f64, mean_capacity: usize, covariance: *mut f64, covariance_capacity: usize, p: *mut usize) -> c_int;
+    pub fn mnk_percentile_value(model: *const mnk_model, gender: c_int, id: *const c_char, percent: f64, value: *mut f64) -> c_int;
+    pub fn mnk_boundary_options_init(opts: *mut mnk_boundary_options, version: u32) -> c_int;
+    pub fn mnk_boundary_family(model: *const mnk_model, opts: *const mnk_boundary_options, points: *mut f64, capacity: usize, needed: *mut usize, radius: *mut f64) -> c_int;
+    pub fn mnk_sample_options_init(opts: *mut mnk_sample_options, version: u32) -> c_int;
+    pub fn mnk_sample_sizes(model: *const mnk_model, opts: *const mnk_sample_options, sizes: *mut f64, capacity: usize, needed: *mut usize, rejected: *mut usize) -> c_int;
 }

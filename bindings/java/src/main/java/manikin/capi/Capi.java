@@ -133,6 +133,9 @@ public final class Capi {
   public static final int MNK_TETRA_MIN_QUALITY = 1;
   public static final int MNK_TETRA_DEFAULT_QUALITY = 2;
   public static final int MNK_TETRA_OPTIONS_VERSION = 1;
+  public static final int MNK_BOUNDARY_OPTIONS_VERSION = 1;
+  public static final int MNK_SAMPLE_OPTIONS_VERSION = 1;
+  public static final int MNK_POSE_OPTIONS_VERSION = 1;
 
   @Structure.FieldOrder({"code", "message"})
   public static class mnk_error extends CStruct {
@@ -470,7 +473,7 @@ public final class Capi {
     public double weight;
     public double tolerance;
   }
-  @Structure.FieldOrder({"version", "items", "item_count", "unnamed", "tolerance_fraction", "max_iterations", "check_intersections", "allow_partial"})
+  @Structure.FieldOrder({"version", "items", "item_count", "unnamed", "tolerance_fraction", "max_iterations", "check_intersections", "allow_partial", "keep_tolerance_fraction"})
   public static class mnk_adjust_request extends CStruct {
     public int version;
     public Pointer items;
@@ -480,6 +483,7 @@ public final class Capi {
     public int max_iterations;
     public int check_intersections;
     public int allow_partial;
+    public double keep_tolerance_fraction;
   }
   @Structure.FieldOrder({"version", "reached", "iterations", "energy", "energy_bounded", "max_displacement_mm", "rms_displacement_mm", "intersections_introduced", "problem_count"})
   public static class mnk_adjust_summary extends CStruct {
@@ -539,6 +543,55 @@ public final class Capi {
     public double[] scan_to_body = new double[16];
     public double seconds;
     public byte[] failure = new byte[240];
+  }
+  @Structure.FieldOrder({"name", "parent", "head", "tail"})
+  public static class mnk_bone_info extends CStruct {
+    public Pointer name;
+    public int parent;
+    public int head;
+    public int tail;
+  }
+  @Structure.FieldOrder({"bone", "degrees"})
+  public static class mnk_joint_rotation extends CStruct {
+    public Pointer bone;
+    public double[] degrees = new double[3];
+  }
+  @Structure.FieldOrder({"version", "posture", "rotations", "n_rotations", "skinning", "keep_floor"})
+  public static class mnk_pose_options extends CStruct {
+    public int version;
+    public Pointer posture;
+    public Pointer rotations;
+    public long n_rotations;
+    public int skinning;
+    public int keep_floor;
+  }
+  @Structure.FieldOrder({"version", "gender", "items", "item_count", "accommodation", "diagonals"})
+  public static class mnk_boundary_options extends CStruct {
+    public int version;
+    public int gender;
+    public Pointer items;
+    public long item_count;
+    public double accommodation;
+    public int diagonals;
+  }
+  @Structure.FieldOrder({"id", "mean", "sd"})
+  public static class mnk_marginal_target extends CStruct {
+    public Pointer id;
+    public double mean;
+    public double sd;
+  }
+  @Structure.FieldOrder({"version", "gender", "count", "seed", "given", "given_count", "targets", "target_count", "within_range", "extrapolation"})
+  public static class mnk_sample_options extends CStruct {
+    public int version;
+    public int gender;
+    public long count;
+    public long seed;
+    public Pointer given;
+    public long given_count;
+    public Pointer targets;
+    public long target_count;
+    public int within_range;
+    public double extrapolation;
   }
 
   public static native Pointer mnk_error_last();
@@ -714,4 +767,27 @@ public final class Capi {
   public static native int mnk_scan_fit_get_summary(Pointer fit, mnk_scan_fit_summary summary);
   public static native int mnk_scan_fit_distances(Pointer fit, DoubleBuffer buffer, long capacity, LongByReference needed);
   public static native int mnk_scan_fit_support(Pointer fit, IntBuffer buffer, long capacity, LongByReference needed);
+  public static native int mnk_poser_new(PointerByReference out, String shared_dir);
+  public static native void mnk_poser_free(Pointer poser);
+  public static native long mnk_poser_posture_count(Pointer poser);
+  public static native String mnk_poser_posture_name(Pointer poser, long index);
+  public static native long mnk_poser_bone_count(Pointer poser);
+  public static native long mnk_poser_joint_count(Pointer poser);
+  public static native int mnk_poser_bone(Pointer poser, long index, mnk_bone_info out /* or Pointer for an array */);
+  public static native String mnk_poser_joint_name(Pointer poser, long index);
+  public static native int mnk_pose_options_init(mnk_pose_options opts /* or Pointer for an array */, int version);
+  public static native int mnk_body_pose(PointerByReference out, Pointer poser, Pointer body, mnk_pose_options opts /* or Pointer for an array */);
+  public static native void mnk_posed_body_free(Pointer posed);
+  public static native int mnk_posed_body_mesh(PointerByReference out, Pointer posed);
+  public static native int mnk_posed_body_joints(Pointer posed, DoubleBuffer buffer, long capacity, LongByReference needed);
+  public static native int mnk_posed_body_rest_joints(Pointer posed, DoubleBuffer buffer, long capacity, LongByReference needed);
+  public static native int mnk_posed_body_vertex_transforms(Pointer posed, DoubleBuffer buffer, long capacity, LongByReference needed);
+  public static native int mnk_posed_body_landmarks(Pointer posed, Pointer tmpl, DoubleBuffer buffer, long capacity, LongByReference needed);
+  public static native double mnk_posed_body_seat_height(Pointer posed);
+  public static native int mnk_model_size_gaussian(Pointer model, int gender, DoubleBuffer mean, long mean_capacity, DoubleBuffer covariance, long covariance_capacity, long[] p);
+  public static native int mnk_percentile_value(Pointer model, int gender, String id, double percent, DoubleBuffer value);
+  public static native int mnk_boundary_options_init(mnk_boundary_options opts /* or Pointer for an array */, int version);
+  public static native int mnk_boundary_family(Pointer model, mnk_boundary_options opts /* or Pointer for an array */, DoubleBuffer points, long capacity, LongByReference needed, DoubleBuffer radius);
+  public static native int mnk_sample_options_init(mnk_sample_options opts /* or Pointer for an array */, int version);
+  public static native int mnk_sample_sizes(Pointer model, mnk_sample_options opts /* or Pointer for an array */, DoubleBuffer sizes, long capacity, LongByReference needed, long[] rejected);
 }
