@@ -319,8 +319,11 @@ static void build_refuses_bad_options(void **state) {
   assert_int_equal(mnk_model_build(shape_model_path(), shared_dir(), "/nonexistent/x.mnk", &o), MNK_EVERSION);
   assert_int_equal(mnk_model_build(NULL, shared_dir(), "x.mnk", NULL), MNK_EINVAL);
   assert_message_has("population_path");
-  /* A model file is no population file. */
-  assert_int_equal(mnk_model_build(shape_model_path(), shared_dir(), "/nonexistent/x.mnk", NULL), MNK_EFORMAT);
+  /* An output folder that does not exist is refused before the build starts. */
+  assert_int_equal(mnk_model_build(shape_model_path(), shared_dir(), "/nonexistent/x.mnk", NULL), MNK_EIO);
+  assert_message_has("/nonexistent/x.mnk");
+  /* A model file is no population file (found before anything is written). */
+  assert_int_equal(mnk_model_build(shape_model_path(), shared_dir(), "x.mnk", NULL), MNK_EFORMAT);
   assert_int_equal(mnk_model_build_options_init(&o, MNK_MODEL_BUILD_OPTIONS_VERSION), MNK_OK);
   assert_int_equal(o.version, MNK_MODEL_BUILD_OPTIONS_VERSION);
   assert_null(o.progress);
