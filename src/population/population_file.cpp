@@ -73,7 +73,7 @@ class In {
     const uint64_t n = get<uint64_t>();
     if (n > b_.size() / sizeof(T)) fail();
     std::vector<T> v(n);
-    std::memcpy(v.data(), b_.data(), n * sizeof(T));
+    if (n != 0) std::memcpy(v.data(), b_.data(), n * sizeof(T));  // an empty vector's data() may be null
     b_.remove_prefix(n * sizeof(T));
     return v;
   }
