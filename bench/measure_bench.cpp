@@ -1,9 +1,13 @@
-// The tape on the template body: all 29 items, one kind at a time, the per-topology setup, and
-// the protocol table (the 93 ANSUR II items + the tape-only items) beside the 29 as baseline.
+// The tape on the template body: all 29 items (the thesis table, on the body as given: the
+// rest-pose baseline), one kind at a time, the per-topology setup, and the protocol table (the
+// 93 ANSUR II items + the tape-only items), each measured on the body posed into its posture:
+// posing included, and the posing of all its postures alone.
 // Baseline in the same run: one pass over the faces (the enclosed volume), the least any
 // whole-body measurement can cost.
 // Run: build/bench/measure_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
 
 #include "body/protocol_tape.h"
 #include "body/template.h"
@@ -45,12 +49,24 @@ const mnk::measure::Tape& protocol_tape() {
   return t;
 }
 
-// Every item of the protocol table on the template (its postures realised on the joint chain).
+// Every item of the protocol table on the template, each on its posture's mesh (posing included).
 void BM_MeasureProtocolAll(benchmark::State& state) {
-  state.SetLabel(std::to_string(protocol_tape().items().size()) + " items");
+  state.SetLabel(std::to_string(protocol_tape().items().size()) + " items, posed");
   for (auto _ : state) benchmark::DoNotOptimize(protocol_tape().measure(tmpl().mesh.V));
 }
 BENCHMARK(BM_MeasureProtocolAll)->Unit(benchmark::kMillisecond);
+
+// The posing part of the call above alone: the skeleton once, then every mesh posture the
+// protocol table needs.
+void BM_PoseProtocolPostures(benchmark::State& state) {
+  static const auto poser = mnk::body::protocol_poser(mnk::skeleton::load_body_rig(mnk::test::shared_dir()));
+  std::vector<std::string> postures;
+  for (const auto& p : protocol_tape().item_mesh_postures())
+    if (!p.empty() && std::find(postures.begin(), postures.end(), p) == postures.end()) postures.push_back(p);
+  state.SetLabel(std::to_string(postures.size()) + " postures");
+  for (auto _ : state) benchmark::DoNotOptimize(poser->pose(tmpl().mesh.V, postures));
+}
+BENCHMARK(BM_PoseProtocolPostures)->Unit(benchmark::kMillisecond);
 
 // One kind: the items of that kind only.
 void BM_MeasureKind(benchmark::State& state) {

@@ -6,9 +6,11 @@
 // items from the same fitted items (trained on the other train people of the gender). A
 // definition that measures what ANSUR II measures has a held-out bias within the limit.
 //
-// usage: tape_validation_eval [N [THREADS [OUT.md]]]   (default 200 people, 2 threads)
+// usage: tape_validation_eval [N [THREADS [OUT.md [in-fit]]]]   (default 200 people, 2 threads)
 // The table is rewritten to OUT.md (default tape-validation.md) after every 10 people, so a
-// run cut short leaves the table of the people done.
+// run cut short leaves the table of the people done. With `in-fit`, each person is fitted once
+// to all items (no group left out) and the table is each item's residual in that fit: a fast
+// check (about a tenth of the time) of the definitions the target space cannot reach.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -130,6 +132,7 @@ int main(int argc, char** argv) {
   const std::size_t n_people = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 200;
   const int threads = argc > 2 ? std::max(1, std::atoi(argv[2])) : 2;
   const std::string out_path = argc > 3 ? argv[3] : "tape-validation.md";
+  const bool in_fit_only = argc > 4 && std::string(argv[4]) == "in-fit";
   const std::string shared = test::shared_dir();
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -246,6 +249,37 @@ int main(int argc, char** argv) {
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::ofstream f(out_path);
+    if (in_fit_only) {
+      f << "In-fit residuals of the protocol tape: `build/bench/tape_validation_eval " << n_people << " " << threads
+        << " OUT in-fit` (" << (final_table ? "complete" : "partial") << ": " << n_done << " train people, " << n_f
+        << " women; " << static_cast<int>(secs) << " s wall on a shared machine). Each person fitted once to all "
+           "items; residual = measured - ANSUR II. mm (weightkg: kg).\n\n"
+        << "| item | posture | ISO limit | n | in-fit bias | in-fit MAE | bias/limit |\n|---|---|---:|---:|---:|---:|---:|\n";
+      int within = 0, with_limit = 0, above3 = 0;
+      char line[512];
+      for (std::size_t k = 0; k < m; ++k) {
+        const auto& it = all[static_cast<std::size_t>(items[k])];
+        const double lim = it.iso_class == measure::IsoClass::None ? 0.0 : measure::iso_limit_mm(it.iso_class);
+        std::vector<double> ab(infit[k].size());
+        for (std::size_t j = 0; j < ab.size(); ++j) ab[j] = std::abs(infit[k][j]);
+        const double bias = mean_of(infit[k]), ratio = lim > 0 ? std::abs(bias) / lim : NAN;
+        if (lim > 0 && !infit[k].empty()) {
+          ++with_limit;
+          within += ratio <= 1.0;
+          above3 += ratio > 3.0;
+        }
+        std::snprintf(line, sizeof line, "| %s | %s | %g | %zu | %+.1f | %.1f | %s |\n", it.id.c_str(), it.posture.c_str(),
+                      lim, infit[k].size(), bias, mean_of(ab),
+                      lim > 0 ? (std::to_string(ratio).substr(0, 4)).c_str() : "-");
+        f << line;
+      }
+      f << "\nIn-fit bias within the ISO limit: " << within << " of " << with_limit << "; above 3x: " << above3 << ".\n";
+      for (const auto& [w, c] : why) f << "- " << c << " x " << w << "\n";
+      std::printf("%zu people done (%.0f s): in-fit within ISO %d of %d, above 3x %d\n", n_done, secs, within,
+                  with_limit, above3);
+      std::fflush(stdout);
+      return;
+    }
     f << "Held-out validation of the protocol tape: `build/bench/tape_validation_eval " << n_people << " " << threads
       << "` (" << (final_table ? "complete" : "partial") << ": " << n_done << " train people, " << n_f
       << " women; " << static_cast<int>(secs) << " s wall on a shared machine).\n\n"
@@ -298,7 +332,16 @@ int main(int argc, char** argv) {
       r.ols.assign(m, NAN);
       std::vector<std::vector<double>> in_fit(m);
       const auto& fitter = s.male ? fitter_male : fitter_female;
-      for (std::size_t g = 0; g < kGroups.size(); ++g) {
+      if (in_fit_only) {
+        try {
+          const auto fr = fitter.fit({s.male, s.age_years, s.dod_race}, y, fi.scale, fi.stature);
+          for (std::size_t k = 0; k < m; ++k)
+            in_fit[k].push_back(fr.measured[static_cast<Eigen::Index>(k)] - y[static_cast<Eigen::Index>(k)]);
+        } catch (const Error& e) {
+          r.failures.push_back(std::string("all items: ") + e.what());
+        }
+      }
+      for (std::size_t g = 0; g < (in_fit_only ? 0 : kGroups.size()); ++g) {
         Eigen::VectorXd scale = fi.scale;
         std::vector<std::size_t> in, out;
         for (std::size_t k = 0; k < m; ++k) {

@@ -3,6 +3,8 @@
 // only their own parts (the chest girth never an arm, a thigh girth never the other thigh).
 #pragma once
 
+#include <memory>
+
 #include "body/template.h"
 #include "measure/tape.h"
 #include "skeleton/body_rig.h"
@@ -11,6 +13,10 @@ namespace mnk::body {
 
 // The rig's vertex parts as the tape's part labels (names as skeleton::body_part_name).
 measure::PartLabels part_labels(const skeleton::BodyPartMap& parts);
+
+// The rig's poser (pose::Poser, dual-quaternion skinning, feet kept on the floor) as the
+// tape's MeshPoser: each item is measured on the body posed into its protocol posture.
+std::shared_ptr<const measure::MeshPoser> protocol_poser(const skeleton::BodyRig& rig);
 
 // InvalidInputError when the rig's vertex count is not the template's.
 measure::Tape protocol_tape(const Template& t, const skeleton::BodyRig& rig, measure::DensityModel density = {});

@@ -182,6 +182,8 @@ std::string format_items(const std::vector<ItemDef>& items) {
       out += "\n";
     }
     if (d.extent_side != 0) out += "extent_side=" + std::to_string(d.extent_side) + "\n";
+    if (d.extreme != 0) out += "extreme=" + std::to_string(d.extreme) + "\n";
+    if (d.from_seat) out += "from_seat=1\n";
     if (!it.posture.empty()) out += "posture=" + it.posture + "\n";
     if (!it.instrument.empty()) out += "instrument=" + it.instrument + "\n";
     if (!it.aliases.empty()) {
@@ -266,6 +268,12 @@ std::vector<ItemDef> parse_items(std::string_view text, std::string_view name) {
     } else if (key == "extent_side") {
       if (value != "-1" && value != "0" && value != "1") fail(name, ln, "extent_side must be -1, 0 or 1");
       d.extent_side = value == "1" ? 1 : value == "-1" ? -1 : 0;
+    } else if (key == "extreme") {
+      if (value != "-1" && value != "0" && value != "1") fail(name, ln, "extreme must be -1, 0 or 1");
+      d.extreme = value == "1" ? 1 : value == "-1" ? -1 : 0;
+    } else if (key == "from_seat") {
+      if (value != "0" && value != "1") fail(name, ln, "from_seat must be 0 or 1");
+      d.from_seat = value == "1";
     } else if (key == "parts") {
       d.parts.clear();
       for (auto w : words(value)) d.parts.emplace_back(w);

@@ -119,6 +119,13 @@ struct Definition {
   // includes an arm and a thigh girth never the other thigh, however the body's parts touch.
   // A tape without part labels ignores this and applies the loop rules above instead.
   std::vector<std::string> parts;
+  // Height: measured from the seat plane of the item's seated mesh posture instead of the floor
+  // (sitting height, eye height sitting, ...); PoseFailed on a mesh without a seat.
+  bool from_seat = false;
+  // Height: with +1 (-1), the highest (lowest) vertex of `region` (of `parts`, when given) in
+  // place of points[0]: the top of the knee, the underside of the thigh; with points[0] given,
+  // the vertical distance from that point to the extreme vertex instead.
+  int extreme = 0;
 };
 
 enum class IsoClass {
@@ -157,5 +164,11 @@ const std::vector<ItemDef>& standard_items();
 // instrument, then the thesis' tape-only items (armscye circumference, chest girth at scye,
 // spine-to-shoulder, spine-to-elbow). Uses the landmarks of body::protocol_landmarks.
 const std::vector<ItemDef>& protocol_items();
+
+// The mesh posture (a posture of src/pose/postures.txt) an item of protocol posture `posture`
+// (ItemDef::posture) is measured on; "" = the body as given (the thesis table's items, and
+// every item of a tape without a poser is then refused). The mapping's one home
+// (protocol_items.cpp). NotFoundError for a protocol posture it does not list.
+std::string mesh_posture(const std::string& posture);
 
 }  // namespace mnk::measure

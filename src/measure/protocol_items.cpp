@@ -3,11 +3,10 @@
 // names the posture ANSUR II takes the item in, the instrument, and the evidence grade of
 // ../shared/docs/ansur-protocol.md ("-" where that document does not describe the item).
 //
-// Postures. The tape measures the body as given (standing; the template's A-pose). A posture
-// whose mesh the tape does not pose is realised on the limb chain: a segment between joint
-// centres keeps its length and hangs, reaches or folds (Definition::segments), and a seated
-// height is the standing height above the hip joint centre plus the seat depth (the flesh
-// behind the hip joint that rests on the seat when the thigh is horizontal, Kind::SeatedHeight).
+// Postures. Each row names the posture ANSUR II takes the item in; mesh_posture (below, the
+// mapping's one home) names the posture of src/pose/postures.txt whose mesh the tape measures it
+// on: standing items on the standing body (arms hanging), seated items on the seated body
+// (heights from its seat plane), arm items on the elbow-flexed, reach, span or overhead body.
 // docs/measurements.md lists every row with its landmarks and path; docs/tape-validation.md
 // shows how each definition compares with ANSUR II on fitted bodies.
 //
@@ -43,13 +42,6 @@ Definition with(Definition d, std::vector<Segment> s) {
   return d;
 }
 
-Definition chain(std::vector<Segment> s) {
-  Definition d;
-  d.kind = Kind::Chain;
-  d.segments = std::move(s);
-  return d;
-}
-
 // Vertices of a box: per axis a lower and an upper bound (default: unbounded).
 struct Box {
   Bound lo[3], hi[3];
@@ -63,24 +55,46 @@ Definition breadth(Axis axis, Box box) {
   return d;
 }
 
-// The seat of a seated body, on the standing body: the back of the left thigh just below the
-// buttock (50 to 20 mm below the crotch), within 70 mm (x) of the hip joint centre.
-Region seat_region() {
-  Region r;
-  r.lo[0] = B("joint_l_upper_leg", -70);
-  r.hi[0] = B("joint_l_upper_leg", 70);
-  r.lo[1] = B("crotch", -50);
-  r.hi[1] = B("crotch", -20);
-  return r;
+// The highest (+1) or lowest (-1) vertex of `parts` inside `box`: its height above the floor,
+// or above the seat (from_seat).
+Definition extreme_height(int side, std::vector<std::string> parts, Box box = {}, bool from_seat = false) {
+  Definition d = breadth(Axis::Y, std::move(box));
+  d.kind = Kind::Height;
+  d.extreme = side;
+  d.parts = std::move(parts);
+  d.from_seat = from_seat;
+  return d;
 }
 
-Definition seated_height(std::string point, std::vector<Segment> s = {}) {
-  Definition d;
-  d.kind = Kind::SeatedHeight;
-  d.points = {P(std::move(point)), P("joint_l_upper_leg")};
-  d.region = seat_region();
-  d.segments = std::move(s);
+Definition above_seat(Definition d) {
+  d.from_seat = true;
   return d;
+}
+
+Definition with_parts(Definition d, std::vector<std::string> parts) {
+  d.parts = std::move(parts);
+  return d;
+}
+
+// A breadth from a point: along `axis`, from the point to the region's largest (side +1) or
+// smallest (-1) coordinate.
+Definition breadth_from(std::string point, Axis axis, int side, Box box, std::vector<std::string> parts) {
+  Definition d = breadth(axis, std::move(box));
+  d.points = {P(std::move(point))};
+  d.extent_side = side;
+  d.parts = std::move(parts);
+  return d;
+}
+
+// The seated body's left buttock and thigh, from 150 mm below to 60 mm above the hip joint
+// centre: the buttock plate's and knee's band (the foot and the back stay out).
+Box seated_thigh_band() {
+  Box b;
+  b.lo[1] = B("joint_l_upper_leg", -150);
+  b.hi[1] = B("joint_l_upper_leg", 60);
+  b.lo[0] = B("joint_l_upper_leg", -120);
+  b.hi[0] = B("joint_l_upper_leg", 120);
+  return b;
 }
 
 // A girth perpendicular to the limb axis a -> b, through `anchor`, shifted `offset` mm along it.
@@ -153,6 +167,28 @@ const ItemDef& standard(const std::string& id) {
 
 }  // namespace
 
+std::string mesh_posture(const std::string& posture) {
+  // protocol posture (ItemDef::posture) -> the posture of src/pose/postures.txt it is taken on.
+  static const std::map<std::string, std::string> table = {
+      {"", ""},
+      {"standing", "standing"},                    // arms hanging at the sides
+      {"seated", "seated"},                        // thighs horizontal, knees 90, upper arms hanging
+      {"seated_elbow_flexed", "seated"},           // the seated posture has the elbows at 90
+      {"standing_elbow_flexed", "elbow_flexed"},   // upper arm hanging, forearm forward
+      {"standing_biceps_flexed", "elbow_flexed"},  // the mesh has no muscle tension: elbow at 90
+      {"seated_arm_raised", "seated_overhead"},    // seated, arm straight up
+      {"seated_leg_extended", "seated_leg_extended"},  // seated, knee straight, leg forward
+      {"arms_spread", "span"},                     // arms horizontal in the coronal plane
+      {"arm_forward", "reach_forward"},            // arm horizontal forward
+      {"arm_raised_elbow_flexed", "arm_side_elbow_flexed"},  // upper arm to the side, forearm forward
+      {"hand_flat", "rest"},                       // the A-pose hand: flat, straight, clear of the thigh
+      {"arms_abducted", "rest"},                   // the A-pose: the armpit open (interscye II)
+  };
+  const auto it = table.find(posture);
+  if (it == table.end()) throw NotFoundError("no mesh posture for the protocol posture '" + posture + "'");
+  return it->second;
+}
+
 const std::vector<ItemDef>& protocol_items() {
   static const std::vector<ItemDef> items = [] {
     std::vector<ItemDef> v;
@@ -198,8 +234,7 @@ const std::vector<ItemDef>& protocol_items() {
           b.hi[0] = B("iliocristale_l");
           return b;
         }()),
-        "largest front-to-back extent of the trunk from 60 mm below to 40 mm above omphalion (standing: the "
-        "sitting fold of the abdomen is not modelled)");
+        "seated: largest front-to-back extent of the trunk from 60 mm below to 40 mm above omphalion");
     add("acromialheight", "acromial height", I::Height, standing, anthro, "P", height("acromion_l"),
         "floor to acromion");
     add("acromionradialelength", "acromion-radiale length", I::SegmentLength, standing, caliper, "-",
@@ -252,18 +287,16 @@ const std::vector<ItemDef>& protocol_items() {
     add("buttockdepth", "buttock depth", I::Depth, standing, caliper, "-",
         breadth(Axis::Z, trunk_band("buttock_point", B("trochanterion_r"), B("trochanterion_l"))),
         "front-to-back extent of the trunk within 20 mm of the buttocks' rearmost point's height");
-    add("buttockheight", "buttock height", I::Height, standing, anthro, "-", height("buttock_point"),
-        "floor to the rearmost point of the buttocks");
+    add("buttockheight", "buttock height", I::Height, standing, anthro, "-", height("buttock_l"),
+        "floor to the rearmost point of the left buttock (its maximum protrusion)");
     add("buttockkneelength", "buttock-knee length", I::SegmentLength, seated, anthro, "P1",
-        chain({seg(1, "buttock_l", "joint_l_upper_leg", 2), seg(1, "joint_l_upper_leg", "joint_l_knee"),
-               seg(1, "joint_l_knee", "knee_l", 2)}),
-        "thigh horizontal: buttock behind the hip joint (z) + hip - knee joint + knee joint to the front of the "
-        "patella (z)");
+        with_parts(breadth(Axis::Z, seated_thigh_band()), {"torso", "thigh_l", "shank_l"}),
+        "seated: front-to-back extent of the left buttock, thigh and knee from 150 mm below to 60 mm above the hip "
+        "joint (buttock plate to the front of the knee)");
     add("buttockpopliteallength", "buttock-popliteal length", I::SegmentLength, seated, anthro, "S",
-        chain({seg(1, "buttock_l", "joint_l_upper_leg", 2), seg(1, "joint_l_upper_leg", "joint_l_knee"),
-               seg(-1, "knee_crease_l", "joint_l_knee", 2)}),
-        "thigh horizontal: buttock behind the hip joint (z) + hip - knee joint - knee joint to the back of the "
-        "knee (z)");
+        breadth_from("knee_crease_l", Axis::Z, -1, seated_thigh_band(), {"torso", "thigh_l"}),
+        "seated: from the rearmost point of the left buttock (the buttock plate) forward to the back of the knee "
+        "(knee crease), in z");
     add("calfcircumference", "calf circumference", I::SmallGirth, standing, tape, "-",
         left_half(searched_girth("joint_l_knee", Search::Max, B("joint_l_ankle", 100), B("joint_l_knee", -60))),
         "largest horizontal hull girth of the left lower leg from 100 mm above the ankle joint to 60 mm below the "
@@ -299,50 +332,45 @@ const std::vector<ItemDef>& protocol_items() {
           "the ear's outermost point lateral of tragion (x)");
     }
     add("elbowrestheight", "elbow rest height", I::Height, "seated_elbow_flexed", anthro, "S",
-        seated_height("joint_l_shoulder",
-                      {seg(-1, "joint_l_shoulder", "joint_l_elbow"), seg(-1, "joint_l_elbow", "olecranon_l")}),
-        "seated, upper arm hanging: shoulder joint above the seat - upper arm (shoulder - elbow joint) - elbow "
-        "joint to olecranon");
-    add("eyeheightsitting", "eye height, sitting", I::Height, seated, anthro, "S", seated_height("joint_l_eye"),
-        "seated: eye above the seat");
+        extreme_height(-1, {"upper_arm_l", "forearm_l"}, {}, true),
+        "seated, upper arm hanging, elbow at 90 degrees: the lowest point of the left arm (under the elbow) above "
+        "the seat");
+    add("eyeheightsitting", "eye height, sitting", I::Height, seated, anthro, "S", above_seat(height("joint_l_eye")),
+        "seated: eye centre above the seat");
     add("footbreadthhorizontal", "foot breadth, horizontal", I::Foot, standing, caliper, "-",
         distance("mtp_1_l", "mtp_5_l", Projection::Horizontal), "first to fifth metatarsal head, on the floor");
     alias("footlength", "foot_length", standing, caliper, "P");
-    add("forearmcenterofgriplength", "forearm-center of grip length", I::SegmentLength, elbow, caliper, "-",
-        chain({seg(1, "olecranon_l", "joint_l_elbow"), seg(1, "joint_l_elbow", "joint_l_hand")}),
-        "elbow at 90 degrees: olecranon to elbow joint + elbow to wrist joint (the grip axis, in the closed "
-        "fist, lies at the wrist joint's level plus the palm's; see docs)");
-    // The grip centre: the wrist joint to the middle finger's knuckle, halfway.
     {
-      auto& d = v.back().def;
-      Segment s;
-      s.sign = 1;
-      s.a = P("joint_l_hand");
-      s.b = mean({"joint_l_hand", "joint_l_finger_3_1"});
-      d.segments.push_back(s);
-      v.back().how = "elbow at 90 degrees: olecranon to elbow joint + elbow to wrist joint + halfway to the middle "
-                     "finger's knuckle (the grip axis)";
+      // The grip centre: halfway from the wrist joint to the middle finger's knuckle.
+      Definition d = distance("olecranon_l", "joint_l_hand", Projection::Horizontal);
+      d.points[1] = mean({"joint_l_hand", "joint_l_finger_3_1"});
+      add("forearmcenterofgriplength", "forearm-center of grip length", I::SegmentLength, elbow, caliper, "-", d,
+          "elbow at 90 degrees, forearm forward: olecranon to the grip axis (halfway from the wrist joint to the "
+          "middle finger's knuckle), horizontal");
     }
     add("forearmcircumferenceflexed", "forearm circumference, flexed", I::SmallGirth, elbow, tape, "-",
         without_trunk(searched_limb_girth(mean({"joint_l_elbow", "joint_l_hand"}), "joint_l_elbow", "joint_l_hand",
                                           Search::Max, B("joint_l_elbow", 20), B("joint_l_hand", -120))),
-        "largest hull girth of the forearm perpendicular to its axis, 20 mm below the elbow joint to 120 mm above "
-        "the wrist joint");
+        "elbow at 90 degrees: largest hull girth of the forearm perpendicular to its axis, 20 mm below the elbow "
+        "joint to 120 mm above the wrist joint");
     add("forearmforearmbreadth", "forearm-forearm breadth", I::Breadth, "seated_elbow_flexed", caliper, "S",
-        with(breadth(Axis::X, trunk_band("omphalion", B("acromion_r"), B("acromion_l"))),
-             {seg(1, "humeral_epicondyle_med_l", "radiale_l"), seg(1, "humeral_epicondyle_med_r", "radiale_r")}),
-        "upper arms hanging against the trunk, forearms forward: the trunk's breadth at omphalion height (where "
-        "the elbows rest) + each elbow's breadth (medial epicondyle - radiale)");
+        with_parts(breadth(Axis::X,
+                           [] {
+                             Box b;
+                             b.lo[1] = B("joint_l_elbow", -60);
+                             b.hi[1] = B("joint_l_elbow", 60);
+                             return b;
+                           }()),
+                   {"upper_arm_l", "upper_arm_r", "forearm_l", "forearm_r"}),
+        "seated, upper arms hanging, forearms forward: left-right extent of both arms within 60 mm of elbow "
+        "height (across the elbows and forearms)");
     add("forearmhandlength", "forearm-hand length", I::SegmentLength, elbow, caliper, "-",
-        chain({seg(1, "olecranon_l", "joint_l_elbow"), seg(1, "joint_l_elbow", "joint_l_hand"),
-               seg(1, "joint_l_hand", "dactylion_l")}),
-        "elbow at 90 degrees, hand straight: olecranon to elbow joint + elbow to wrist joint + wrist joint to "
-        "dactylion");
+        breadth_from("olecranon_l", Axis::Z, 1, {}, {"hand_l"}),
+        "elbow at 90 degrees, forearm and hand straight forward: olecranon to the tip of the hand, in z");
     add("functionalleglength", "functional leg length", I::SegmentLength, "seated_leg_extended", anthro, "S",
-        chain({seg(1, "buttock_l", "joint_l_upper_leg", 2), seg(1, "joint_l_upper_leg", "joint_l_knee"),
-               seg(1, "joint_l_knee", "joint_l_ankle"), seg(1, "heel_l", "joint_l_ankle", 1)}),
-        "leg straight forward: buttock behind the hip joint (z) + hip - knee - ankle joints + ankle joint above "
-        "the heel (y)");
+        with_parts(breadth(Axis::Z, {}), {"torso", "thigh_l", "shank_l", "foot_l"}),
+        "seated, left leg straight forward, foot at its rest angle: from the back (the trunk's rearmost point) to "
+        "the sole of the heel, in z");
     add("handbreadth", "hand breadth", I::Hand, "hand_flat", caliper, "P",
         distance("metacarpal_2_l", "metacarpal_5_l"), "straight distance metacarpale II - metacarpale V");
     {
@@ -397,8 +425,8 @@ const std::vector<ItemDef>& protocol_items() {
                   b.hi[0] = B("trochanterion_l", 60);
                   return b;
                 }()),
-        "largest left-right extent of hips and thighs from 80 mm below the crotch to 40 mm above the trochanters "
-        "(standing: the seat's spread of the flesh is not modelled)");
+        "seated: largest left-right extent of hips and thighs from 80 mm below the crotch to 40 mm above the "
+        "trochanters (the seat's spread of the flesh is not modelled)");
     add("iliocristaleheight", "iliocristale height", I::Height, standing, anthro, "P1", height("iliocristale_l"),
         "floor to iliocristale");
     add("interpupillarybreadth", "interpupillary breadth", I::Head, standing, caliper, "-",
@@ -406,15 +434,24 @@ const std::vector<ItemDef>& protocol_items() {
     v.back().ansur_scale = 0.1;
     add("interscyei", "interscye I", I::SegmentLength, standing, tape, "-",
         path({"axilla_back_l", "axilla_back_r"}), "surface path across the back between the posterior axilla points");
-    add("interscyeii", "interscye II", I::SegmentLength, standing, tape, "-",
+    add("interscyeii", "interscye II", I::SegmentLength, "arms_abducted", tape, "-",
         path({"axilla_l", "axilla_back_l", "axilla_back_r", "axilla_r"}),
         "surface path armpit apex -> posterior axilla point -> across the back -> posterior axilla -> armpit apex");
     alias("kneeheightmidpatella", "knee_height", standing, anthro, "P");
     add("kneeheightsitting", "knee height, sitting", I::Height, seated, anthro, "S",
-        with(height("joint_l_knee"), {seg(1, "joint_l_knee", "knee_l")}),
-        "shank vertical, thigh horizontal: knee joint above the floor + knee joint to the front of the patella");
+        extreme_height(1, {"thigh_l", "shank_l"},
+                       [] {
+                         Box b;
+                         b.lo[0] = B("joint_l_knee", -70);
+                         b.hi[0] = B("joint_l_knee", 70);
+                         b.lo[2] = B("joint_l_knee", -60);
+                         return b;
+                       }()),
+        "seated: the highest point over the left knee above the floor (footrest)");
     add("lateralfemoralepicondyleheight", "lateral femoral epicondyle height", I::Height, standing, anthro, "-",
-        height("femoral_epicondyle_lat_l"), "floor to the lateral femoral epicondyle");
+        height("joint_l_knee"),
+        "floor to the knee joint centre: the rig's knee joint lies on the flexion axis, which runs through the "
+        "femoral epicondyles");
     add("lateralmalleolusheight", "lateral malleolus height", I::Height, standing, anthro, "-",
         height("malleolus_lat_l"), "floor to the lateral malleolus");
     add("lowerthighcircumference", "lower thigh circumference", I::SmallGirth, standing, tape, "-",
@@ -429,15 +466,21 @@ const std::vector<ItemDef>& protocol_items() {
     alias("neckcircumferencebase", "neck_base_circumference", standing, tape, "P");
     add("overheadfingertipreachsitting", "overhead fingertip reach, sitting", I::SegmentLength, "seated_arm_raised",
         anthro, "-",
-        seated_height("joint_l_shoulder", {seg(1, "joint_l_shoulder", "joint_l_elbow"),
-                                           seg(1, "joint_l_elbow", "joint_l_hand"),
-                                           seg(1, "joint_l_hand", "dactylion_l")}),
-        "seated, arm straight up: shoulder joint above the seat + shoulder - elbow - wrist joints - dactylion");
+        extreme_height(1, {"hand_l"}, {}, true), "seated, arm straight up: the top of the left hand above the seat");
     add("palmlength", "palm length", I::Hand, "hand_flat", caliper, "-",
         distance("wrist_radial_l", "joint_l_finger_3_1"), "straight distance stylion - middle finger knuckle joint");
     add("poplitealheight", "popliteal height", I::Height, seated, anthro, "S",
-        with(height("joint_l_knee"), {seg(-1, "knee_crease_l", "joint_l_knee", 2)}),
-        "shank vertical, thigh horizontal: knee joint above the floor - knee joint to the back of the knee (z)");
+        extreme_height(-1, {"thigh_l"},
+                       [] {
+                         Box b;
+                         b.lo[0] = B("joint_l_knee", -70);
+                         b.hi[0] = B("joint_l_knee", 70);
+                         b.lo[2] = B("joint_l_knee", -70);
+                         b.hi[2] = B("joint_l_knee");
+                         return b;
+                       }()),
+        "seated: the underside of the left thigh just behind the knee (lowest thigh point within 70 mm behind the "
+        "knee joint) above the floor");
     add("radialestylionlength", "radiale-stylion length", I::SegmentLength, standing, caliper, "-",
         distance("joint_l_elbow", "joint_l_hand"),
         "straight distance elbow - wrist joint centres (radiale and stylion are the radius' ends at those joints)");
@@ -448,22 +491,20 @@ const std::vector<ItemDef>& protocol_items() {
           "horizontal hull round the trunk and both upper arms, 60 mm below the acromion (the deltoids)");
     }
     alias("shoulderelbowlength", "arm_length_shoulder_elbow", elbow, caliper, "P1");
-    v.back().def = chain({seg(1, "acromion_l", "joint_l_elbow"), seg(1, "joint_l_elbow", "olecranon_l")});
-    v.back().how = "elbow at 90 degrees: acromion to elbow joint + elbow joint to the olecranon's bottom";
+    v.back().def = extreme_height(-1, {"upper_arm_l", "forearm_l"});
+    v.back().def.points = {P("acromion_l")};
+    v.back().how = "upper arm hanging, elbow at 90 degrees: acromion down to the bottom of the elbow (the lowest point "
+                   "of the arm), vertical";
     add("shoulderlength", "shoulder length", I::SegmentLength, standing, tape, "-",
         path({"neck_lateral_l", "acromion_l"}), "surface path lateral neck point -> acromion");
-    add("sittingheight", "sitting height", I::Height, seated, anthro, "P1", seated_height("top_of_head"),
+    add("sittingheight", "sitting height", I::Height, seated, anthro, "P1", above_seat(height("top_of_head")),
         "seated: top of the head above the seat");
     alias("sleevelengthspinewrist", "arm_length_spine_wrist", "arm_raised_elbow_flexed", tape, "N");
     alias("sleeveoutseam", "arm_length_shoulder_wrist", standing, tape, "S");
     v.back().def = path({"acromion_l", "humeral_epicondyle_lat_l", "wrist_radial_l"});
     v.back().how = "surface path acromion -> lateral humeral epicondyle -> stylion, down the outside of the arm";
-    add("span", "span", I::SegmentLength, "arms_spread", "wall chart", "P",
-        chain({seg(1, "dactylion_r", "joint_r_hand"), seg(1, "joint_r_hand", "joint_r_elbow"),
-               seg(1, "joint_r_elbow", "joint_r_shoulder"), seg(1, "joint_r_shoulder", "joint_l_shoulder"),
-               seg(1, "joint_l_shoulder", "joint_l_elbow"), seg(1, "joint_l_elbow", "joint_l_hand"),
-               seg(1, "joint_l_hand", "dactylion_l")}),
-        "arms straight out: dactylion - wrist - elbow - shoulder joints, across, and out the other arm");
+    add("span", "span", I::SegmentLength, "arms_spread", "wall chart", "P", breadth(Axis::X, {}),
+        "arms straight out to the sides: left-right extent of the body (fingertip to fingertip)");
     alias("stature", "stature", standing, anthro, "P");
     v.back().aliases.clear();  // the same id
     add("suprasternaleheight", "suprasternale height", I::Height, standing, anthro, "-", height("suprasternale"),
@@ -472,17 +513,20 @@ const std::vector<ItemDef>& protocol_items() {
         "floor to the spine-2 joint centre's height (the lower thorax; the rib has no surface landmark)");
     alias("thighcircumference", "thigh_circumference", standing, tape, "P");
     add("thighclearance", "thigh clearance", I::Height, seated, anthro, "S",
-        breadth(Axis::Z,
-                [] {
-                  Box b;
-                  b.lo[1] = B("crotch", -50);
-                  b.hi[1] = B("crotch", -20);
-                  b.lo[0] = B("joint_l_upper_leg", -70);
-                  b.hi[0] = B("joint_l_upper_leg", 70);
-                  return b;
-                }()),
-        "thigh horizontal: its thickness (front-to-back extent standing) 20-50 mm below the crotch");
+        extreme_height(1, {"thigh_l"}, {}, true), "seated: the top of the left thigh (its highest point) above the seat");
     alias("thumbtipreach", "thumb_tip_reach", "arm_forward", "wall chart", "S");
+    v.back().def = breadth_from("thumb_tip_l", Axis::Z, -1,
+                                [] {
+                                  Box b;
+                                  b.lo[1] = B("axilla_back_l");
+                                  b.hi[1] = B("acromion_l");
+                                  b.lo[0] = B("acromion_r");
+                                  b.hi[0] = B("acromion_l");
+                                  return b;
+                                }(),
+                                kTrunk);
+    v.back().how = "arms straight forward: the back wall (the upper back's rearmost point, between axilla and "
+                   "acromion heights) to the thumb tip, in z";
     add("tibialheight", "tibiale height", I::Height, standing, anthro, "-", height("joint_l_knee"),
         "floor to the knee joint centre (the tibial plateau's level)");
     add("tragiontopofhead", "tragion-top of head", I::Head, standing, anthro, "-",
@@ -509,9 +553,7 @@ const std::vector<ItemDef>& protocol_items() {
         limb_girth(P("joint_l_hand"), "joint_l_elbow", "joint_l_hand", -10),
         "hull girth of the forearm perpendicular to its axis 10 mm above the wrist joint (the styloid level)");
     add("wristheight", "wrist height", I::Height, standing, anthro, "-",
-        with(height("joint_l_shoulder"), {seg(-1, "joint_l_shoulder", "joint_l_elbow"),
-                                          seg(-1, "joint_l_elbow", "joint_l_hand")}),
-        "arm hanging: shoulder joint height - upper arm - forearm (shoulder - elbow - wrist joints)");
+        height("wrist_radial_l"), "arm hanging: floor to stylion (the radial styloid)");
 
     // The body parts each girth and breadth takes (with the rig's part labels).
     const std::map<std::string, std::vector<std::string>> parts = {
@@ -521,7 +563,7 @@ const std::vector<ItemDef>& protocol_items() {
         {"buttockcircumference", kHips},
         {"buttockdepth", kHips},
         {"calfcircumference", {"shank_l"}},
-        {"chestbreadth", kTrunk},
+        {"chestbreadth", {"torso"}},
         {"chestcircumference", kTrunk},
         {"chestdepth", kTrunk},
         {"earbreadth", {"head"}},
@@ -539,7 +581,7 @@ const std::vector<ItemDef>& protocol_items() {
         {"waistbreadth", {"torso"}},
         {"waistcircumference", {"torso"}},
         {"waistdepth", {"torso"}},
-        {"forearmforearmbreadth", {"torso"}},
+        {"forearmforearmbreadth", {"upper_arm_l", "upper_arm_r", "forearm_l", "forearm_r"}},
         {"wristcircumference", {"forearm_l", "hand_l"}},
     };
     for (auto& it : v) {
@@ -547,11 +589,12 @@ const std::vector<ItemDef>& protocol_items() {
       if (at != parts.end()) it.def.parts = at->second;
     }
 
-    // The thesis' items that ANSUR II does not measure, as the thesis defines them.
+    // The thesis' items that ANSUR II does not measure, as the thesis defines them: on the
+    // A-pose (arms abducted, armpits open), the posture of the thesis' scans.
     for (const char* id : {"armscye_circumference", "chest_girth_at_scye", "spine_to_shoulder", "spine_to_elbow"}) {
       ItemDef it = standard(id);
       it.ansur_column = "";
-      it.posture = standing;
+      it.posture = "arms_abducted";
       it.instrument = tape;
       v.push_back(std::move(it));
     }

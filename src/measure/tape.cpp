@@ -37,6 +37,8 @@ const char* item_status_name(ItemStatus s) {
       return "invalid body";
     case ItemStatus::LoopOutsideRegion:
       return "loop outside its region";
+    case ItemStatus::PoseFailed:
+      return "posture not posed";
   }
   return "unknown";
 }
@@ -92,10 +94,15 @@ struct detail::TapeImpl {
   PartLabels parts;
   std::vector<uint32_t> vertex_bit;  // 1 << part of each vertex (0: none), when labelled
   std::vector<uint32_t> face_bits;   // per face: the parts all its corners share (AND of bits)
+  std::shared_ptr<const MeshPoser> poser;
+  std::vector<std::string> mesh_postures;  // the distinct mesh postures the items need
+  std::vector<int> item_posture;           // per item: index into mesh_postures, -1 = as given
+  std::vector<std::string> item_posture_name;  // per item: its mesh posture ("" = as given)
 
   TapeImpl(const MatrixX3i& F, Eigen::Index nv, LandmarkSet lm, std::vector<ItemDef> it, DensityModel d,
-           PartLabels pl)
-      : topo(F, nv), landmarks(std::move(lm)), items(std::move(it)), density(d), parts(std::move(pl)) {
+           PartLabels pl, std::shared_ptr<const MeshPoser> ps)
+      : topo(F, nv), landmarks(std::move(lm)), items(std::move(it)), density(d), parts(std::move(pl)),
+        poser(std::move(ps)) {
     closed = topo.boundary_edge_count() == 0;
     if (!parts.names.empty() || !parts.vertex_part.empty()) {
       if (parts.names.size() > 32) throw InvalidInputError("at most 32 body parts");
@@ -122,6 +129,26 @@ struct detail::TapeImpl {
       landmark_faces.push_back(l.face >= 0 ? face_neighbourhood(topo, l.face) : std::vector<int32_t>{});
     }
     for (const auto& item : items) resolved.push_back(resolve(item));
+    for (const auto& item : items) {
+      // Volume and weight are the body's, not a posture's: skinning changes a mesh's volume by
+      // artefacts of the blend (docs/skeleton.md), a person's stays.
+      const bool posed = !item.posture.empty() && item.def.kind != Kind::Volume && item.def.kind != Kind::Weight &&
+                         item.def.kind != Kind::Conditioning;
+      std::string name = posed ? mesh_posture(item.posture) : "";
+      int at = -1;
+      if (!name.empty()) {
+        const auto f = std::find(mesh_postures.begin(), mesh_postures.end(), name);
+        at = static_cast<int>(f - mesh_postures.begin());
+        if (f == mesh_postures.end()) {
+          if (poser) poser->check_posture(name);
+          mesh_postures.push_back(name);
+        }
+      }
+      if (item.def.from_seat && item.def.kind != Kind::Height)
+        throw InvalidInputError("item " + item.id + ": only a height is taken from the seat");
+      item_posture.push_back(at);
+      item_posture_name.push_back(std::move(name));
+    }
   }
 
   Ref ref(const PointRef& p, const std::string& item, ResolvedItem& r) const {
@@ -146,7 +173,8 @@ struct detail::TapeImpl {
       if (!d.loop_region.lo[a].point.landmarks.empty()) r.loop_lo[a] = ref(d.loop_region.lo[a].point, item.id, r);
       if (!d.loop_region.hi[a].point.landmarks.empty()) r.loop_hi[a] = ref(d.loop_region.hi[a].point, item.id, r);
     }
-    if (!d.parts.empty() && (d.kind == Kind::Girth || d.kind == Kind::Breadth) && !vertex_bit.empty()) {
+    if (!d.parts.empty() && (d.kind == Kind::Girth || d.kind == Kind::Breadth || d.kind == Kind::Height) &&
+        !vertex_bit.empty()) {
       for (const auto& name : d.parts) {
         const auto at = std::find(parts.names.begin(), parts.names.end(), name);
         if (at == parts.names.end())
@@ -171,7 +199,7 @@ struct detail::TapeImpl {
     };
     switch (d.kind) {
       case Kind::Height:
-        need(1, "a height");
+        if (d.extreme == 0) need(1, "a height");
         break;
       case Kind::Distance:
         need(2, "a distance");
@@ -219,11 +247,12 @@ struct Body {
   const detail::TapeImpl& t;
   MatrixX3d L;  // landmark positions
   double floor = 0;
+  double seat = NAN;  // the seat plane of a seated mesh posture
   std::vector<std::vector<int32_t>> buckets;  // horizontal-slice index, built on first use
   double bucket_y0 = 0, bucket_h = kBucket;
   SliceScratch scratch;
 
-  Body(const MatrixX3d& V_, const detail::TapeImpl& t_) : V(V_), t(t_) {
+  Body(const MatrixX3d& V_, const detail::TapeImpl& t_, double seat_ = NAN) : V(V_), t(t_), seat(seat_) {
     L.resize(static_cast<Eigen::Index>(t.landmarks.size()), 3);
     for (std::size_t i = 0; i < t.landmarks.size(); ++i) L.row(i) = landmark_position(t.landmarks[i], V).transpose();
     floor = V.col(1).minCoeff();
@@ -569,8 +598,25 @@ ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r) {
   switch (d.kind) {
     case Kind::Conditioning:
       return fail(ItemStatus::NotMeasured, item.id + " is a conditioning variable, not a body dimension");
-    case Kind::Height:
-      return ok(b.at(r.points[0]).y() - b.floor);
+    case Kind::Height: {
+      double y;
+      if (d.extreme != 0) {
+        double lo, hi;
+        ItemResult res = breadth_like(b, item, r, 1, lo, hi);
+        if (res.status != ItemStatus::Ok) return res;
+        y = d.extreme > 0 ? hi : lo;
+        // With a point: the vertical distance from it to the extreme vertex (acromion down to
+        // the bottom of the flexed elbow).
+        if (!r.points.empty()) return ok(std::abs(b.at(r.points[0]).y() - y));
+      } else {
+        y = b.at(r.points[0]).y();
+      }
+      if (!d.from_seat) return ok(y - b.floor);
+      if (std::isnan(b.seat))
+        return fail(ItemStatus::PoseFailed, item.id + " is taken from the seat, and its posture '" + item.posture +
+                                                "' has no seat on this body");
+      return ok(y - b.seat);
+    }
     case Kind::Distance: {
       Eigen::Vector3d v = b.at(r.points[1]) - b.at(r.points[0]);
       if (d.projection == Projection::Horizontal) v.y() = 0;
@@ -629,9 +675,9 @@ const DensityModel& checked(const DensityModel& density) {
 }  // namespace
 
 Tape::Tape(const MatrixX3i& F, Eigen::Index n_vertices, LandmarkSet landmarks, std::vector<ItemDef> items,
-           DensityModel density, PartLabels parts)
+           DensityModel density, PartLabels parts, std::shared_ptr<const MeshPoser> poser)
     : impl_(std::make_unique<detail::TapeImpl>(F, n_vertices, std::move(landmarks), std::move(items),
-                                               checked(density), std::move(parts))) {}
+                                               checked(density), std::move(parts), std::move(poser))) {}
 
 Tape::Tape(std::unique_ptr<detail::TapeImpl> impl) : impl_(std::move(impl)) {}
 
@@ -650,6 +696,9 @@ const std::vector<ItemDef>& Tape::items() const {
 }
 const LandmarkSet& Tape::landmarks() const {
   return impl_->landmarks;
+}
+const std::vector<std::string>& Tape::item_mesh_postures() const {
+  return impl_->item_posture_name;
 }
 
 int Tape::find_item(std::string_view id) const {
@@ -685,9 +734,50 @@ MeasureResult Tape::measure(const MatrixX3d& V, const std::vector<int>& items) c
     for (auto& r : out.results) r = fail(ItemStatus::InvalidBody, bad);
     return out;
   }
-  Body body(V, *impl_);
-  for (std::size_t k = 0; k < items.size(); ++k)
-    out.results[k] = evaluate(body, impl_->items[items[k]], impl_->resolved[items[k]]);
+  // Each mesh posture the chosen items need, posed once.
+  const auto& t = *impl_;
+  std::vector<int> slot(t.mesh_postures.size(), -1);
+  std::vector<std::string> names;
+  for (int i : items) {
+    const int p = t.item_posture[static_cast<std::size_t>(i)];
+    if (p >= 0 && slot[static_cast<std::size_t>(p)] < 0) {
+      slot[static_cast<std::size_t>(p)] = static_cast<int>(names.size());
+      names.push_back(t.mesh_postures[static_cast<std::size_t>(p)]);
+    }
+  }
+  std::vector<PosedMesh> posed;
+  std::string pose_error;
+  if (!names.empty()) {
+    if (!t.poser) {
+      pose_error = "this tape has no poser";
+    } else {
+      try {
+        posed = t.poser->pose(V, names);
+        if (posed.size() != names.size()) throw InternalError("the poser returned the wrong number of meshes");
+        for (const auto& m : posed)
+          if (m.V.rows() != V.rows() || m.V.cols() != 3 || !m.V.allFinite())
+            throw InternalError("the poser returned a malformed or non-finite mesh");
+      } catch (const Error& e) {
+        pose_error = e.what();
+        posed.clear();
+      }
+    }
+  }
+  std::vector<Body> bodies;
+  bodies.reserve(posed.size() + 1);
+  bodies.emplace_back(V, t);
+  for (const auto& m : posed) bodies.emplace_back(m.V, t, m.seat_height);
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const auto i = static_cast<std::size_t>(items[k]);
+    const int p = t.item_posture[i];
+    if (p >= 0 && !pose_error.empty()) {
+      out.results[k] = fail(ItemStatus::PoseFailed, "cannot pose the body '" + t.mesh_postures[static_cast<std::size_t>(p)] +
+                                                        "' for " + t.items[i].id + ": " + pose_error);
+      continue;
+    }
+    Body& body = bodies[p < 0 ? 0 : static_cast<std::size_t>(slot[static_cast<std::size_t>(p)]) + 1];
+    out.results[k] = evaluate(body, t.items[i], t.resolved[i]);
+  }
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include "measure/density.h"
 #include "measure/items.h"
 #include "measure/landmarks.h"
+#include "measure/mesh_poser.h"
 #include "mesh/tri_mesh.h"
 
 namespace mnk::measure {
@@ -37,6 +38,7 @@ enum class ItemStatus {
   EmptyRegion = 8,         // a breadth region holds no vertex
   InvalidBody = 9,         // V has the wrong size or non-finite coordinates
   LoopOutsideRegion = 10,  // the girth's loop leaves its region (parts of the body merged)
+  PoseFailed = 11,         // the item's posture could not be posed on this body (or no poser)
 };
 
 const char* item_status_name(ItemStatus s);
@@ -66,8 +68,12 @@ class Tape {
   // landmark they name must be in `landmarks` (NotFoundError otherwise). density: weight model.
   // parts: per-vertex part labels; empty (the default) makes every item's `parts` inert;
   // given, every part an item names must be in it (NotFoundError otherwise).
+  // poser: poses the body into each item's mesh posture (mesh_posture(item.posture)); every
+  // posture an item needs must be known to it (NotFoundError otherwise). Without a poser the
+  // items that need one are PoseFailed; items of posture "" are taken on the body as given.
   Tape(const MatrixX3i& F, Eigen::Index n_vertices, LandmarkSet landmarks,
-       std::vector<ItemDef> items = standard_items(), DensityModel density = {}, PartLabels parts = {});
+       std::vector<ItemDef> items = standard_items(), DensityModel density = {}, PartLabels parts = {},
+       std::shared_ptr<const MeshPoser> poser = nullptr);
   ~Tape();
   Tape(Tape&&) noexcept;
   Tape& operator=(Tape&&) noexcept;
@@ -81,8 +87,12 @@ class Tape {
   // Index of the item with id (or else alias) `id`, or -1.
   int find_item(std::string_view id) const;
 
-  // V: #V by 3 vertex positions in mm, Y up (the template frame, src/body/template.h).
-  // Every item, or the chosen item indices. Never throws for a bad body: a wrong-sized V makes
+  // The mesh posture each item is measured on ("" = the body as given), index as items().
+  const std::vector<std::string>& item_mesh_postures() const;
+
+  // V: #V by 3 vertex positions in mm, Y up (the template frame, src/body/template.h), in the
+  // rest pose. Every item, or the chosen item indices; each is measured on V posed into its mesh
+  // posture (each posture posed once per call), volume and weight on V itself. Never throws for a bad body: a wrong-sized V makes
   // every result InvalidBody. Throws InvalidInputError for an item index out of range.
   MeasureResult measure(const MatrixX3d& V) const;
   MeasureResult measure(const MatrixX3d& V, const std::vector<int>& items) const;

@@ -85,8 +85,17 @@ PosedBody Poser::pose(const MatrixX3d& rest_V, const Posture& posture, const std
     throw InvalidInputError("pose: the body has " + std::to_string(rest_V.rows()) + " vertices, expected " +
                             std::to_string(regressor_.vertex_count()) + " (template topology)");
   if (!rest_V.allFinite()) throw InvalidInputError("pose: the body has a non-finite coordinate");
+  return pose(rest_V, skeleton(rest_V), posture, rotations, options);
+}
+
+PosedBody Poser::pose(const MatrixX3d& rest_V, const BodySkeleton& rest, const Posture& posture,
+                      const std::vector<JointRotation>& rotations, const PoseOptions& options) const {
+  if (rest_V.rows() != regressor_.vertex_count() || rest.joints.rows() != static_cast<Eigen::Index>(rig_.rig.joints.size()))
+    throw InvalidInputError("pose: the body has " + std::to_string(rest_V.rows()) + " vertices and " +
+                            std::to_string(rest.joints.rows()) + " joints, expected " +
+                            std::to_string(regressor_.vertex_count()) + " and " + std::to_string(rig_.rig.joints.size()));
   PosedBody out;
-  out.rest = skeleton(rest_V);
+  out.rest = rest;
   out.bone_motions = bone_motions(out.rest, posture, rotations);
   out.vertex_transforms = blend_transforms(rig_.weights, out.bone_motions, options.skinning);
   out.V = apply_transforms(out.vertex_transforms, rest_V);

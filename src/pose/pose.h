@@ -69,6 +69,10 @@ class Poser {
                  const PoseOptions& options = {}) const;
   PosedBody pose(const MatrixX3d& rest_V, std::string_view posture, const std::vector<JointRotation>& rotations = {},
                  const PoseOptions& options = {}) const;
+  // The same with the body's skeleton already taken (skeleton(rest_V)): posing one body into
+  // several postures regresses its joints once.
+  PosedBody pose(const MatrixX3d& rest_V, const BodySkeleton& rest, const Posture& posture,
+                 const std::vector<JointRotation>& rotations = {}, const PoseOptions& options = {}) const;
 
  private:
   skeleton::BodyRig rig_;

@@ -21,6 +21,7 @@
 #include "measure/definition_text.h"
 #include "measure/shapes.h"
 #include "measure/tape.h"
+#include "pose/pose.h"
 #include "support/test_data.h"
 
 namespace {
@@ -265,10 +266,12 @@ TEST_F(Template, ThesisIdsAreAliasesOfTheSameMeasurement) {
   EXPECT_EQ(tape().find_item("face_length"), tape().find_item("mentonsellionlength"));
   EXPECT_GE(tape().find_item("spine_to_elbow"), 93);
   EXPECT_EQ(tape().find_item("no_such_item"), -1);
-  // An alias whose definition the protocol keeps is the thesis item's value exactly.
+  // An alias whose definition the protocol keeps is the thesis item's value exactly, the thesis
+  // item taken on the body posed as the protocol item is (standing, arms hanging).
   const Tape thesis(t().mesh.F, t().mesh.V.rows(), t().landmarks);
+  const auto standing = mnk::body::protocol_poser(rig())->pose(t().mesh.V, {"standing"});
   const auto a = tape().measure(t().mesh.V, {tape().find_item("chest_circumference")});
-  const auto b = thesis.measure(t().mesh.V, {thesis.find_item("chest_circumference")});
+  const auto b = thesis.measure(standing[0].V, {thesis.find_item("chest_circumference")});
   EXPECT_EQ(a.results[0].value, b.results[0].value);
 }
 
@@ -313,13 +316,14 @@ TEST_F(Template, LeftAndRightAgree) {
     for (auto& part : d.parts) part = swap_side(part);
     d.clip_side = -d.clip_side;
     if (d.kind == Kind::Breadth && d.axis == Axis::X) d.extent_side = -d.extent_side;
+    changed |= !d.parts.empty() && d.parts != it.def.parts;
     if (!changed) continue;
     items.push_back(it);
     items.push_back(m);
   }
   ASSERT_GE(items.size(), 120u);
   const Tape tp(t().mesh.F, t().mesh.V.rows(), mnk::body::protocol_landmarks(t()), items, {},
-                mnk::body::part_labels(rig().parts));
+                mnk::body::part_labels(rig().parts), mnk::body::protocol_poser(rig()));
   const auto r = tp.measure(t().mesh.V);
   for (std::size_t k = 0; k < items.size(); k += 2) {
     ASSERT_EQ(r.results[k].status, ItemStatus::Ok) << items[k].id;
@@ -331,13 +335,15 @@ TEST_F(Template, LeftAndRightAgree) {
 }
 
 TEST_F(Template, AnItemTheBodyCannotProvideSaysWhyAndTheOthersStand) {
-  // Collapse the left hand (the rig's hand_l part) onto its wrist joint: its faces have no
-  // area, so the items on its landmarks cannot be taken; the items elsewhere stand.
+  // Flatten the left hand (the rig's hand_l part) onto a line through its wrist joint: its
+  // faces have no area, so the items on its landmarks cannot be taken; the items elsewhere
+  // stand (its bones keep a length along the line, so the body can still be posed).
   mnk::MatrixX3d V = t().mesh.V;
   const auto L = tape().landmark_positions(V);
   const Eigen::RowVector3d wrist = L.row(tape().landmarks().index("joint_l_hand"));
   for (Eigen::Index v = 0; v < V.rows(); ++v)
-    if (rig().parts.vertex_part[static_cast<std::size_t>(v)] == mnk::skeleton::BodyPart::HandL) V.row(v) = wrist;
+    if (rig().parts.vertex_part[static_cast<std::size_t>(v)] == mnk::skeleton::BodyPart::HandL)
+      V(v, 1) = wrist.y(), V(v, 2) = wrist.z();
   const auto r = tape().measure(V);
   for (const char* id : {"handlength", "handbreadth", "handcircumference"}) {
     const int k = tape().find_item(id);
@@ -349,12 +355,67 @@ TEST_F(Template, AnItemTheBodyCannotProvideSaysWhyAndTheOthersStand) {
     EXPECT_EQ(r.results[static_cast<std::size_t>(tape().find_item(id))].status, ItemStatus::Ok) << id;
 }
 
+// Each item is taken on the body posed into its protocol posture: the values equal what the
+// poser's own meshes give (pose::Poser, independently of the tape), and differ from the
+// template's A-pose where the posture matters.
+TEST_F(Template, ItemsAreTakenOnTheBodyPosedIntoTheirPosture) {
+  const mnk::pose::Poser poser(rig(), mnk::pose::Poser(mnk::test::shared_dir()).regressor());
+  const auto& V = t().mesh.V;
+  const auto value = [&](const char* id) {
+    const auto r = tape().measure(V, {tape().find_item(id)}).results[0];
+    EXPECT_EQ(r.status, ItemStatus::Ok) << id << ": " << r.message;
+    return r.value;
+  };
+  EXPECT_EQ(tape().item_mesh_postures()[static_cast<std::size_t>(tape().find_item("sittingheight"))], "seated");
+  EXPECT_EQ(tape().item_mesh_postures()[static_cast<std::size_t>(tape().find_item("span"))], "span");
+  EXPECT_EQ(tape().item_mesh_postures()[static_cast<std::size_t>(tape().find_item("weightkg"))], "");
+  const int head = tape().landmarks().index("top_of_head");
+  const int wrist = tape().landmarks().index("wrist_radial_l");
+  // Sitting height: the top of the head above the seated body's seat plane.
+  const auto seated = poser.pose(V, "seated");
+  const double head_y = landmark_position(tape().landmarks()[static_cast<std::size_t>(head)], seated.V).y();
+  EXPECT_NEAR(value("sittingheight"), head_y - seated.seat_height, 1e-9);
+  EXPECT_LT(value("sittingheight"), 0.6 * value("stature"));
+  // Wrist height: the stylion of the hanging arm above the floor, lower than on the A-pose.
+  const auto standing = poser.pose(V, "standing");
+  const double wrist_y = landmark_position(tape().landmarks()[static_cast<std::size_t>(wrist)], standing.V).y();
+  EXPECT_NEAR(value("wristheight"), wrist_y - standing.V.col(1).minCoeff(), 1e-9);
+  EXPECT_LT(value("wristheight"), landmark_position(tape().landmarks()[static_cast<std::size_t>(wrist)], V).y() - 20);
+  // Span: fingertip to fingertip of the arms spread, the width of the span-posed body.
+  const auto span = poser.pose(V, "span");
+  EXPECT_NEAR(value("span"), span.V.col(0).maxCoeff() - span.V.col(0).minCoeff(), 1e-9);
+  EXPECT_GT(value("span"), V.col(0).maxCoeff() - V.col(0).minCoeff() + 100);
+}
+
+TEST_F(Template, AnItemWhosePostureCannotBePosedSaysWhy) {
+  // A tape without a poser takes the items of posture "" and refuses the others, naming why.
+  const Tape no_poser(t().mesh.F, t().mesh.V.rows(), mnk::body::protocol_landmarks(t()), protocol_items(), {},
+                      mnk::body::part_labels(rig().parts));
+  const auto r = no_poser.measure(t().mesh.V, {no_poser.find_item("sittingheight"), no_poser.find_item("weightkg")});
+  EXPECT_EQ(r.results[0].status, ItemStatus::PoseFailed);
+  EXPECT_TRUE(std::isnan(r.results[0].value));
+  EXPECT_NE(r.results[0].message.find("no poser"), std::string::npos) << r.results[0].message;
+  EXPECT_EQ(r.results[1].status, ItemStatus::Ok);
+  // A body collapsed onto one point has bones of zero length: it cannot be posed, and the posed
+  // items say so (with the posture and the bone), never a number.
+  mnk::MatrixX3d V = t().mesh.V;
+  V.rowwise() = V.row(0);
+  const auto c = tape().measure(V);
+  const int sit = tape().find_item("sittingheight");
+  EXPECT_EQ(c.results[static_cast<std::size_t>(sit)].status, ItemStatus::PoseFailed);
+  EXPECT_NE(c.results[static_cast<std::size_t>(sit)].message.find("seated"), std::string::npos)
+      << c.results[static_cast<std::size_t>(sit)].message;
+  EXPECT_NE(c.results[static_cast<std::size_t>(sit)].message.find("zero length"), std::string::npos)
+      << c.results[static_cast<std::size_t>(sit)].message;
+  EXPECT_STREQ(item_status_name(ItemStatus::PoseFailed), "posture not posed");
+}
+
 TEST_F(Template, TextFormReadsBackToTheSameMeasurements) {
   const std::string text = format_items(protocol_items());
   const auto parsed = parse_items(text, "protocol");
   EXPECT_EQ(format_items(parsed), text);
   const Tape again(t().mesh.F, t().mesh.V.rows(), mnk::body::protocol_landmarks(t()), parsed, {},
-                   mnk::body::part_labels(rig().parts));
+                   mnk::body::part_labels(rig().parts), mnk::body::protocol_poser(rig()));
   const auto a = tape().measure(t().mesh.V), b = again.measure(t().mesh.V);
   for (std::size_t k = 0; k < a.results.size(); ++k) EXPECT_EQ(a.results[k].value, b.results[k].value) << k;
   // The thesis items' text has none of the new keys: a model file written before reads the same.
