@@ -117,6 +117,7 @@ MNK_API int mnk_tape_find_item(const mnk_tape *tape, const char *id, size_t *out
 #define MNK_ITEM_EMPTY_REGION        8 /* a breadth region holds no vertex */
 #define MNK_ITEM_INVALID_BODY        9 /* wrong vertex count or non-finite coordinates */
 #define MNK_ITEM_LOOP_OUTSIDE_REGION 10 /* a girth's loop leaves its region (e.g. arm merged with torso) */
+#define MNK_ITEM_POSE_FAILED         11 /* the item's posture could not be posed on this body */
 
 typedef struct mnk_item_value {
   double value;       /* in the item's unit; NaN unless status is MNK_ITEM_OK */

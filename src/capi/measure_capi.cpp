@@ -15,6 +15,8 @@ using mnk::capi::require;
 
 static_assert(MNK_ITEM_LOOP_OUTSIDE_REGION == static_cast<int>(mnk::measure::ItemStatus::LoopOutsideRegion),
               "MNK_ITEM_* must match mnk::measure::ItemStatus");
+static_assert(MNK_ITEM_POSE_FAILED == static_cast<int>(mnk::measure::ItemStatus::PoseFailed),
+              "MNK_ITEM_* must match mnk::measure::ItemStatus");
 
 extern "C" {
 
@@ -163,7 +165,7 @@ int mnk_tape_find_item(const mnk_tape* tape, const char* id, size_t* out_index) 
 }
 
 const char* mnk_item_status_string(int status) {
-  if (status < MNK_ITEM_OK || status > MNK_ITEM_LOOP_OUTSIDE_REGION) return "unknown item status";
+  if (status < MNK_ITEM_OK || status > MNK_ITEM_POSE_FAILED) return "unknown item status";
   return mnk::measure::item_status_name(static_cast<mnk::measure::ItemStatus>(status));
 }
 

@@ -52,6 +52,7 @@ namespace Manikin.Interop {
     internal const int MNK_ITEM_INVALID_BODY = 9;
     internal const int MNK_ITEM_LOOP_OPEN = 5;
     internal const int MNK_ITEM_LOOP_OUTSIDE_REGION = 10;
+    internal const int MNK_ITEM_POSE_FAILED = 11;
     internal const int MNK_ITEM_NOT_MEASURED = 1;
     internal const int MNK_ITEM_OK = 0;
     internal const int MNK_ITEM_OPEN_MESH = 2;

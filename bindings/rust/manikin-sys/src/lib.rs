@@ -120,6 +120,7 @@ c_constants! {
     MNK_ITEM_OPEN_MESH: c_int = 2;
     MNK_ITEM_PATH_NOT_FOUND: c_int = 7;
     MNK_ITEM_PLANE_MISSES: c_int = 3;
+    MNK_ITEM_POSE_FAILED: c_int = 11;
     MNK_ITEM_SEVERAL_LOOPS: c_int = 4;
     MNK_MANIFOLD_INFO_VERSION: u32 = 1;
     MNK_MANIFOLD_OPTIONS_VERSION: u32 = 1;

@@ -90,6 +90,7 @@ public final class Capi {
   public static final int MNK_ITEM_INVALID_BODY = 9;
   public static final int MNK_ITEM_LOOP_OPEN = 5;
   public static final int MNK_ITEM_LOOP_OUTSIDE_REGION = 10;
+  public static final int MNK_ITEM_POSE_FAILED = 11;
   public static final int MNK_ITEM_NOT_MEASURED = 1;
   public static final int MNK_ITEM_OK = 0;
   public static final int MNK_ITEM_OPEN_MESH = 2;
