@@ -350,9 +350,9 @@ const std::vector<ItemDef>& protocol_items() {
     }
     add("forearmcircumferenceflexed", "forearm circumference, flexed", I::SmallGirth, elbow, tape, "-",
         without_trunk(searched_limb_girth(mean({"joint_l_elbow", "joint_l_hand"}), "joint_l_elbow", "joint_l_hand",
-                                          Search::Max, B("joint_l_elbow", 20), B("joint_l_hand", -120))),
-        "elbow at 90 degrees: largest hull girth of the forearm perpendicular to its axis, 20 mm below the elbow "
-        "joint to 120 mm above the wrist joint");
+                                          Search::Max, B("joint_l_elbow", 50), B("joint_l_hand", -120))),
+        "elbow at 90 degrees: largest hull girth of the forearm perpendicular to its axis, 50 mm below the elbow "
+        "joint (clear of the upper arm's faces) to 120 mm above the wrist joint");
     add("forearmforearmbreadth", "forearm-forearm breadth", I::Breadth, "seated_elbow_flexed", caliper, "S",
         with_parts(breadth(Axis::X,
                            [] {
@@ -435,8 +435,9 @@ const std::vector<ItemDef>& protocol_items() {
     add("interscyei", "interscye I", I::SegmentLength, standing, tape, "-",
         path({"axilla_back_l", "axilla_back_r"}), "surface path across the back between the posterior axilla points");
     add("interscyeii", "interscye II", I::SegmentLength, "arms_abducted", tape, "-",
-        path({"axilla_l", "axilla_back_l", "axilla_back_r", "axilla_r"}),
-        "surface path armpit apex -> posterior axilla point -> across the back -> posterior axilla -> armpit apex");
+        path({"axilla_back_l", "axilla_back_r"}),
+        "arms abducted (A-pose; ANSUR's arm posture for interscye II is not documented here): surface path across "
+        "the back between the posterior axilla points, as interscye I with the arms hanging");
     alias("kneeheightmidpatella", "knee_height", standing, anthro, "P");
     add("kneeheightsitting", "knee height, sitting", I::Height, seated, anthro, "S",
         extreme_height(1, {"thigh_l", "shank_l"},
@@ -531,8 +532,9 @@ const std::vector<ItemDef>& protocol_items() {
         "floor to the knee joint centre (the tibial plateau's level)");
     add("tragiontopofhead", "tragion-top of head", I::Head, standing, anthro, "-",
         distance("tragion_l", "top_of_head", Projection::Vertical), "vertical distance tragion - top of the head");
-    add("trochanterionheight", "trochanterion height", I::Height, standing, anthro, "P", height("trochanterion_l"),
-        "floor to trochanterion");
+    add("trochanterionheight", "trochanterion height", I::Height, standing, anthro, "P", height("joint_l_upper_leg"),
+        "floor to the hip joint centre: the superior point of the greater trochanter (a bony point, palpated) lies "
+        "level with the centre of the femoral head");
     alias("verticaltrunkcircumferenceusa", "vertical_trunk_circumference", standing, tape, "S");
     add("waistbacklength", "waist back length (omphalion)", I::SegmentLength, standing, tape, "-",
         distance("omphalion", "cervicale", Projection::Vertical),
