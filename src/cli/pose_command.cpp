@@ -61,8 +61,8 @@ int pose_command(const Args& args) {
   int skinning = MNK_SKINNING_DUAL_QUATERNION;
   CLI::App app = command_app("pose",
                              "Poses a body in template topology (mm, Y up): a named posture (rest, standing, seated,\n"
-                             "elbow_flexed, reach_forward, span, overhead, tpose) and/or bone rotations, then writes\n"
-                             "the posed mesh. Angles are defined on the body's own skeleton (docs/skeleton.md).");
+                             "elbow_flexed, reach_forward, span, overhead, tpose, seated_overhead, seated_leg_extended,\n"
+                             "arm_side_elbow_flexed) and/or bone rotations, then writes the posed mesh. Angles are defined on the body's own skeleton (docs/skeleton.md).");
   app.add_option("body", in, "the rest body (template topology)")->required();
   app.add_option("-o,--output", out, "the posed mesh file to write")->required();
   app.add_option("--posture", posture, "a named posture (default rest)");
