@@ -12,6 +12,7 @@
 #include "manikin/mesh.h"
 #include "manikin/measure.h"
 #include "manikin/pose.h"
+#include "manikin/gltf.h"
 #include "manikin/render.h"
 #include "manikin/model.h"
 #include "manikin/manifold.h"

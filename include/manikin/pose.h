@@ -12,7 +12,8 @@
  * pose). Units and frame are the body's: mm, Y up, +Z forward, +X the body's left.
  *
  * Thread-safety: an mnk_poser and an mnk_posed_body are immutable once made; any number of
- * threads may use one at once. A posed body does not refer to its poser or its input mesh.
+ * threads may use one at once. A posed body keeps what it needs of its poser (the poser may be
+ * freed first) and does not refer to its input mesh.
  */
 #ifndef MANIKIN_POSE_H
 #define MANIKIN_POSE_H
@@ -65,7 +66,20 @@ typedef struct mnk_joint_rotation {
   double degrees[3];
 } mnk_joint_rotation;
 
-#define MNK_POSE_OPTIONS_VERSION 1
+/* The angles of a seated posture, in degrees, defined on the body's skeleton (joint centres, as
+ * the links of the SAE J826 H-point machine); a NaN keeps the posture's own angle (the "seated"
+ * posture: thigh 0, knee 90, trunk as the rest body's).
+ *   thigh  hip -> knee above horizontal, in the sagittal plane (> 0: knees up); -45..60
+ *   knee   interior angle at the knee between thigh and shank (180: straight); 40..180
+ *   trunk  hip-joint centre -> neck base (neck01 head) behind vertical, in the sagittal plane
+ *          (0: upright, > 0: reclined); -30..60. The legs keep their aims when the trunk turns. */
+typedef struct mnk_seat_angles {
+  double thigh;
+  double knee;
+  double trunk;
+} mnk_seat_angles;
+
+#define MNK_POSE_OPTIONS_VERSION 2
 typedef struct mnk_pose_options {
   uint32_t version;                     /* MNK_POSE_OPTIONS_VERSION */
   const char *posture;                  /* a posture name; NULL means "rest" */
@@ -73,8 +87,13 @@ typedef struct mnk_pose_options {
   size_t n_rotations;
   int skinning;                         /* mnk_skinning; default MNK_SKINNING_DUAL_QUATERNION */
   int keep_floor;                       /* 1 (default): lowest vertex stays at the rest body's height */
+  /* version >= 2: */
+  const mnk_seat_angles *seat;          /* seated postures only (MNK_EINVAL otherwise); NULL: the posture's */
+  const double *h_point;                /* 3 doubles: translate the posed body so that its H-point (the
+                                           hip-joint centre, mnk_seat_report) lands there, instead of
+                                           keep_floor; NULL: no placement */
 } mnk_pose_options;
-#define MNK_POSE_OPTIONS_INIT { MNK_POSE_OPTIONS_VERSION, NULL, NULL, 0, MNK_SKINNING_DUAL_QUATERNION, 1 }
+#define MNK_POSE_OPTIONS_INIT { MNK_POSE_OPTIONS_VERSION, NULL, NULL, 0, MNK_SKINNING_DUAL_QUATERNION, 1, NULL, NULL }
 MNK_API int mnk_pose_options_init(mnk_pose_options *opts, uint32_t version);
 
 /* Poses `body` (template topology, rest posture as given). opts may be NULL (rest).
@@ -100,6 +119,27 @@ MNK_API int mnk_posed_body_landmarks(const mnk_posed_body *posed, const mnk_temp
 /* Seated postures: the height of the seat plane (lowest point of the trunk and thighs), mm;
  * NaN for other postures or a NULL handle. */
 MNK_API double mnk_posed_body_seat_height(const mnk_posed_body *posed);
+
+/* What a seat engineer reads off a posed body (mm, degrees; angles as in mnk_seat_angles, taken
+ * on the posed skeleton). An output struct: set `version` (MNK_SEAT_REPORT_INIT or
+ * mnk_seat_report_init) before the call. */
+#define MNK_SEAT_REPORT_VERSION 1
+typedef struct mnk_seat_report {
+  uint32_t version;       /* set by the caller: MNK_SEAT_REPORT_VERSION */
+  double h_point[3];      /* the H-point proxy: the hip-joint centre (mid-point of the two hip joints) */
+  double eye_point[3];    /* the mid-point of the two eye centres (the template's eye joint points) */
+  double seat_height;     /* mnk_posed_body_seat_height (NaN unless seated) */
+  double thigh_angle[2];  /* left, right */
+  double knee_angle[2];   /* left, right */
+  double trunk_angle;
+} mnk_seat_report;
+#define MNK_SEAT_REPORT_INIT { MNK_SEAT_REPORT_VERSION, { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 0.0 }, 0.0, { 0.0, 0.0 }, \
+                               { 0.0, 0.0 }, 0.0 }
+MNK_API int mnk_seat_report_init(mnk_seat_report *report, uint32_t version);
+
+/* The seat report of a posed body (any posture; meant for the seated ones). tmpl gives the eye
+ * points. */
+MNK_API int mnk_posed_body_seat_report(const mnk_posed_body *posed, const mnk_template *tmpl, mnk_seat_report *out);
 
 #ifdef __cplusplus
 }

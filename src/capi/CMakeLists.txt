@@ -3,6 +3,7 @@ target_sources(manikin_obj PRIVATE
   error_capi.cpp
   eval_capi.cpp
   families_capi.cpp
+  gltf_capi.cpp
   iic_capi.cpp
   manifold_capi.cpp
   measure_capi.cpp

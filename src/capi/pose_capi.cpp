@@ -5,20 +5,14 @@
 #include "capi/guard.h"
 #include "capi/handles.h"
 #include "capi/measure_handles.h"
+#include "capi/pose_handles.h"
 #include "manikin/pose.h"
+#include "body/joint_points.h"
 #include "pose/pose.h"
+#include "pose/seat.h"
 
 using mnk::capi::guard;
 using mnk::capi::require;
-
-struct mnk_poser {
-  std::unique_ptr<mnk::pose::Poser> poser;
-};
-
-struct mnk_posed_body {
-  mnk::TriMesh mesh;
-  mnk::pose::PosedBody posed;
-};
 
 static_assert(MNK_SKINNING_LINEAR == static_cast<int>(mnk::pose::Skinning::LinearBlend) &&
                   MNK_SKINNING_DUAL_QUATERNION == static_cast<int>(mnk::pose::Skinning::DualQuaternion),
@@ -32,7 +26,7 @@ int mnk_poser_new(mnk_poser** out, const char* shared_dir) {
     *out = nullptr;
     require(shared_dir, "shared_dir");
     auto h = std::make_unique<mnk_poser>();
-    h->poser = std::make_unique<mnk::pose::Poser>(shared_dir);
+    h->poser = std::make_shared<const mnk::pose::Poser>(shared_dir);
     *out = h.release();
   });
 }
@@ -109,10 +103,13 @@ int mnk_body_pose(mnk_posed_body** out, const mnk_poser* poser, const mnk_mesh* 
     mnk::pose::PoseOptions po;
     po.skinning = static_cast<mnk::pose::Skinning>(o.skinning);
     po.keep_floor = o.keep_floor == 1;
+    if (o.version >= 2 && o.seat) po.seat = {o.seat->thigh, o.seat->knee, o.seat->trunk};
+    if (o.version >= 2 && o.h_point) po.h_point = Eigen::Vector3d(o.h_point[0], o.h_point[1], o.h_point[2]);
     auto h = std::make_unique<mnk_posed_body>();
     h->posed = poser->poser->pose(body->mesh.V, o.posture ? o.posture : "rest", rotations, po);
     h->mesh = body->mesh;
     h->mesh.V = h->posed.V;
+    h->poser = poser->poser;
     *out = h.release();
   });
 }
@@ -177,6 +174,42 @@ int mnk_posed_body_landmarks(const mnk_posed_body* posed, const mnk_template* tm
 
 double mnk_posed_body_seat_height(const mnk_posed_body* posed) {
   return posed ? posed->posed.seat_height : std::nan("");
+}
+
+int mnk_seat_report_init(mnk_seat_report* report, uint32_t version) {
+  return mnk::capi::init_struct(__func__, report, "report", version, MNK_SEAT_REPORT_VERSION, "mnk_seat_report",
+                                mnk_seat_report MNK_SEAT_REPORT_INIT);
+}
+
+int mnk_posed_body_seat_report(const mnk_posed_body* posed, const mnk_template* tmpl, mnk_seat_report* out) {
+  return guard(__func__, [&] {
+    require(posed, "posed");
+    require(tmpl, "tmpl");
+    require(out, "out");
+    mnk::capi::check_struct_version(out->version, MNK_SEAT_REPORT_VERSION, "mnk_seat_report");
+    if (tmpl->t.mesh.V.rows() != posed->mesh.V.rows())
+      throw mnk::TopologyError("the template has " + std::to_string(tmpl->t.mesh.V.rows()) + " vertices, the body " +
+                               std::to_string(posed->mesh.V.rows()));
+    const mnk::pose::SeatGeometry g = mnk::pose::seat_geometry(posed->poser->rig(), posed->posed.joints);
+    Eigen::Vector3d eyes = Eigen::Vector3d::Zero();
+    int found = 0;
+    for (const auto& l : mnk::body::protocol_joint_points(tmpl->t))
+      if (l.id == "joint_l_eye" || l.id == "joint_r_eye") {
+        eyes += 0.5 * mnk::measure::landmark_position(l, posed->mesh.V);
+        ++found;
+      }
+    if (found != 2) throw mnk::InternalError("the template's eye joint points are missing");
+    for (int c = 0; c < 3; ++c) {
+      out->h_point[c] = g.h_point[c];
+      out->eye_point[c] = eyes[c];
+    }
+    out->seat_height = posed->posed.seat_height;
+    for (int s = 0; s < 2; ++s) {
+      out->thigh_angle[s] = g.thigh[s];
+      out->knee_angle[s] = g.knee[s];
+    }
+    out->trunk_angle = g.trunk;
+  });
 }
 
 }  // extern "C"

@@ -6,6 +6,8 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(manikin_cli
   main.cpp
   body_batch.cpp
+  body_output.cpp
+  pose_options.cpp
   adjust_command.cpp
   build_command.cpp
   cli_common.cpp

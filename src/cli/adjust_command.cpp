@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "body_output.h"
 #include "cli_common.h"
 #include "manikin/manikin.h"
 #include "shared_dir.h"
@@ -191,7 +192,7 @@ int adjust_command(const Args& args) {
     mnk_mesh* adjusted = nullptr;
     if (mnk_adjustment_mesh(&adjusted, adj) != MNK_OK) {
       result = report_failure("not written");
-    } else if (mnk_mesh_write(adjusted, out.c_str(), nullptr) != MNK_OK) {
+    } else if (BodyWriter writer(shared_dir(shared)); !writer.prepare(out) || writer.write(out, adjusted) != MNK_OK) {
       result = report_failure("cannot write " + out);
     }
     mnk_mesh_free(adjusted);

@@ -15,7 +15,7 @@ namespace {
 
 // One job's body: writes its mesh, fills the achieved values by item id.
 std::string make_one(mnk_synth* synth, const BodyJob& job, const std::vector<std::string>& ids, bool keep,
-                     BodyOutcome& out) {
+                     const BodyWriter& writer, const PoseRequest* pose, const mnk_poser* poser, BodyOutcome& out) {
   std::vector<mnk_synth_item> items;
   for (std::size_t k = 0; k < job.ids.size(); ++k) items.push_back({job.ids[k].c_str(), job.values[k]});
   mnk_synth_request req = MNK_SYNTH_REQUEST_INIT;
@@ -25,9 +25,14 @@ std::string make_one(mnk_synth* synth, const BodyJob& job, const std::vector<std
   req.extrapolation = job.extrapolation;
   mnk_body* body = nullptr;
   mnk_mesh* mesh = nullptr;
+  mnk_posed_body* posed = nullptr;
   std::string error;
+  mnk_pose_options po = MNK_POSE_OPTIONS_INIT;
+  const bool posing = pose && !pose->posture.empty();
+  if (posing) po = pose->options("rest");
   if (mnk_synth_generate(&body, synth, &req) != MNK_OK || mnk_body_mesh(&mesh, body) != MNK_OK ||
-      (!job.file.empty() && mnk_mesh_write(mesh, job.file.c_str(), nullptr) != MNK_OK)) {
+      (posing && mnk_body_pose(&posed, poser, mesh, &po) != MNK_OK) ||
+      (!job.file.empty() && writer.write(job.file, mesh, {body, posed, "", ""}) != MNK_OK)) {
     error = mnk_error_last()->message;
   } else {
     out.achieved.assign(ids.size(), NAN);
@@ -41,8 +46,18 @@ std::string make_one(mnk_synth* synth, const BodyJob& job, const std::vector<std
       out.target[static_cast<std::size_t>(it - ids.begin())] = info.target;
     }
   }
+  if (error.empty() && posed && !std::isnan(mnk_posed_body_seat_height(posed)) && writer.loaded_tmpl()) {
+    out.seated = mnk_posed_body_seat_report(posed, writer.loaded_tmpl(), &out.seat) == MNK_OK;
+    if (!out.seated) error = mnk_error_last()->message;
+  }
+  if (keep && error.empty() && posed) {
+    mnk_mesh_free(mesh);
+    mesh = nullptr;
+    if (mnk_posed_body_mesh(&mesh, posed) != MNK_OK) error = mnk_error_last()->message;
+  }
   if (keep && error.empty()) out.mesh = mesh;
   else mnk_mesh_free(mesh);
+  mnk_posed_body_free(posed);
   mnk_body_free(body);
   return error;
 }
@@ -50,7 +65,8 @@ std::string make_one(mnk_synth* synth, const BodyJob& job, const std::vector<std
 }  // namespace
 
 std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<BodyJob>& jobs, unsigned threads,
-                                     bool keep_meshes, const char* stage) {
+                                     bool keep_meshes, const char* stage, const BodyWriter& writer,
+                                     const PoseRequest* pose, const mnk_poser* poser) {
   std::vector<std::string> ids;
   for (std::size_t k = 0; k < mnk_model_item_count(model); ++k) {
     char id[128] = "";
@@ -71,7 +87,7 @@ std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<B
     const bool ok = mnk_synth_new(&synth, model) == MNK_OK;
     const std::string failure = ok ? "" : mnk_error_last()->message;
     for (std::size_t j; (j = next++) < jobs.size();) {
-      out[j].error = ok ? make_one(synth, jobs[j], ids, keep_meshes, out[j]) : failure;
+      out[j].error = ok ? make_one(synth, jobs[j], ids, keep_meshes, writer, pose, poser, out[j]) : failure;
       const std::size_t d = ++done;
       std::lock_guard<std::mutex> lock(bar_mutex);
       draw_progress(stage, d, jobs.size(), &bar);
@@ -85,10 +101,12 @@ std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<B
   return out;
 }
 
-bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string& path, double gap) {
+bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string& path, double gap, int view,
+                         int height) {
   std::vector<double> V;
   std::vector<int32_t> F;
-  double x = 0;
+  const int axis = view == MNK_VIEW_SIDE ? 2 : 0;  // the image's horizontal axis
+  double at = 0;
   for (mnk_mesh* m : meshes) {
     if (!m) continue;
     std::vector<double> v(3 * mnk_mesh_vertex_count(m));
@@ -96,15 +114,12 @@ bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string
     mnk_mesh_vertices(m, v.data(), v.size(), nullptr);
     mnk_mesh_faces(m, f.data(), f.size(), nullptr);
     double lo = INFINITY, hi = -INFINITY;
-    for (std::size_t i = 0; i < v.size(); i += 3) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
+    for (std::size_t i = axis; i < v.size(); i += 3) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
     const auto base = static_cast<int32_t>(V.size() / 3);
-    for (std::size_t i = 0; i < v.size(); i += 3) {
-      V.push_back(v[i] - lo + x);
-      V.push_back(v[i + 1]);
-      V.push_back(v[i + 2]);
-    }
+    for (std::size_t i = 0; i < v.size(); i += 3)
+      for (int c = 0; c < 3; ++c) V.push_back(c == axis ? v[i + c] - lo + at : v[i + c]);
     for (int32_t c : f) F.push_back(c + base);
-    x += hi - lo + gap;
+    at += hi - lo + gap;
   }
   if (F.empty()) {
     std::fprintf(stderr, "manikin: no body for the contact sheet %s\n", path.c_str());
@@ -112,7 +127,8 @@ bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string
   }
   mnk_mesh* sheet = nullptr;
   mnk_render_options ro = MNK_RENDER_OPTIONS_INIT;
-  ro.height = 600;
+  ro.height = height;
+  ro.view = view;
   const bool ok = mnk_mesh_new(&sheet, V.data(), V.size() / 3, F.data(), F.size() / 3) == MNK_OK &&
                   mnk_render_png(sheet, path.c_str(), &ro) == MNK_OK;
   if (!ok) report_failure("cannot write the contact sheet " + path);

@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "body_output.h"
 #include "manikin/manikin.h"
+#include "pose_options.h"
 
 namespace cli {
 
@@ -21,16 +23,23 @@ struct BodyOutcome {
   std::string error;            // "" when the body was made
   std::vector<double> achieved; // per model size item (mnk_model_item_id order), NaN when not measured
   std::vector<double> target;   // the same items' targets: requested, or completed (conditional mean)
-  mnk_mesh* mesh = nullptr;     // kept when keep_meshes (caller frees), else NULL
+  mnk_mesh* mesh = nullptr;     // kept when keep_meshes (caller frees), else NULL; posed when asked
+  bool seated = false;          // posed in a seated posture: `seat` holds its report
+  mnk_seat_report seat = MNK_SEAT_REPORT_INIT;
 };
 
 // Makes every job's body on `threads` threads (0 = all cores); `stage` names the progress bar.
+// Writes each through `writer` (prepared for the jobs' format by the caller); `pose`, when given
+// with a posture, poses every body first (the file and the kept mesh are posed) and, seated,
+// reports the seat (the writer's template must be loaded).
 std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<BodyJob>& jobs, unsigned threads,
-                                     bool keep_meshes, const char* stage);
+                                     bool keep_meshes, const char* stage, const BodyWriter& writer,
+                                     const PoseRequest* pose = nullptr, const mnk_poser* poser = nullptr);
 
-// The meshes side by side along x (gap mm apart) as one front-view PNG. false (message printed)
-// on failure.
-bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string& path, double gap = 150);
+// The meshes side by side (gap mm apart) as one PNG `height` pixels high in `view`
+// (MNK_VIEW_FRONT: along x; MNK_VIEW_SIDE: along z). false (message printed) on failure.
+bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string& path, double gap = 150,
+                         int view = MNK_VIEW_FRONT, int height = 600);
 
 // "%.2f" or "" for NaN, for CSV cells.
 std::string csv_number(double v);

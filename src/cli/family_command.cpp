@@ -2,10 +2,12 @@
 //                 --out-dir DIR
 // manikin family boundary --gender female|male --items stature,weight[,...] --accommodation 90
 //                 [--diagonals] --out-dir DIR
+// Both: [--format obj|stl|ply|off|glb|gltf] [--posture NAME [seat angles, --h-point]] [--view front|side]
 // Percentile manikins (the listed items at the p-th percentile, the rest completed by their
 // conditional means) or a boundary family (the points of the population's accommodation
 // ellipsoid in the key items, the rest completed). Writes one body per manikin, DIR/summary.csv
-// (per item: target, achieved, |error| against the ISO 20685 limit) and DIR/contact-sheet.png.
+// (per item: target, achieved, |error| against the ISO 20685 limit; seated: the H-point, eye
+// point and seat angles) and DIR/contact-sheet.png.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +20,7 @@
 #include "body_batch.h"
 #include "cli_common.h"
 #include "generate_support.h"
+#include "shared_dir.h"
 #include "manikin/manikin.h"
 
 namespace cli {
@@ -43,7 +46,9 @@ std::string boundary_point_name(std::size_t index, std::size_t k) {
 }  // namespace
 
 int family_command(const Args& args) {
-  std::string kind, gender_text, items_text, percentiles_text = "5,50,95", out_dir, model_option, format = "obj";
+  std::string kind, gender_text, items_text, percentiles_text = "5,50,95", out_dir, model_option, format = "obj", shared;
+  PoseRequest pose;
+  int view = MNK_VIEW_FRONT;
   double accommodation = 90, extrapolation = 0.2;
   bool diagonals = false;
   unsigned threads = 0;
@@ -56,12 +61,22 @@ int family_command(const Args& args) {
   app.add_option("--accommodation", accommodation, "boundary: percent of the population inside (default 90)");
   app.add_flag("--diagonals", diagonals, "boundary: also the 2^k diagonal points");
   app.add_option("--out-dir", out_dir, "where the bodies, summary.csv and contact-sheet.png go")->required();
-  app.add_option("--format", format, "body file format: obj, stl, ply or off (default obj)");
+  app.add_option("--format", format, "body file format: obj, stl, ply, off, glb or gltf (default obj)")
+      ->check(CLI::IsMember({"obj", "stl", "ply", "off", "glb", "gltf"}));
   app.add_option("--extrapolate", extrapolation,
                  "the share of each item's range a manikin may lie beyond it (as generate; default 0.2)");
   app.add_option("--threads", threads, "threads (default 0: all cores)");
   app.add_option("--model", model_option, "the model (default: $MANIKIN_MODEL or the built-in default)");
+  add_pose_options(app, pose);
+  add_choice<int>(app, "--view", view, {{"front", MNK_VIEW_FRONT}, {"side", MNK_VIEW_SIDE}},
+                  "the contact sheet's view (default front)");
+  add_shared_dir_option(app, shared);
   if (const auto exit = parse_options(app, args)) return *exit;
+  if (const auto exit = resolve(pose, "family")) return *exit;
+  if (pose.posture.empty() && pose.adjusted())
+    return usage_error("family", "--joint, the seat angles and --h-point need --posture");
+  BodyWriter writer(shared_dir(shared));
+  if (!writer.prepare("." + format) || (!pose.posture.empty() && (!writer.poser() || !writer.tmpl()))) return kFailure;
   std::vector<int> genders;
   if (gender_text == "both" && kind == "percentile") genders = {MNK_GENDER_FEMALE, MNK_GENDER_MALE};
   else if (parse_gender(gender_text) >= 0) genders = {parse_gender(gender_text)};
@@ -133,7 +148,8 @@ int family_command(const Args& args) {
     jobs[j].file = (dir / (names[j] + "." + format)).string();
     jobs[j].extrapolation = extrapolation;
   }
-  const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, threads, true, kind.c_str());
+  const std::vector<BodyOutcome> bodies =
+      make_bodies(model, jobs, threads, true, kind.c_str(), writer, &pose, pose.posture.empty() ? nullptr : writer.poser());
 
   // Summary: one row per manikin; per item its target, achieved value and error, and whether
   // the error is within the item's ISO 20685 limit.
@@ -146,6 +162,11 @@ int family_command(const Args& args) {
   summary << "manikin,gender,file";
   for (std::size_t k = 1; k < ids.size(); ++k)
     summary << "," << ids[k] << "_target," << ids[k] << "_achieved," << ids[k] << "_within_iso";
+  bool seated = false;
+  for (const BodyOutcome& b : bodies) seated = seated || b.seated;
+  if (seated)
+    summary << ",h_point_x,h_point_y,h_point_z,eye_point_x,eye_point_y,eye_point_z,seat_height,thigh_angle_l,"
+               "thigh_angle_r,knee_angle_l,knee_angle_r,trunk_angle";
   summary << ",error\n";
   std::size_t failed = 0, outside = 0, checked = 0;
   std::vector<mnk_mesh*> meshes;
@@ -164,13 +185,20 @@ int family_command(const Args& args) {
       checked += has;
       outside += has && err > iso[k];
     }
+    if (seated) {
+      const mnk_seat_report& r = b.seat;
+      for (double v : {r.h_point[0], r.h_point[1], r.h_point[2], r.eye_point[0], r.eye_point[1], r.eye_point[2],
+                       r.seat_height, r.thigh_angle[0], r.thigh_angle[1], r.knee_angle[0], r.knee_angle[1],
+                       r.trunk_angle})
+        summary << "," << (b.seated ? csv_number(v) : "");
+    }
     summary << (b.error.empty() ? "," : ",\"" + b.error + "\"") << "\n";
     failed += !b.error.empty();
     meshes.push_back(b.mesh);
   }
   summary.close();
   const std::string sheet = (dir / "contact-sheet.png").string();
-  const bool sheet_ok = write_contact_sheet(meshes, sheet);
+  const bool sheet_ok = write_contact_sheet(meshes, sheet, 150, view);
   for (mnk_mesh* m : meshes) mnk_mesh_free(m);
   mnk_model_free(model);
   std::printf("%zu of %zu manikins written to %s; %zu of %zu item values within their ISO limit of the target; "

@@ -1,4 +1,4 @@
-// `manikin generate --batch PEOPLE.csv --out-dir DIR`: one body per CSV row.
+// `manikin generate --batch PEOPLE.csv --out-dir DIR`: one body per CSV row (in body_output.h's formats).
 // The CSV (RFC 4180, read by mnk_table_read): a header with a `gender` column and size item
 // columns (ids with underscores or dashes), then one row per person; an empty cell leaves that
 // item out, spaces around a cell are ignored. A bad row (no gender, a value in a column that is no
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "body_output.h"
 #include "cli_common.h"
 #include "generate_support.h"
 #include "manikin/manikin.h"
@@ -48,13 +49,13 @@ struct Column {
 
 // One row's body: writes the mesh and returns "" or the reason it failed; fills `achieved`
 // (per summary column, NaN when not measured).
-std::string make_body(mnk_synth* synth, const mnk_synth_request& req, const std::string& file,
+std::string make_body(mnk_synth* synth, const mnk_synth_request& req, const std::string& file, const BodyWriter& writer,
                       const std::vector<std::string>& columns, std::vector<double>& achieved) {
   mnk_body* body = nullptr;
   mnk_mesh* mesh = nullptr;
   std::string error;
   if (mnk_synth_generate(&body, synth, &req) != MNK_OK ||
-      mnk_body_mesh(&mesh, body) != MNK_OK || mnk_mesh_write(mesh, file.c_str(), nullptr) != MNK_OK) {
+      mnk_body_mesh(&mesh, body) != MNK_OK || writer.write(file, mesh, {body, nullptr, "", ""}) != MNK_OK) {
     error = mnk_error_last()->message;
   } else {
     for (size_t k = 0; k < mnk_body_item_count(body); ++k) {
@@ -100,7 +101,8 @@ std::string row_request(const mnk_table* table, size_t record, const std::vector
 }  // namespace
 
 int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::string& csv, const std::string& dir,
-                   const std::string& ext) {
+                   const std::string& ext, BodyWriter& writer) {
+  if (!writer.prepare("." + ext)) return kFailure;
   mnk_table* raw = nullptr;
   if (mnk_table_read(&raw, csv.c_str()) != MNK_OK) return report_failure("cannot read the people file");
   const std::unique_ptr<mnk_table, void (*)(mnk_table*)> table(raw, mnk_table_free);
@@ -150,7 +152,7 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
       req.gender = gender;
       req.items = items.data();
       req.item_count = items.size();
-      error = make_body(synth, req, file, columns, achieved);
+      error = make_body(synth, req, file, writer, columns, achieved);
     }
     summary += row + "," + line + "," + (gender < 0 ? "" : gender_string(gender)) + "," +
                (error.empty() ? csv_field(file) : "");

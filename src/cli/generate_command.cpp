@@ -1,21 +1,27 @@
 // manikin generate --gender female|male [--ITEM VALUE ...] [-o BODY] [--json] [--model PATH]
 //                  [--completion gaussian|local] [--blend iic|linear] [--extrapolate FRACTION] [--no-refine]
-// manikin generate --batch PEOPLE.csv --out-dir DIR [--format stl|ply|obj|off] [...]
+//                  [--posture NAME [--joint BONE=RX,RY,RZ ...] [--thigh-angle DEG] [--knee-angle DEG]
+//                  [--trunk-angle DEG] [--h-point X,Y,Z]] [--shared DIR]
+// manikin generate --batch PEOPLE.csv --out-dir DIR [--format stl|ply|obj|off|glb|gltf] [...]
 // manikin generate --list [--model PATH]
 // Every size item of the model is a flag with dashes (--hip-circumference 1010).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "body_output.h"
 #include "cli_common.h"
 #include "generate_support.h"
 #include "manikin/manikin.h"
+#include "pose_options.h"
+#include "shared_dir.h"
 
 namespace cli {
 
 int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::string& csv, const std::string& dir,
-                   const std::string& ext);
+                   const std::string& ext, BodyWriter& writer);
 
 namespace {
 
@@ -31,20 +37,45 @@ int list_items(const mnk_model* model) {
   return kOk;
 }
 
+// The posture and, for seated postures or a placed body, the seat report (pose_options.h).
+nlohmann::ordered_json pose_summary(const mnk_posed_body* posed, const std::string& posture, bool placed,
+                                    BodyWriter& writer) {
+  nlohmann::ordered_json pose = {{"posture", posture}};
+  if (!std::isnan(mnk_posed_body_seat_height(posed)) || placed) {
+    mnk_seat_report seat = MNK_SEAT_REPORT_INIT;
+    const mnk_template* tmpl = writer.tmpl();
+    if (!tmpl || mnk_posed_body_seat_report(posed, tmpl, &seat) != MNK_OK) return nullptr;
+    pose["seat"] = seat_json(seat);
+  }
+  return pose;
+}
+
 int generate_one(mnk_model* model, const std::string& path, mnk_synth_request req, const std::string& output,
-                 bool json) {
+                 bool json, const PoseRequest& pose, BodyWriter& writer) {
   mnk_synth* synth = nullptr;
   mnk_body* body = nullptr;
   mnk_mesh* mesh = nullptr;
+  mnk_posed_body* posed = nullptr;
+  nlohmann::ordered_json summary;
   int result = kOk;
-  if (mnk_synth_new(&synth, model) != MNK_OK || mnk_synth_generate(&body, synth, &req) != MNK_OK)
+  const bool posing = !pose.posture.empty();
+  if (!output.empty() && !writer.prepare(output)) {
+    result = kFailure;
+  } else if (mnk_synth_new(&synth, model) != MNK_OK || mnk_synth_generate(&body, synth, &req) != MNK_OK ||
+             mnk_body_mesh(&mesh, body) != MNK_OK) {
     result = report_failure("cannot generate the body");
-  else if (!output.empty() && (mnk_body_mesh(&mesh, body) != MNK_OK || mnk_mesh_write(mesh, output.c_str(), nullptr) != MNK_OK))
+  } else if (posing && (!writer.poser() || !(posed = pose_body(writer.poser(), mesh, pose, "rest")))) {
+    result = kFailure;
+  } else if (posing && (summary = pose_summary(posed, pose.posture, !pose.h_point_text.empty(), writer)).is_null()) {
+    result = report_failure("cannot report the seat");
+  } else if (!output.empty() && writer.write(output, mesh, {body, posed, "", ""}) != MNK_OK) {
     result = report_failure("cannot write " + output);
-  else if (json)
-    print_item_json(body, path, output);
-  else
-    print_item_table(body, path, output);
+  } else if (json) {
+    print_item_json(body, path, output, summary);
+  } else {
+    print_item_table(body, path, output, summary);
+  }
+  mnk_posed_body_free(posed);
   mnk_mesh_free(mesh);
   mnk_body_free(body);
   mnk_synth_free(synth);
@@ -54,7 +85,8 @@ int generate_one(mnk_model* model, const std::string& path, mnk_synth_request re
 }  // namespace
 
 int generate_command(const Args& args) {
-  std::string model_option, output, batch, out_dir, format;
+  std::string model_option, output, batch, out_dir, format, shared;
+  PoseRequest pose;
   bool json = false, list = false;
   mnk_synth_request req = MNK_SYNTH_REQUEST_INIT;
   CLI::App app = command_app(
@@ -66,11 +98,14 @@ int generate_command(const Args& args) {
       "format of BODY's extension (mm, Y up), and the requested, target and achieved value of\n"
       "every item is printed (--json for machines). --batch reads a CSV with a 'gender' column\n"
       "and item columns (an empty cell leaves the item out) and writes DIR/<row>.<format> per\n"
-      "row plus DIR/summary.csv of the achieved values and of each refused row's reason.");
+      "row plus DIR/summary.csv of the achieved values and of each refused row's reason.\n"
+      "BODY.glb / BODY.gltf hold the skeleton, skin, landmarks and items too. --posture poses the\n"
+      "body (seated: the H-point, eye point and seat angles are printed; --h-point places it).");
   app.add_option("--model", model_option, "the model file (default: $MANIKIN_MODEL, then the built-in model)");
   auto* gender = add_choice<int>(app, "--gender", req.gender, {{"female", MNK_GENDER_FEMALE}, {"male", MNK_GENDER_MALE}},
                                  "the body's gender");
-  auto* output_opt = app.add_option("-o,--output", output, "the body's mesh file (.stl .ply .obj .off)")->type_name("BODY");
+  auto* output_opt =
+      app.add_option("-o,--output", output, "the body's file (.stl .ply .obj .off .glb .gltf)")->type_name("BODY");
   auto* json_opt = app.add_flag("--json", json, "print the item table as JSON");
   auto* list_opt = app.add_flag("--list", list, "list the model's size items with each gender's range");
   app.add_flag_callback("--no-refine", [&] { req.refine_iterations = 0; }, "skip the final refinement");
@@ -84,7 +119,9 @@ int generate_command(const Args& args) {
   auto* batch_opt = app.add_option("--batch", batch, "one body per row of this CSV file")->type_name("PEOPLE.csv");
   auto* dir_opt = app.add_option("--out-dir", out_dir, "the folder of the batch bodies and summary.csv")->type_name("DIR");
   auto* format_opt = app.add_option("--format", format, "the batch bodies' format (default stl)")
-                         ->check(CLI::IsMember({"stl", "ply", "obj", "off"}));
+                         ->check(CLI::IsMember({"stl", "ply", "obj", "off", "glb", "gltf"}));
+  add_pose_options(app, pose);
+  add_shared_dir_option(app, shared);
   batch_opt->needs(dir_opt)->excludes(gender)->excludes(output_opt)->excludes(json_opt);
   dir_opt->needs(batch_opt);
   format_opt->needs(batch_opt);
@@ -96,6 +133,10 @@ int generate_command(const Args& args) {
   if (const auto exit = parse_options(app, args)) return *exit;
   const bool with_items = !app.remaining().empty();
   if (!list && batch.empty() && gender->count() == 0) return usage_error("generate", "needs --gender female or male");
+  if (const auto exit = resolve(pose, "generate")) return *exit;
+  if (pose.posture.empty() && pose.adjusted())
+    return usage_error("generate", "--joint, the seat angles and --h-point need --posture");
+  if (!batch.empty() && !pose.posture.empty()) return usage_error("generate", "--posture makes one body, not a --batch");
   if (!batch.empty() && with_items)
     return usage_error("generate", "--batch takes the items from the CSV, not '" + app.remaining().front() + "'");
 
@@ -131,9 +172,11 @@ int generate_command(const Args& args) {
   } else if (list) {
     result = list_items(model);
   } else if (!batch.empty()) {
-    result = generate_batch(model, req, batch, out_dir, format.empty() ? "stl" : format);
+    BodyWriter writer(shared_dir(shared));
+    result = generate_batch(model, req, batch, out_dir, format.empty() ? "stl" : format, writer);
   } else {
-    result = generate_one(model, path, req, output, json);
+    BodyWriter writer(shared_dir(shared));
+    result = generate_one(model, path, req, output, json, pose, writer);
   }
   mnk_model_free(model);
   return result;

@@ -82,7 +82,8 @@ int parse_gender(const std::string& s) {
 
 const char* gender_string(int gender) { return gender == MNK_GENDER_MALE ? "male" : "female"; }
 
-void print_item_table(const mnk_body* body, const std::string& model, const std::string& output) {
+void print_item_table(const mnk_body* body, const std::string& model, const std::string& output,
+                      const nlohmann::ordered_json& pose) {
   std::printf("%s body from %s%s%s\n", gender_string(mnk_body_gender(body)), model.c_str(),
               output.empty() ? "" : " -> ", output.c_str());
   std::printf("%-30s %10s %10s %10s %10s  %s\n", "item", "requested", "target", "achieved", "deviation", "unit");
@@ -97,9 +98,28 @@ void print_item_table(const mnk_body* body, const std::string& model, const std:
       std::printf("  (%s%s%s)", mnk_item_status_string(i.status), i.message[0] ? ": " : "", i.message);
     std::printf("\n");
   }
+  if (pose.is_null()) return;
+  std::printf("posture %s\n", pose["posture"].get<std::string>().c_str());
+  if (!pose.contains("seat")) return;
+  const auto& seat = pose["seat"];
+  const auto xyz = [](const nlohmann::ordered_json& p) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%.1f, %.1f, %.1f", p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    return std::string(b);
+  };
+  const auto deg = [](const nlohmann::ordered_json& v) { return v.is_number() ? v.get<double>() : NAN; };
+  std::printf("H-point (hip-joint centre)  %s mm\n", xyz(seat["h_point"]).c_str());
+  std::printf("eye point                   %s mm\n", xyz(seat["eye_point"]).c_str());
+  std::printf("seat height                 %.1f mm\n", deg(seat["seat_height"]));
+  std::printf("thigh angle                 %.2f (left) %.2f (right) deg\n", deg(seat["thigh_angle"]["left"]),
+              deg(seat["thigh_angle"]["right"]));
+  std::printf("knee angle                  %.2f (left) %.2f (right) deg\n", deg(seat["knee_angle"]["left"]),
+              deg(seat["knee_angle"]["right"]));
+  std::printf("trunk angle                 %.2f deg\n", deg(seat["trunk_angle"]));
 }
 
-void print_item_json(const mnk_body* body, const std::string& model, const std::string& output) {
+void print_item_json(const mnk_body* body, const std::string& model, const std::string& output,
+                     const nlohmann::ordered_json& pose) {
   nlohmann::ordered_json items = nlohmann::ordered_json::array();
   for (size_t k = 0; k < mnk_body_item_count(body); ++k) {
     mnk_body_item_info i = MNK_BODY_ITEM_INFO_INIT;
@@ -118,7 +138,9 @@ void print_item_json(const mnk_body* body, const std::string& model, const std::
                                       {"gender", gender_string(mnk_body_gender(body))},
                                       {"output", output.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(output)},
                                       {"items", std::move(items)}};
-  print_json(doc);
+  nlohmann::ordered_json out = doc;
+  if (!pose.is_null()) out["pose"] = pose;
+  print_json(out);
 }
 
 }  // namespace cli

@@ -1,6 +1,7 @@
 // Pieces of `manikin generate` shared by the single-body and the batch mode.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,11 @@ std::string dashes_to_underscores(std::string s);
 int parse_gender(const std::string& s);
 const char* gender_string(int gender);
 
-// The requested-vs-achieved table of every item of a body (gender in the heading).
-void print_item_table(const mnk_body* body, const std::string& model, const std::string& output);
-void print_item_json(const mnk_body* body, const std::string& model, const std::string& output);
+// The requested-vs-achieved table of every item of a body (gender in the heading); `pose` (the
+// posture and, seated, the seat report: pose_options.h) follows when it is not null.
+void print_item_table(const mnk_body* body, const std::string& model, const std::string& output,
+                      const nlohmann::ordered_json& pose = nullptr);
+void print_item_json(const mnk_body* body, const std::string& model, const std::string& output,
+                     const nlohmann::ordered_json& pose = nullptr);
 
 }  // namespace cli

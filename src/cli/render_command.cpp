@@ -1,8 +1,10 @@
-// manikin render BODY -o OUT.png [--landmarks] [--view front|side] [--height PX] [--shared DIR]
+// manikin render BODY [BODY ...] -o OUT.png [--landmarks] [--view front|side] [--height PX] [--gap MM]
+//   [--shared DIR]: several bodies are drawn side by side (a family).
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "body_batch.h"
 #include "cli_common.h"
 #include "manikin/manikin.h"
 #include "shared_dir.h"
@@ -10,14 +12,18 @@
 namespace cli {
 
 int render_command(const Args& args) {
-  std::string in, out, shared;
+  std::string out, shared;
+  std::vector<std::string> bodies;
+  double gap = 150;
   bool landmarks = false;
   mnk_render_options ro = MNK_RENDER_OPTIONS_INIT;
   uint32_t height = static_cast<uint32_t>(ro.height);
   CLI::App app = command_app("render",
                              "Renders a Y-up mesh to PNG. --landmarks draws the template's landmarks (the body must\n"
-                             "have the template's topology); hidden ones are drawn smaller and darker.");
-  app.add_option("body", in, "the body's mesh file")->required();
+                             "have the template's topology); hidden ones are drawn smaller and darker. Several\n"
+                             "bodies are drawn side by side, --gap mm apart across the view.");
+  app.add_option("body", bodies, "the body's mesh file(s)")->required();
+  add_number(app, "--gap", gap, "several bodies: the space between them, mm (default 150)");
   app.add_option("-o,--output", out, "the PNG file to write")->required();
   app.add_flag("--landmarks", landmarks, "draw the template's landmarks");
   add_choice<int>(app, "--view", ro.view, {{"front", MNK_VIEW_FRONT}, {"side", MNK_VIEW_SIDE}}, "the view (default front)");
@@ -25,6 +31,23 @@ int render_command(const Args& args) {
   add_shared_dir_option(app, shared);
   if (const auto exit = parse_options(app, args)) return *exit;
   ro.height = static_cast<int>(height);
+  if (bodies.size() > 1) {
+    if (landmarks) return usage_error("render", "--landmarks draws one body");
+    std::vector<mnk_mesh*> meshes;
+    bool ok = true;
+    for (const auto& b : bodies) {
+      mnk_mesh* m = nullptr;
+      if (mnk_mesh_read(&m, b.c_str(), nullptr) != MNK_OK) {
+        ok = report_failure("cannot read " + b) == kOk;
+        break;
+      }
+      meshes.push_back(m);
+    }
+    ok = ok && write_contact_sheet(meshes, out, gap, ro.view, ro.height);
+    for (mnk_mesh* m : meshes) mnk_mesh_free(m);
+    return ok ? kOk : kFailure;
+  }
+  const std::string& in = bodies.front();
   mnk_mesh* mesh = nullptr;
   if (mnk_mesh_read(&mesh, in.c_str(), nullptr) != MNK_OK) return report_failure("cannot read " + in);
   std::vector<double> points;

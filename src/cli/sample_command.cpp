@@ -1,5 +1,5 @@
 // manikin sample --gender female --n 1000 --seed 1 --out-dir DIR [--given ITEM=VALUE ...]
-//                [--targets MARGINALS.csv] [--threads N] [--format obj|stl|ply|off] [--sizes-only]
+//                [--targets MARGINALS.csv] [--threads N] [--format obj|stl|ply|off|glb|gltf] [--sizes-only]
 // Draws people from the model's population (its size Gaussian), optionally reweighted to other
 // marginals and conditioned on given items, and makes their bodies on all cores. Writes
 // DIR/people.csv (the drawn sizes), DIR/<person>.<format> and DIR/summary.csv (achieved items).
@@ -15,6 +15,7 @@
 
 #include "body_batch.h"
 #include "cli_common.h"
+#include "shared_dir.h"
 #include "generate_support.h"
 #include "manikin/manikin.h"
 
@@ -75,7 +76,7 @@ Moments moments(const std::vector<double>& X, std::size_t n, std::size_t p) {
 }  // namespace
 
 int sample_command(const Args& args) {
-  std::string gender_text, out_dir, model_option, targets_path, format = "obj";
+  std::string gender_text, out_dir, model_option, targets_path, format = "obj", shared;
   std::vector<std::string> given_text;
   std::size_t n = 10;
   uint64_t seed = 1;
@@ -91,7 +92,9 @@ int sample_command(const Args& args) {
   app.add_option("--given", given_text, "condition on ITEM=VALUE (repeatable)");
   app.add_option("--targets", targets_path, "reweight to the marginals of a CSV: id,mean,sd per line");
   app.add_option("--threads", threads, "threads for the bodies (default 0: all cores)");
-  app.add_option("--format", format, "body file format: obj, stl, ply or off (default obj)");
+  app.add_option("--format", format, "body file format: obj, stl, ply, off, glb or gltf (default obj)")
+      ->check(CLI::IsMember({"obj", "stl", "ply", "off", "glb", "gltf"}));
+  add_shared_dir_option(app, shared);
   app.add_flag("--sizes-only", sizes_only, "only draw the people (people.csv); make no bodies");
   app.add_option("--extrapolate", extrapolation,
                  "the share of each item's range people may lie beyond it (as generate; default 0.2)");
@@ -193,7 +196,12 @@ int sample_command(const Args& args) {
     jobs[i].extrapolation = extrapolation;
   }
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, threads, false, "sample");
+  BodyWriter writer(shared_dir(shared));
+  if (!writer.prepare("." + format)) {
+    mnk_model_free(model);
+    return kFailure;
+  }
+  const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, threads, false, "sample", writer);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ofstream summary(dir / "summary.csv");
   summary << "person,file";

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "pose/seat.h"
 
 namespace mnk::pose {
 namespace {
@@ -14,6 +15,23 @@ Eigen::Matrix3d euler_xyz(const Eigen::Vector3d& degrees) {
           Eigen::AngleAxisd(degrees.y() * kDegree, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(degrees.z() * kDegree, Eigen::Vector3d::UnitZ()))
       .toRotationMatrix();
+}
+
+// Seat angles a body can take (degrees): beyond these the skinning folds the flesh.
+constexpr double kThighRange[2] = {-45, 60}, kKneeRange[2] = {40, 180}, kTrunkRange[2] = {-30, 60};
+
+void check_angle(double value, const double range[2], const char* what) {
+  if (std::isnan(value)) return;
+  if (!(value >= range[0] && value <= range[1]))
+    throw InvalidInputError(std::string("the seated ") + what + " angle " + std::to_string(value) +
+                            " is outside [" + std::to_string(range[0]) + ", " + std::to_string(range[1]) + "] degrees");
+}
+
+// The aim rule of `bone` in a posture (InvalidInputError when it has none).
+PostureRule& aim_rule(Posture& p, const std::string& bone) {
+  for (auto& r : p.rules)
+    if (r.bone == bone && r.kind == RuleKind::Aim) return r;
+  throw InvalidInputError("seat angles: posture '" + p.name + "' does not aim " + bone);
 }
 
 }  // namespace
@@ -30,6 +48,40 @@ Poser::Poser(skeleton::BodyRig rig, skeleton::JointRegressor regressor)
   if (regressor_.joint_count() != rig_.rig.joints.size() ||
       regressor_.vertex_count() != static_cast<int64_t>(rig_.weights.vertex_count()))
     throw InvalidInputError("Poser: the joint regressor does not match the rig");
+}
+
+Posture Poser::seated_posture(const BodySkeleton& s, const Posture& posture, const SeatAngles& a) const {
+  if (!a.any()) return posture;
+  if (!posture.seat)
+    throw InvalidInputError("seat angles need a seated posture; '" + posture.name + "' is not one");
+  check_angle(a.thigh, kThighRange, "thigh");
+  check_angle(a.knee, kKneeRange, "knee");
+  check_angle(a.trunk, kTrunkRange, "trunk");
+  Posture p = posture;
+  for (const char* side : {"L", "R"}) {
+    PostureRule& thigh = aim_rule(p, std::string("upperleg01.") + side);
+    PostureRule& shank = aim_rule(p, std::string("lowerleg01.") + side);
+    // Directions in the sagittal plane at angle phi above the forward axis: (0, sin, cos).
+    const double t = std::isnan(a.thigh) ? std::atan2(thigh.value.y(), thigh.value.z()) : a.thigh * kDegree;
+    if (!std::isnan(a.thigh)) thigh.value = Eigen::Vector3d(0, std::sin(t), std::cos(t));
+    // The shank points from the knee at thigh + 180 + knee degrees (knee 90: straight down for a level thigh).
+    if (!std::isnan(a.knee)) shank.value = Eigen::Vector3d(0, -std::sin(t + a.knee * kDegree), -std::cos(t + a.knee * kDegree));
+  }
+  if (!std::isnan(a.trunk)) {
+    std::string root;  // the rig's one root bone ("root")
+    for (const auto& b : rig_.rig.bones)
+      if (b.parent < 0) root = b.name;
+    for (const auto& r : p.rules)
+      if (r.bone == root) throw InvalidInputError("seat angles: posture '" + p.name + "' already turns the root bone");
+    // A turn about +X tilts the trunk forward: by the rest angle minus the requested one.
+    PostureRule turn;
+    turn.bone = root;
+    turn.kind = RuleKind::Turn;
+    turn.value = Eigen::Vector3d::UnitX();
+    turn.degrees = seat_geometry(rig_.rig, s.joints).trunk - a.trunk;
+    p.rules.insert(p.rules.begin(), turn);
+  }
+  return p;
 }
 
 std::vector<Eigen::Isometry3d> Poser::bone_motions(const BodySkeleton& s, const Posture& posture,
@@ -86,16 +138,11 @@ PosedBody Poser::pose(const MatrixX3d& rest_V, const Posture& posture, const std
                             std::to_string(regressor_.vertex_count()) + " (template topology)");
   if (!rest_V.allFinite()) throw InvalidInputError("pose: the body has a non-finite coordinate");
   PosedBody out;
+  out.posture = posture.name;
   out.rest = skeleton(rest_V);
-  out.bone_motions = bone_motions(out.rest, posture, rotations);
+  out.bone_motions = bone_motions(out.rest, seated_posture(out.rest, posture, options.seat), rotations);
   out.vertex_transforms = blend_transforms(rig_.weights, out.bone_motions, options.skinning);
   out.V = apply_transforms(out.vertex_transforms, rest_V);
-  if (options.keep_floor) {
-    out.floor_shift = rest_V.col(1).minCoeff() - out.V.col(1).minCoeff();
-    out.V.col(1).array() += out.floor_shift;
-    for (auto& M : out.vertex_transforms) M(1, 3) += out.floor_shift;
-    for (auto& T : out.bone_motions) T.translation().y() += out.floor_shift;
-  }
   // Posed joints: a bone's tail moves with the bone, its head with the bone too (the same point
   // as the parent carries it).
   const skeleton::Rig& rig = rig_.rig;
@@ -107,6 +154,17 @@ PosedBody Poser::pose(const MatrixX3d& rest_V, const Posture& posture, const std
         out.joints.row(j) = (out.bone_motions[b] * out.rest.joints.row(j).transpose()).transpose();
         done[j] = 1;
       }
+  // The placement: a translation, part of every bone's motion, so the body stays linear in rest.
+  if (options.h_point) {
+    if (!options.h_point->allFinite()) throw InvalidInputError("pose: the H-point placement is not finite");
+    out.shift = *options.h_point - pose::h_point(rig, out.joints);
+  } else if (options.keep_floor) {
+    out.shift.y() = rest_V.col(1).minCoeff() - out.V.col(1).minCoeff();
+  }
+  out.V.rowwise() += out.shift.transpose();
+  out.joints.rowwise() += out.shift.transpose();
+  for (auto& M : out.vertex_transforms) M.col(3) += out.shift;
+  for (auto& T : out.bone_motions) T.pretranslate(out.shift);
   if (posture.seat) {
     double seat = std::numeric_limits<double>::infinity();
     for (Eigen::Index v = 0; v < out.V.rows(); ++v) {

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,11 +29,25 @@ struct JointRotation {
   Eigen::Vector3d degrees = Eigen::Vector3d::Zero();
 };
 
+// Seated postures' angles (seat.h defines them on the skeleton), degrees; NaN keeps the
+// posture's own. The thigh and knee replace the posture's aim of upperleg01 and lowerleg01 (both
+// sides); the trunk turns the root bone about the body's X axis (the legs keep their aims).
+struct SeatAngles {
+  double thigh = std::numeric_limits<double>::quiet_NaN();  // hip->knee above horizontal
+  double knee = std::numeric_limits<double>::quiet_NaN();   // interior knee angle (180 = straight)
+  double trunk = std::numeric_limits<double>::quiet_NaN();  // hip centre->neck behind vertical
+  bool any() const { return !std::isnan(thigh) || !std::isnan(knee) || !std::isnan(trunk); }
+};
+
 struct PoseOptions {
   Skinning skinning = Skinning::DualQuaternion;  // the measured choice: docs/skeleton.md
   // Move the posed body vertically so that its lowest vertex is as high as the rest body's (the
   // feet stay on the floor when the legs bend). Part of every bone's motion, so still linear.
   bool keep_floor = true;
+  SeatAngles seat;  // seated postures only (InvalidInputError for another posture)
+  // Translate the posed body so that its H-point (seat.h: the hip-joint centre) lands here,
+  // instead of keep_floor's vertical move.
+  std::optional<Eigen::Vector3d> h_point;
 };
 
 struct PosedBody {
@@ -40,7 +56,8 @@ struct PosedBody {
   MatrixX3d joints;                              // posed joint positions (#rig joints by 3)
   std::vector<Eigen::Isometry3d> bone_motions;   // per bone: rest -> posed rigid motion (world)
   std::vector<Affine34> vertex_transforms;       // per vertex: V_v = M_v [rest_v; 1]
-  double floor_shift = 0;                        // the vertical move of keep_floor
+  std::string posture;                           // the posture's name
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // the move of keep_floor or h_point placement
   // Seated postures: the seat plane height, the lowest posed point of the trunk and thighs.
   double seat_height = std::numeric_limits<double>::quiet_NaN();
 };
@@ -57,6 +74,11 @@ class Poser {
 
   // The skeleton of a rest body (#13,380 by 3, template topology, any units and placement).
   BodySkeleton skeleton(const MatrixX3d& rest_V) const { return body_skeleton(rig_.rig, regressor_, rest_V); }
+
+  // The posture with the seat angles applied on this skeleton (the posture itself when none is
+  // given). InvalidInputError for seat angles on a posture that is not seated, out of range, or
+  // on a posture without the aims they replace.
+  Posture seated_posture(const BodySkeleton& s, const Posture& posture, const SeatAngles& angles) const;
 
   // Bone motions for a posture plus explicit rotations on a body's skeleton (no floor shift).
   // NotFoundError for an unknown bone or joint name.

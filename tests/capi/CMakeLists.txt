@@ -18,6 +18,7 @@ set_tests_properties(capi.capi_model_test PROPERTIES FIXTURES_REQUIRED model_fil
 manikin_add_cmocka(capi_population_test population_test.c)
 manikin_add_cmocka(capi_pose_test pose_test.c)
 target_link_libraries(capi_pose_test PRIVATE m)
+target_compile_definitions(capi_pose_test PRIVATE MANIKIN_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.mnk")
 manikin_add_cmocka(capi_table_test table_test.c)
 manikin_add_cmocka(capi_spectrum_test spectrum_test.c)
 manikin_add_cmocka(capi_scan_test scan_test.c)

@@ -9,13 +9,14 @@ foreach(case info_body convert_chain exit_codes eval_ols spectrum_body info_leni
 endforeach()
 
 # `manikin generate` / `manikin build` on the small shape model (tests/cli/generate_test.cmake).
-foreach(case generate_stl generate_json generate_batch generate_bad_rows generate_errors build_small)
+foreach(case generate_stl generate_json generate_batch generate_bad_rows generate_errors build_small generate_seated
+        gltf_export)
   add_test(NAME cli_${case}
     COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DMODEL=${MANIKIN_TEST_SHAPE_MODEL}
-            -DPOPULATION=${MANIKIN_TEST_SHAPE_POPULATION}
+            -DPOPULATION=${MANIKIN_TEST_SHAPE_POPULATION} -DVALIDATE=${PROJECT_SOURCE_DIR}/scripts/validate-gltf.js
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_test.cmake)
   set_tests_properties(cli_${case} PROPERTIES FIXTURES_REQUIRED shape_model_file
-    ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
+    ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}" SKIP_REGULAR_EXPRESSION "manikin-cli-test-skipped")
 endforeach()
 
 # `manikin pose` (tests/cli/pose_test.cmake).

@@ -10,6 +10,7 @@
 #include "gltf/gltf_reader.h"
 #include "gltf/gltf_writer.h"
 #include "support/test_data.h"
+#include "validator.h"
 
 namespace mnk::gltf {
 namespace {
@@ -19,17 +20,9 @@ std::string out_path(const std::string& name) {
   return std::string(MANIKIN_GLTF_OUT) + "/" + name;
 }
 
-// The Khronos validator's verdict: 0 errors (its report is printed on failure). Node and the
-// validator are part of the test setup (scripts/install-deps.sh): missing them fails the test.
-void expect_valid(const std::string& path) {
-  RunOptions o;
-  o.timeout_seconds = 120;
-  o.output_path = path + ".validation.txt";
-  const RunResult r = run_program("node", {MANIKIN_GLTF_VALIDATE, path}, o);
-  const std::string report = io::read_file_bytes(o.output_path);
-  EXPECT_TRUE(r.ok()) << report;
-  EXPECT_NE(report.find(": 0 errors"), std::string::npos) << report;
-}
+// The Khronos validator's verdict: 0 errors (its report is printed on failure); validator.h
+// says when a missing validator skips instead.
+void expect_valid(const std::string& path) { validation::expect_valid_gltf(path); }
 
 // A sphere of radius 100 mm skinned to a 3-joint chain along +Y (root at the centre, the second
 // joint turned 90 degrees about Z), with weights by height, two landmarks and item extras.

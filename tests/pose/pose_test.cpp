@@ -34,7 +34,7 @@ TEST(Pose, RestPostureAndZeroRotationsAreTheIdentity) {
     o.skinning = s;
     const PosedBody p = fx().poser.pose(fx().t.mesh.V, "rest", {{"upperleg01.L", {0, 0, 0}}, {"spine03", {0, 0, 0}}}, o);
     EXPECT_LE((p.V - fx().t.mesh.V).cwiseAbs().maxCoeff(), 1e-9);
-    EXPECT_NEAR(p.floor_shift, 0.0, 1e-9);
+    EXPECT_NEAR(p.shift.norm(), 0.0, 1e-9);
     EXPECT_LE((p.joints - p.rest.joints).cwiseAbs().maxCoeff(), 1e-9);
   }
 }

@@ -97,7 +97,9 @@ namespace Manikin.Interop {
     internal const uint MNK_TETRA_OPTIONS_VERSION = 1;
     internal const uint MNK_BOUNDARY_OPTIONS_VERSION = 1;
     internal const uint MNK_SAMPLE_OPTIONS_VERSION = 1;
-    internal const uint MNK_POSE_OPTIONS_VERSION = 1;
+    internal const uint MNK_POSE_OPTIONS_VERSION = 2;
+    internal const uint MNK_GLTF_OPTIONS_VERSION = 1;
+    internal const uint MNK_SEAT_REPORT_VERSION = 1;
 
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
     internal static extern IntPtr mnk_error_last();
@@ -487,6 +489,14 @@ namespace Manikin.Interop {
     internal static extern int mnk_sample_options_init(ref mnk_sample_options opts  /* or [Out] mnk_sample_options[] for an array */, uint version);
     [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
     internal static extern int mnk_sample_sizes(ModelHandle model, ref mnk_sample_options opts  /* or [Out] mnk_sample_options[] for an array */, [Out] double[] sizes, UIntPtr capacity, out UIntPtr needed, [Out] UIntPtr[] rejected);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_seat_report_init(ref mnk_seat_report report  /* or [Out] mnk_seat_report[] for an array */, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_posed_body_seat_report(PosedBodyHandle posed, TemplateHandle tmpl, out mnk_seat_report @out);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_gltf_options_init(ref mnk_gltf_options opts  /* or [Out] mnk_gltf_options[] for an array */, uint version);
+    [DllImport(Lib, CallingConvention = CallingConvention.Cdecl)]
+    internal static extern int mnk_gltf_write(MeshHandle mesh, byte[] path, ref mnk_gltf_options opts  /* or [Out] mnk_gltf_options[] for an array */);
   }
 
   [UnmanagedFunctionPointer(CallingConvention.Cdecl)]
@@ -920,6 +930,8 @@ namespace Manikin.Interop {
     public UIntPtr n_rotations;
     public int skinning;
     public int keep_floor;
+    public IntPtr seat;
+    public IntPtr h_point;
   }
   [StructLayout(LayoutKind.Sequential)]
   internal struct mnk_boundary_options {
@@ -948,6 +960,32 @@ namespace Manikin.Interop {
     public UIntPtr target_count;
     public int within_range;
     public double extrapolation;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_seat_angles {
+    public double thigh;
+    public double knee;
+    public double trunk;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_seat_report {
+    public uint version;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] h_point;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 3)] public double[] eye_point;
+    public double seat_height;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 2)] public double[] thigh_angle;
+    [MarshalAs(UnmanagedType.ByValArray, SizeConst = 2)] public double[] knee_angle;
+    public double trunk_angle;
+  }
+  [StructLayout(LayoutKind.Sequential)]
+  internal struct mnk_gltf_options {
+    public uint version;
+    public IntPtr name;
+    public IntPtr poser;
+    public IntPtr posed;
+    public IntPtr tmpl;
+    public IntPtr body;
+    public IntPtr extras_json;
   }
   internal sealed class BodyHandle : SafeHandle {
     internal BodyHandle() : base(IntPtr.Zero, true) {}

@@ -160,7 +160,9 @@ c_constants! {
     MNK_TETRA_OPTIONS_VERSION: u32 = 1;
     MNK_BOUNDARY_OPTIONS_VERSION: u32 = 1;
     MNK_SAMPLE_OPTIONS_VERSION: u32 = 1;
-    MNK_POSE_OPTIONS_VERSION: u32 = 1;
+    MNK_POSE_OPTIONS_VERSION: u32 = 2;
+    MNK_GLTF_OPTIONS_VERSION: u32 = 1;
+    MNK_SEAT_REPORT_VERSION: u32 = 1;
 }
 
 c_structs! {
@@ -546,6 +548,8 @@ c_structs! {
         pub n_rotations: usize,
         pub skinning: c_int,
         pub keep_floor: c_int,
+        pub seat: *const mnk_seat_angles,
+        pub h_point: *const f64,
     }
     pub struct mnk_boundary_options {
         pub version: u32,
@@ -571,6 +575,29 @@ c_structs! {
         pub target_count: usize,
         pub within_range: c_int,
         pub extrapolation: f64,
+    }
+    pub struct mnk_seat_angles {
+        pub thigh: f64,
+        pub knee: f64,
+        pub trunk: f64,
+    }
+    pub struct mnk_seat_report {
+        pub version: u32,
+        pub h_point: [f64; 3],
+        pub eye_point: [f64; 3],
+        pub seat_height: f64,
+        pub thigh_angle: [f64; 2],
+        pub knee_angle: [f64; 2],
+        pub trunk_angle: f64,
+    }
+    pub struct mnk_gltf_options {
+        pub version: u32,
+        pub name: *const c_char,
+        pub poser: *const mnk_poser,
+        pub posed: *const mnk_posed_body,
+        pub tmpl: *const mnk_template,
+        pub body: *const mnk_body,
+        pub extras_json: *const c_char,
     }
 }
 
@@ -769,4 +796,8 @@ c_functions! {
     pub fn mnk_boundary_family(model: *const mnk_model, opts: *const mnk_boundary_options, points: *mut f64, capacity: usize, needed: *mut usize, radius: *mut f64) -> c_int;
     pub fn mnk_sample_options_init(opts: *mut mnk_sample_options, version: u32) -> c_int;
     pub fn mnk_sample_sizes(model: *const mnk_model, opts: *const mnk_sample_options, sizes: *mut f64, capacity: usize, needed: *mut usize, rejected: *mut usize) -> c_int;
+    pub fn mnk_seat_report_init(report: *mut mnk_seat_report, version: u32) -> c_int;
+    pub fn mnk_posed_body_seat_report(posed: *const mnk_posed_body, tmpl: *const mnk_template, out: *mut mnk_seat_report) -> c_int;
+    pub fn mnk_gltf_options_init(opts: *mut mnk_gltf_options, version: u32) -> c_int;
+    pub fn mnk_gltf_write(mesh: *const mnk_mesh, path: *const c_char, opts: *const mnk_gltf_options) -> c_int;
 }

@@ -135,7 +135,9 @@ public final class Capi {
   public static final int MNK_TETRA_OPTIONS_VERSION = 1;
   public static final int MNK_BOUNDARY_OPTIONS_VERSION = 1;
   public static final int MNK_SAMPLE_OPTIONS_VERSION = 1;
-  public static final int MNK_POSE_OPTIONS_VERSION = 1;
+  public static final int MNK_POSE_OPTIONS_VERSION = 2;
+  public static final int MNK_GLTF_OPTIONS_VERSION = 1;
+  public static final int MNK_SEAT_REPORT_VERSION = 1;
 
   @Structure.FieldOrder({"code", "message"})
   public static class mnk_error extends CStruct {
@@ -556,7 +558,7 @@ public final class Capi {
     public Pointer bone;
     public double[] degrees = new double[3];
   }
-  @Structure.FieldOrder({"version", "posture", "rotations", "n_rotations", "skinning", "keep_floor"})
+  @Structure.FieldOrder({"version", "posture", "rotations", "n_rotations", "skinning", "keep_floor", "seat", "h_point"})
   public static class mnk_pose_options extends CStruct {
     public int version;
     public Pointer posture;
@@ -564,6 +566,8 @@ public final class Capi {
     public long n_rotations;
     public int skinning;
     public int keep_floor;
+    public Pointer seat;
+    public Pointer h_point;
   }
   @Structure.FieldOrder({"version", "gender", "items", "item_count", "accommodation", "diagonals"})
   public static class mnk_boundary_options extends CStruct {
@@ -592,6 +596,32 @@ public final class Capi {
     public long target_count;
     public int within_range;
     public double extrapolation;
+  }
+  @Structure.FieldOrder({"thigh", "knee", "trunk"})
+  public static class mnk_seat_angles extends CStruct {
+    public double thigh;
+    public double knee;
+    public double trunk;
+  }
+  @Structure.FieldOrder({"version", "h_point", "eye_point", "seat_height", "thigh_angle", "knee_angle", "trunk_angle"})
+  public static class mnk_seat_report extends CStruct {
+    public int version;
+    public double[] h_point = new double[3];
+    public double[] eye_point = new double[3];
+    public double seat_height;
+    public double[] thigh_angle = new double[2];
+    public double[] knee_angle = new double[2];
+    public double trunk_angle;
+  }
+  @Structure.FieldOrder({"version", "name", "poser", "posed", "tmpl", "body", "extras_json"})
+  public static class mnk_gltf_options extends CStruct {
+    public int version;
+    public Pointer name;
+    public Pointer poser;
+    public Pointer posed;
+    public Pointer tmpl;
+    public Pointer body;
+    public Pointer extras_json;
   }
 
   public static native Pointer mnk_error_last();
@@ -790,4 +820,8 @@ public final class Capi {
   public static native int mnk_boundary_family(Pointer model, mnk_boundary_options opts /* or Pointer for an array */, DoubleBuffer points, long capacity, LongByReference needed, DoubleBuffer radius);
   public static native int mnk_sample_options_init(mnk_sample_options opts /* or Pointer for an array */, int version);
   public static native int mnk_sample_sizes(Pointer model, mnk_sample_options opts /* or Pointer for an array */, DoubleBuffer sizes, long capacity, LongByReference needed, long[] rejected);
+  public static native int mnk_seat_report_init(mnk_seat_report report /* or Pointer for an array */, int version);
+  public static native int mnk_posed_body_seat_report(Pointer posed, Pointer tmpl, mnk_seat_report out /* or Pointer for an array */);
+  public static native int mnk_gltf_options_init(mnk_gltf_options opts /* or Pointer for an array */, int version);
+  public static native int mnk_gltf_write(Pointer mesh, String path, mnk_gltf_options opts /* or Pointer for an array */);
 }
