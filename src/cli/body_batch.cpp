@@ -117,7 +117,8 @@ bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string
     for (std::size_t i = axis; i < v.size(); i += 3) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
     const auto base = static_cast<int32_t>(V.size() / 3);
     for (std::size_t i = 0; i < v.size(); i += 3)
-      for (int c = 0; c < 3; ++c) V.push_back(c == axis ? v[i + c] - lo + at : v[i + c]);
+      // Side view: +z is to the image's left, so the row runs towards -z (the first body leftmost).
+      for (int c = 0; c < 3; ++c) V.push_back(c != axis ? v[i + c] : axis == 2 ? v[i + c] - hi - at : v[i + c] - lo + at);
     for (int32_t c : f) F.push_back(c + base);
     at += hi - lo + gap;
   }

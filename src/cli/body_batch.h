@@ -37,7 +37,8 @@ std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<B
                                      const PoseRequest* pose = nullptr, const mnk_poser* poser = nullptr);
 
 // The meshes side by side (gap mm apart) as one PNG `height` pixels high in `view`
-// (MNK_VIEW_FRONT: along x; MNK_VIEW_SIDE: along z). false (message printed) on failure.
+// (MNK_VIEW_FRONT: along x; MNK_VIEW_SIDE: along -z), the first leftmost. false (message printed)
+// on failure.
 bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string& path, double gap = 150,
                          int view = MNK_VIEW_FRONT, int height = 600);
 
