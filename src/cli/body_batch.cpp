@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
@@ -62,11 +64,22 @@ std::string make_one(mnk_synth* synth, const BodyJob& job, const std::vector<std
   return error;
 }
 
+// The calling thread's CPU and run-queue waiting time so far, s (0 when /proc has no schedstat).
+void thread_schedstat(double& cpu, double& waiting) {
+  cpu = waiting = 0;
+  if (std::FILE* f = std::fopen("/proc/thread-self/schedstat", "r")) {
+    unsigned long long on_cpu = 0, on_queue = 0;
+    if (std::fscanf(f, "%llu %llu", &on_cpu, &on_queue) == 2) cpu = on_cpu * 1e-9, waiting = on_queue * 1e-9;
+    std::fclose(f);
+  }
+}
+
 }  // namespace
 
 std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<BodyJob>& jobs, unsigned threads,
                                      bool keep_meshes, const char* stage, const BodyWriter& writer,
-                                     const PoseRequest* pose, const mnk_poser* poser) {
+                                     const PoseRequest* pose, const mnk_poser* poser,
+                                     std::vector<ThreadTiming>* timing) {
   std::vector<std::string> ids;
   for (std::size_t k = 0; k < mnk_model_item_count(model); ++k) {
     char id[128] = "";
@@ -81,8 +94,12 @@ std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<B
   ProgressBar bar;
   bar.unit = "bodies";
   draw_progress(stage, 0, jobs.size(), &bar);
+  std::vector<ThreadTiming> times(threads);
   // One synthesizer per thread (an mnk_synth keeps working state); the model is shared.
-  auto work = [&] {
+  auto work = [&](ThreadTiming& time) {
+    const auto start = std::chrono::steady_clock::now();
+    double cpu0 = 0, wait0 = 0;
+    thread_schedstat(cpu0, wait0);
     mnk_synth* synth = nullptr;
     const bool ok = mnk_synth_new(&synth, model) == MNK_OK;
     const std::string failure = ok ? "" : mnk_error_last()->message;
@@ -93,10 +110,15 @@ std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<B
       draw_progress(stage, d, jobs.size(), &bar);
     }
     mnk_synth_free(synth);
+    thread_schedstat(time.cpu, time.waiting);
+    time.cpu -= cpu0;
+    time.waiting -= wait0;
+    time.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work, std::ref(times[t]));
   for (auto& t : pool) t.join();
+  if (timing) *timing = times;
   end_progress(bar);
   return out;
 }

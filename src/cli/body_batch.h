@@ -2,6 +2,7 @@
 // thread, a shared progress bar, every body's achieved items, and a contact sheet.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -28,13 +29,24 @@ struct BodyOutcome {
   mnk_seat_report seat = MNK_SEAT_REPORT_INIT;
 };
 
+// Where one worker thread's time went (Linux /proc/thread-self/schedstat; all 0 elsewhere):
+// on a machine shared with other work, the time waiting for a core says how much faster the
+// same threads would be on free cores (cpu + blocked).
+struct ThreadTiming {
+  double wall = 0;     // s, from the thread's start to its end
+  double cpu = 0;      // s on a core
+  double waiting = 0;  // s runnable but waiting for a core (other processes)
+  double blocked() const { return std::max(0.0, wall - cpu - waiting); }  // I/O, locks
+};
+
 // Makes every job's body on `threads` threads (0 = all cores); `stage` names the progress bar.
 // Writes each through `writer` (prepared for the jobs' format by the caller); `pose`, when given
 // with a posture, poses every body first (the file and the kept mesh are posed) and, seated,
 // reports the seat (the writer's template must be loaded).
 std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<BodyJob>& jobs, unsigned threads,
                                      bool keep_meshes, const char* stage, const BodyWriter& writer,
-                                     const PoseRequest* pose = nullptr, const mnk_poser* poser = nullptr);
+                                     const PoseRequest* pose = nullptr, const mnk_poser* poser = nullptr,
+                                     std::vector<ThreadTiming>* timing = nullptr);
 
 // The meshes side by side (gap mm apart) as one PNG `height` pixels high in `view`
 // (MNK_VIEW_FRONT: along x; MNK_VIEW_SIDE: along -z), the first leftmost. false (message printed)

@@ -81,7 +81,7 @@ int sample_command(const Args& args) {
   std::size_t n = 10;
   uint64_t seed = 1;
   unsigned threads = 0;
-  bool sizes_only = false, no_range = false;
+  bool sizes_only = false, no_range = false, timing = false;
   double extrapolation = 0.2;
   CLI::App app = command_app("sample", "Draws people from the model's population (its body-size Gaussian: new people, not copies of "
                "the model's sample people) and makes their bodies in parallel.");
@@ -96,6 +96,7 @@ int sample_command(const Args& args) {
       ->check(CLI::IsMember({"obj", "stl", "ply", "off", "glb", "gltf"}));
   add_shared_dir_option(app, shared);
   app.add_flag("--sizes-only", sizes_only, "only draw the people (people.csv); make no bodies");
+  app.add_flag("--timing", timing, "print where each thread's time went (CPU, waiting for a core, blocked)");
   app.add_option("--extrapolate", extrapolation,
                  "the share of each item's range people may lie beyond it (as generate; default 0.2)");
   app.add_flag("--no-range", no_range, "keep people outside the synthesizer's item ranges (they will fail)");
@@ -201,7 +202,8 @@ int sample_command(const Args& args) {
     mnk_model_free(model);
     return kFailure;
   }
-  const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, threads, false, "sample", writer);
+  std::vector<ThreadTiming> times;
+  const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, threads, false, "sample", writer, nullptr, nullptr, &times);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ofstream summary(dir / "summary.csv");
   summary << "person,file";
@@ -221,6 +223,19 @@ int sample_command(const Args& args) {
   mnk_model_free(model);
   std::printf("%zu of %zu bodies written to %s in %.1f s (%.2f bodies/s); achieved items in %s\n", n - failed, n,
               out_dir.c_str(), seconds, static_cast<double>(n) / seconds, (dir / "summary.csv").string().c_str());
+  if (timing) {
+    // On free cores each thread would take its CPU plus its blocked time: the stage its slowest.
+    double cpu = 0, free_cores = 0;
+    for (std::size_t t = 0; t < times.size(); ++t) {
+      const ThreadTiming& x = times[t];
+      std::printf("thread %zu: wall %.2f s = cpu %.2f + waiting for a core %.2f + blocked %.2f\n", t + 1, x.wall, x.cpu,
+                  x.waiting, x.blocked());
+      cpu += x.cpu;
+      free_cores = std::max(free_cores, x.cpu + x.blocked());
+    }
+    std::printf("CPU %.2f s (%.3f s per body); on free cores: %.2f s (%.2f bodies/s)\n", cpu, cpu / static_cast<double>(n),
+                free_cores, static_cast<double>(n) / free_cores);
+  }
   return failed ? kFailure : kOk;
 }
 
