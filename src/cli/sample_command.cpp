@@ -1,8 +1,10 @@
 // manikin sample --gender female --n 1000 --seed 1 --out-dir DIR [--given ITEM=VALUE ...]
 //                [--targets MARGINALS.csv] [--threads N] [--format obj|stl|ply|off|glb|gltf] [--sizes-only]
+//                [--timing] [--shared DIR]
 // Draws people from the model's population (its size Gaussian), optionally reweighted to other
 // marginals and conditioned on given items, and makes their bodies on all cores. Writes
-// DIR/people.csv (the drawn sizes), DIR/<person>.<format> and DIR/summary.csv (achieved items).
+// DIR/people.csv (the drawn sizes), DIR/<person>.<format> and DIR/summary.csv (achieved items);
+// --timing splits each worker thread's time into CPU, waiting for a core and blocked.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
