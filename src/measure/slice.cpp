@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "measure/gradient.h"
 #include "measure/hull.h"
 
 namespace mnk::measure {
@@ -56,7 +57,7 @@ int32_t other_face(const Topology& topo, int32_t e, int32_t f) {
 // Walks from face f0 leaving through its local edge k0, appending crossing points, until it
 // returns to f0 (true) or hits the boundary (false). Marks the faces it passes.
 bool walk(const MatrixX3d& V, const Topology& topo, const Plane& p, int32_t f0, int k0,
-          std::vector<Eigen::Vector3d>& out, SliceScratch& scratch) {
+          std::vector<Eigen::Vector3d>& out, std::vector<std::array<int32_t, 2>>& edges, SliceScratch& scratch) {
   const auto& F = topo.faces();
   const auto& FE = topo.face_edges();
   int32_t f = f0;
@@ -64,6 +65,7 @@ bool walk(const MatrixX3d& V, const Topology& topo, const Plane& p, int32_t f0, 
   for (Eigen::Index step = 0; step <= F.rows(); ++step) {
     const int32_t e = FE(f, k);
     out.push_back(edge_crossing(V, p, F(f, k), F(f, (k + 1) % 3)));
+    edges.push_back({F(f, k), F(f, (k + 1) % 3)});
     const int32_t g = other_face(topo, e, f);
     if (g < 0) return false;
     if (g == f0) return true;
@@ -90,11 +92,13 @@ std::vector<SliceLoop> slice_loops(const MatrixX3d& V, const Topology& topo, con
     if (crossed_edges(V, F, p, f, ks) != 2) return;
     scratch.stamp[f] = scratch.current;
     SliceLoop loop;
-    if (!walk(V, topo, p, f, ks[1], loop.points, scratch)) {
+    if (!walk(V, topo, p, f, ks[1], loop.points, loop.edges, scratch)) {
       // Open: walk the other way from f and prepend, so the points stay in order.
       std::vector<Eigen::Vector3d> back;
-      walk(V, topo, p, f, ks[0], back, scratch);
+      std::vector<std::array<int32_t, 2>> back_edges;
+      walk(V, topo, p, f, ks[0], back, back_edges, scratch);
       loop.points.insert(loop.points.begin(), back.rbegin(), back.rend());
+      loop.edges.insert(loop.edges.begin(), back_edges.rbegin(), back_edges.rend());
       loop.closed = false;
     }
     loops.push_back(std::move(loop));
@@ -155,6 +159,59 @@ double hull_perimeter(const SliceLoop& loop, const Plane& p, int side) {
     if ((sa >= 0) != (sb >= 0)) add(a + (sa / (sa - sb)) * (b - a));  // crossing of x = 0
   }
   return convex_hull_perimeter(std::move(pts));
+}
+
+std::vector<Eigen::Vector3d> hull_perimeter_gradient(const SliceLoop& loop, const Plane& p, int side) {
+  // The points hull_perimeter builds, each with where it comes from: loop point i alone, or the
+  // crossing of x = 0 between points i and i + 1 at fraction s.
+  const Eigen::Vector3d u = p.u(), w = p.w();
+  struct Origin {
+    std::size_t i;
+    double s;  // < 0: the loop point itself
+  };
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<Origin> from;
+  auto add = [&](const Eigen::Vector3d& x, Origin o) {
+    pts.emplace_back(u.dot(x), w.dot(x));
+    from.push_back(o);
+  };
+  const std::size_t n = loop.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& a = loop.points[i];
+    if (side == 0) {
+      add(a, {i, -1});
+      continue;
+    }
+    const Eigen::Vector3d& b = loop.points[(i + 1) % n];
+    const double sa = side * a.x(), sb = side * b.x();
+    if (sa >= 0) add(a, {i, -1});
+    if ((sa >= 0) != (sb >= 0)) {
+      const double s = sa / (sa - sb);
+      add(a + s * (b - a), {i, s});
+    }
+  }
+  const std::vector<Eigen::Vector2d> g2 = hull_perimeter_gradient(pts);
+  std::vector<Eigen::Vector3d> g(n, Eigen::Vector3d::Zero());
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    if (g2[k].isZero()) continue;
+    const Eigen::Vector3d gk = g2[k].x() * u + g2[k].y() * w;
+    const Origin& o = from[k];
+    if (o.s < 0) {
+      g[o.i] += gk;
+      continue;
+    }
+    // q = a + s (b - a), s = sa / (sa - sb), sa = side a.x: ds/da.x = -side sb / D^2,
+    // ds/db.x = side sa / D^2.
+    const std::size_t j = (o.i + 1) % n;
+    const Eigen::Vector3d &a = loop.points[o.i], &b = loop.points[j];
+    const double sa = side * a.x(), sb = side * b.x(), D = sa - sb;
+    const double ds = gk.dot(b - a);
+    g[o.i] += (1 - o.s) * gk;
+    g[j] += o.s * gk;
+    g[o.i].x() += ds * (-side * sb / (D * D));
+    g[j].x() += ds * (side * sa / (D * D));
+  }
+  return g;
 }
 
 }  // namespace mnk::measure

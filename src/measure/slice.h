@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "mesh/topology.h"
@@ -23,6 +24,7 @@ struct Plane {
 
 struct SliceLoop {
   std::vector<Eigen::Vector3d> points;  // one per crossed edge, in walking order
+  std::vector<std::array<int32_t, 2>> edges;  // the crossed edge (its two vertices) of each point
   bool closed = true;                   // false when the walk ran into the mesh boundary
 };
 
@@ -56,5 +58,11 @@ double planar_distance(const SliceLoop& loop, const Plane& p, const Eigen::Vecto
 // first clips the (closed) loop to the half-space side * x >= 0, adding the points where it
 // crosses x = 0; side = 0 uses the whole loop.
 double hull_perimeter(const SliceLoop& loop, const Plane& p, int side = 0);
+
+// d(hull_perimeter)/d(loop point): one 3-D vector per point of `loop` (zero off the hull),
+// the points where a clipped loop crosses x = 0 carried to the two points they interpolate.
+// The plane's own motion is not in it (the points are taken as lying in the plane, where a
+// tilt of the plane changes the projected lengths only to second order).
+std::vector<Eigen::Vector3d> hull_perimeter_gradient(const SliceLoop& loop, const Plane& p, int side = 0);
 
 }  // namespace mnk::measure

@@ -65,7 +65,7 @@ std::vector<int32_t> face_neighbourhood(const Topology& topo, int32_t f) {
 }
 
 PathResult plane_arc_length(const MatrixX3d& V, const Topology& topo, const Plane& plane,
-                            const SurfaceAnchor& a, const SurfaceAnchor& b, double cap) {
+                            const SurfaceAnchor& a, const SurfaceAnchor& b, double cap, bool record) {
   const auto& F = topo.faces();
   const auto& FE = topo.face_edges();
   // Start on the crossing segment nearest a among a's faces.
@@ -91,7 +91,10 @@ PathResult plane_arc_length(const MatrixX3d& V, const Topology& topo, const Plan
   }
   double result = INFINITY;
   bool hit_boundary = false;
+  std::vector<std::array<int32_t, 2>> edges;  // record: this direction's crossings so far
   for (int dir = 0; dir < 2; ++dir) {
+    edges.clear();
+    std::size_t found_edges = 0;
     // Leave f0 through its crossed edge k0[dir]; the segment's end on that edge is s(dir).
     int32_t f = f0;
     int k = k0[dir];
@@ -109,10 +112,12 @@ PathResult plane_arc_length(const MatrixX3d& V, const Topology& topo, const Plan
         inside_b = true;
         double t;
         const double d = point_segment_distance(b.p, prev, next, t);
-        found = std::min(found, len + t * (next - prev).norm() + d);
+        const double here = len + t * (next - prev).norm() + d;
+        if (here < found) found = here, found_edges = edges.size() + 1;
       } else if (inside_b) {
         break;  // left b's faces: the best point along this direction is known
       }
+      if (record) edges.push_back({F(f, k), F(f, (k + 1) % 3)});
       len += (next - prev).norm();
       prev = next;
       const int32_t e = FE(f, k);
@@ -126,11 +131,13 @@ PathResult plane_arc_length(const MatrixX3d& V, const Topology& topo, const Plan
       k = FE(g, ks[0]) == e ? ks[1] : ks[0];
       f = g;
     }
+    if (found < result && record) r.crossings.assign(edges.begin(), edges.begin() + static_cast<std::ptrdiff_t>(found_edges));
     result = std::min(result, found);
   }
   if (std::isfinite(result)) {
     r.ok = true;
     r.length = result;
+    if (record) r.plane = plane;
   } else {
     r.why = hit_boundary ? "the surface path runs into the mesh boundary"
                          : "no section arc of the plane joins the two points";
@@ -139,7 +146,7 @@ PathResult plane_arc_length(const MatrixX3d& V, const Topology& topo, const Plan
 }
 
 PathResult shortest_plane_path(const MatrixX3d& V, const Topology& topo, const SurfaceAnchor& a,
-                               const SurfaceAnchor& b, const Eigen::Vector3d& normal) {
+                               const SurfaceAnchor& b, const Eigen::Vector3d& normal, bool record) {
   const Eigen::Vector3d chord = b.p - a.p;
   const double L = chord.norm();
   PathResult r;
@@ -155,11 +162,14 @@ PathResult shortest_plane_path(const MatrixX3d& V, const Topology& topo, const S
   const Eigen::Vector3d e2 = t.cross(e1);
   const Eigen::Vector3d mid = 0.5 * (a.p + b.p);
   const double cap = std::max(4.0 * L, L + 100.0);
-  auto eval = [&](double phi, PathResult& out) {
+  auto plane_at = [&](double phi) {
     Plane p;
     p.n = std::cos(phi) * e1 + std::sin(phi) * e2;
     p.c = p.n.dot(mid);
-    out = plane_arc_length(V, topo, p, a, b, cap);
+    return p;
+  };
+  auto eval = [&](double phi, PathResult& out) {
+    out = plane_arc_length(V, topo, plane_at(phi), a, b, cap);
     return out.ok ? out.length : INFINITY;
   };
   // Coarse scan of the pencil over +-72 degrees around the normal section, then golden section
@@ -192,8 +202,18 @@ PathResult shortest_plane_path(const MatrixX3d& V, const Topology& topo, const S
       f2 = eval(x2, r2);
     }
   }
-  if (f1 < best_len) best_len = f1, best_res = r1;
-  if (f2 < best_len) best_len = f2, best_res = r2;
+  if (f1 < best_len) best_len = f1, best_res = r1, best_phi = x1;
+  if (f2 < best_len) best_len = f2, best_res = r2, best_phi = x2;
+  if (!record) return best_res;
+  // The same section again, recording its crossings, and whether the length is stationary in
+  // the plane's angle there (a smooth minimum) or the minimum sits on a jump of the length (the
+  // walk changes its route), where holding the angle fixed does not give the derivative.
+  PathResult out = plane_arc_length(V, topo, plane_at(best_phi), a, b, cap, true);
+  constexpr double kDelta = 1e-4, kMaxSlope = 0.5;  // rad; mm per rad
+  PathResult side;
+  for (double s : {-kDelta, kDelta})
+    if (!(std::abs(eval(best_phi + s, side) - best_len) <= kMaxSlope * kDelta)) out.stationary = false;
+  return out;
   return best_res;
 }
 

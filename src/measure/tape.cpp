@@ -64,6 +64,15 @@ constexpr double kLoopSeparation = 2.0;
 constexpr double kDegenerateArea = 1e-9;  // mm^2
 constexpr double kBucket = 10.0;          // mm, height buckets of the horizontal-slice index
 constexpr double kMaxBuckets = 4096;
+// Vertices this close (mm) to an extreme share it in a derivative: the derivative of a minimum
+// over tied vertices (a mirror pair at the floor or at the back) is their mean motion, which is
+// the exact derivative along every left/right symmetric change.
+constexpr double kTie = 1e-6;
+
+// Adds value / |vertices| along axis to each of `vertices` (the extreme they share).
+void add_mean(const std::vector<int32_t>& vertices, int axis, double value, VertexGradient& out) {
+  for (int32_t v : vertices) out.add_axis(v, axis, value / static_cast<double>(vertices.size()));
+}
 
 ItemResult fail(ItemStatus s, std::string msg) {
   ItemResult r;
@@ -229,6 +238,13 @@ struct Body {
     floor = V.col(1).minCoeff();
   }
 
+  // Adds g to the derivative of every vertex of the point r (the mean of its landmarks).
+  void add_point(const Ref& r, const Eigen::Vector3d& g, VertexGradient& out) const {
+    const double share = 1.0 / static_cast<double>(r.size());
+    for (int i : r)
+      for (const auto& [v, w] : t.landmarks[i].weights) out.add(v, share * w * g);
+  }
+
   Eigen::Vector3d at(const Ref& r) const {
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int i : r) p += L.row(i).transpose();
@@ -288,11 +304,29 @@ struct GirthSpec {
   std::vector<std::string> excluded_names;
 };
 
+// A girth's derivative at a fixed plane: in the vertices (d), the plane's unit normal (gn) and
+// its offset (gc); girth() carries gn and gc on to the landmarks that set the plane.
+struct PlaneGradient {
+  VertexGradient d;
+  Eigen::Vector3d gn = Eigen::Vector3d::Zero();
+  double gc = 0;
+};
+
+// The hull of points on crossed edges: d(perimeter)/d(point) carried to the edges and the plane.
+void crossings_gradient(const Body& b, const Plane& p, const std::vector<Eigen::Vector3d>& gpts,
+                        const std::vector<std::array<int32_t, 2>>& edges, PlaneGradient& out) {
+  for (std::size_t i = 0; i < gpts.size(); ++i)
+    if (!gpts[i].isZero())
+      crossing_gradient(b.V, p.n, p.c, edges[i][0], edges[i][1], gpts[i], out.d, out.gn, out.gc);
+}
+
 // The girth of the chosen parts only: the hull of the plane's crossings of their faces.
-ItemResult part_girth(Body& b, const Plane& p, const std::vector<int32_t>& cand, const GirthSpec& g) {
+ItemResult part_girth(Body& b, const Plane& p, const std::vector<int32_t>& cand, const GirthSpec& g,
+                      PlaneGradient* grad) {
   const auto& F = b.t.topo.faces();
   const Eigen::Vector3d u = p.u(), w = p.w();
   std::vector<Eigen::Vector2d> pts;
+  std::vector<std::array<int32_t, 2>> edges;
   auto visit = [&](Eigen::Index f) {
     if (!(b.t.face_bits[static_cast<std::size_t>(f)] & g.part_mask)) return;
     int k[2];
@@ -300,6 +334,7 @@ ItemResult part_girth(Body& b, const Plane& p, const std::vector<int32_t>& cand,
     for (int e : k) {
       const Eigen::Vector3d x = edge_crossing(b.V, p, F(f, e), F(f, (e + 1) % 3));
       pts.emplace_back(u.dot(x), w.dot(x));
+      if (grad) edges.push_back({F(f, e), F(f, (e + 1) % 3)});
     }
   };
   if (cand.empty())
@@ -307,15 +342,22 @@ ItemResult part_girth(Body& b, const Plane& p, const std::vector<int32_t>& cand,
   else
     for (int32_t f : cand) visit(f);
   if (pts.size() < 3) return fail(ItemStatus::PlaneMisses, "the plane does not cut the item's body parts");
+  if (grad) {
+    const std::vector<Eigen::Vector2d> g2 = hull_perimeter_gradient(pts);
+    std::vector<Eigen::Vector3d> g3(g2.size());
+    for (std::size_t i = 0; i < g2.size(); ++i) g3[i] = g2[i].x() * u + g2[i].y() * w;
+    crossings_gradient(b, p, g3, edges, *grad);
+  }
   return ok(convex_hull_perimeter(std::move(pts)));
 }
 
-ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal, const GirthSpec& g) {
+ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, bool horizontal, const GirthSpec& g,
+                       PlaneGradient* grad = nullptr) {
   static const std::vector<int32_t> all;
   const std::vector<int32_t>& cand = horizontal ? b.faces_at_height(p.c) : all;
   if (!cand.empty() && cand[0] < 0)
     return fail(ItemStatus::PlaneMisses, "no face of the body crosses the plane's height");
-  if (g.part_mask) return part_girth(b, p, cand, g);
+  if (g.part_mask) return part_girth(b, p, cand, g, grad);
   const auto loops = slice_loops(b.V, b.t.topo, p, cand, b.scratch);
   if (loops.empty()) return fail(ItemStatus::PlaneMisses, "the plane does not cut the body");
   if (g.hull_all) {
@@ -325,9 +367,13 @@ ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, b
       bool inside = l.closed;
       for (const auto& q : l.points)
         for (int a = 0; a < 3 && inside; ++a) inside = q[a] >= g.lo[a] && q[a] <= g.hi[a];
-      if (inside) merged.points.insert(merged.points.end(), l.points.begin(), l.points.end());
+      if (inside) {
+        merged.points.insert(merged.points.end(), l.points.begin(), l.points.end());
+        merged.edges.insert(merged.edges.end(), l.edges.begin(), l.edges.end());
+      }
     }
     if (merged.points.empty()) return fail(ItemStatus::PlaneMisses, "no closed slice loop lies inside the region");
+    if (grad) crossings_gradient(b, p, hull_perimeter_gradient(merged, p, 0), merged.edges, *grad);
     return ok(hull_perimeter(merged, p, 0));
   }
   std::size_t best = 0;
@@ -363,10 +409,53 @@ ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, b
   const double len = hull_perimeter(loops[best], p, g.clip_side);
   if (!(len > 0))
     return fail(ItemStatus::PlaneMisses, "the slice loop lies entirely on the other side of the mid-sagittal plane");
+  if (grad) crossings_gradient(b, p, hull_perimeter_gradient(loops[best], p, g.clip_side), loops[best].edges, *grad);
   return ok(len);
 }
 
-ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
+// How a girth's plane follows its landmarks, for the derivative: the derivative in the plane's
+// unit normal (gN, with the offset's share already in it) carried to the points that set the
+// normal (docs/adjustment.md, "Analytic gradients").
+void carry_normal(const Body& b, const Definition& d, const ResolvedItem& r, const std::vector<Eigen::Vector3d>& pts,
+                  const Eigen::Vector3d& n, const Eigen::Vector3d& gN, VertexGradient& out) {
+  auto to_m = [&](const Eigen::Vector3d& m) {  // n = +-m / |m|
+    const double sigma = n.dot(m) >= 0 ? 1.0 : -1.0;
+    return Eigen::Vector3d(sigma * (gN - n * n.dot(gN)) / m.norm());
+  };
+  auto add = [&](std::size_t i, const Eigen::Vector3d& g) { b.add_point(r.points[i + 1], g, out); };
+  if (d.plane == PlaneKind::NormalAlong) {
+    const Eigen::Vector3d gm = to_m(pts[1] - pts[0]);
+    add(1, gm), add(0, -gm);
+  } else if (d.plane == PlaneKind::ThroughTwoContainingAxis) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(static_cast<int>(d.axis));
+    const Eigen::Vector3d gd = e.cross(to_m((pts[1] - pts[0]).cross(e)));
+    add(1, gd), add(0, -gd);
+  } else if (pts.size() == 3) {
+    const Eigen::Vector3d d1 = pts[1] - pts[0], d2 = pts[2] - pts[0];
+    const Eigen::Vector3d gm = to_m(d1.cross(d2));
+    add(1, d2.cross(gm)), add(2, gm.cross(d1)), add(0, -(d2.cross(gm) + gm.cross(d1)));
+  } else {
+    // n: the scatter matrix's least eigenvector; dn = sum_k e_k (e_k^T dM n) / (l_0 - l_k).
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& q : pts) c += q;
+    c /= static_cast<double>(pts.size());
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for (const auto& q : pts) M += (q - c) * (q - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector3d q = pts[i] - c;
+      Eigen::Vector3d g = Eigen::Vector3d::Zero();
+      for (int k = 1; k < 3; ++k) {
+        const Eigen::Vector3d ek = es.eigenvectors().col(k);
+        const double alpha = gN.dot(ek) / (es.eigenvalues()[0] - es.eigenvalues()[k]);
+        g += alpha * (ek * q.dot(n) + n * ek.dot(q));
+      }
+      add(i, g);
+    }
+  }
+}
+
+ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGradient* grad) {
   const Definition& d = item.def;
   const Eigen::Vector3d anchor = b.at(r.points[0]);
   GirthSpec gs;
@@ -380,12 +469,14 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
                                 b.t.landmarks[r.excluded[i].second[0]].id);
   }
   Plane p;
+  std::vector<Eigen::Vector3d> plane_pts;  // the points that set a non-horizontal plane
   if (d.plane == PlaneKind::Horizontal) {
     p.n = Eigen::Vector3d::UnitY();
     p.c = anchor.y() + (d.search == Search::None ? d.plane_offset : 0.0);
   } else {
     std::vector<Eigen::Vector3d> pts;
     for (std::size_t i = 1; i < r.points.size(); ++i) pts.push_back(b.at(r.points[i]));
+    plane_pts = pts;
     Eigen::Vector3d n;
     double scale = 0;
     for (const auto& q : pts) scale = std::max(scale, (q - pts[0]).norm());
@@ -416,7 +507,31 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
     p.c = p.n.dot(c / static_cast<double>(pts.size())) + d.plane_offset;
   }
   const bool horizontal = d.plane == PlaneKind::Horizontal;
-  if (d.search == Search::None) return slice_girth(b, p, anchor, horizontal, gs);
+  // The derivative at the final plane q, whose offset is n . (the mean of `offset_points`) plus
+  // a constant (none: the offset is a searched optimum, which the derivative holds fixed).
+  auto differentiate = [&](const Plane& q, const Eigen::Vector3d& q_anchor, const std::vector<const Ref*>& offset_points,
+                           ItemResult res) {
+    if (!grad || res.status != ItemStatus::Ok) return res;
+    PlaneGradient pg;
+    slice_girth(b, q, q_anchor, horizontal, gs, &pg);
+    Eigen::Vector3d gN = pg.gn;
+    for (const Ref* ref : offset_points) {
+      const double share = pg.gc / static_cast<double>(offset_points.size());
+      b.add_point(*ref, share * q.n, pg.d);
+      gN += share * b.at(*ref);
+    }
+    if (!horizontal) carry_normal(b, d, r, plane_pts, q.n, gN, pg.d);
+    grad->d = std::move(pg.d);
+    grad->available = true;
+    return res;
+  };
+  if (d.search == Search::None) {
+    std::vector<const Ref*> offset_points;
+    if (horizontal || d.plane == PlaneKind::NormalAlong) offset_points = {&r.points[0]};
+    else
+      for (std::size_t i = 1; i < r.points.size(); ++i) offset_points.push_back(&r.points[i]);
+    return differentiate(p, anchor, offset_points, slice_girth(b, p, anchor, horizontal, gs));
+  }
 
   // The range along the plane's normal: y for a horizontal plane, n . x for a limb axis.
   const double lo = p.n.dot(b.at(r.range_lo)) + d.range_lo.offset, hi = p.n.dot(b.at(r.range_hi)) + d.range_hi.offset;
@@ -440,15 +555,36 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
         (at_height(m).status == ItemStatus::Ok ? ok_y : bad_y) = m;
       }
     }
-    return at_height(ok_y + d.plane_offset);
+    Plane q = p;
+    q.c = ok_y + d.plane_offset;
+    const ItemResult res = at_height(q.c);
+    if (!grad || res.status != ItemStatus::Ok) return res;
+    if (ok_y == hi) return differentiate(q, anchor, {&r.range_hi}, res);
+    // The level where the loops merge is a vertex's height (the armpit's saddle): the one
+    // vertex between the last Ok and the first merged plane. None or several: no derivative.
+    // A mirror pair of armpits ties: their mean motion (kTie).
+    std::vector<int32_t> events;
+    for (Eigen::Index v = 0; v < b.V.rows(); ++v)
+      if (b.V(v, 1) >= ok_y - kTie && b.V(v, 1) <= bad_y + kTie) events.push_back(static_cast<int32_t>(v));
+    if (events.empty()) {
+      grad->why = "no vertex sets the level where its loops merge";
+      return res;
+    }
+    PlaneGradient pg;
+    slice_girth(b, q, anchor, true, gs, &pg);
+    add_mean(events, 1, pg.gc, pg.d);
+    grad->d = std::move(pg.d);
+    grad->available = true;
+    return res;
   }
   // Max or min over horizontal planes in [lo, hi]: a scan, then golden-section refinement.
   const double sign = d.search == Search::Max ? 1.0 : -1.0;
+  auto moved_anchor = [&](double y) { return Eigen::Vector3d(anchor + (y - p.n.dot(anchor)) * p.n); };
   auto eval = [&](double y, ItemResult& out) {
     Plane q = p;
     q.c = y;
     // The anchor moves with the plane, so the loop followed is the limb's at every level.
-    out = slice_girth(b, q, anchor + (y - p.n.dot(anchor)) * p.n, horizontal, gs);
+    out = slice_girth(b, q, moved_anchor(y), horizontal, gs);
     return out.status == ItemStatus::Ok ? sign * out.value : -INFINITY;
   };
   constexpr int kScan = 17;
@@ -478,29 +614,121 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r) {
       f2 = eval(x2, r2);
     }
   }
-  if (f1 > best) best = f1, best_r = r1;
-  if (f2 > best) best = f2, best_r = r2;
+  if (f1 > best) best = f1, best_r = r1, best_y = x1;
+  if (f2 > best) best = f2, best_r = r2, best_y = x2;
+  // An optimum inside the range does not move with the range (its derivative in the level is
+  // zero); one at an end of the range (within the refinement's last bracket) moves with it.
+  Plane q = p;
+  q.c = best_y;
+  std::vector<const Ref*> bound;
+  if (best_y - lo <= 0.01 * step) bound = {&r.range_lo};
+  if (hi - best_y <= 0.01 * step) bound = {&r.range_hi};
+  if (!grad || best_r.status != ItemStatus::Ok || !bound.empty())
+    return differentiate(q, moved_anchor(best_y), bound, best_r);
+  // Inside the range the girth is stationary in the level (the envelope theorem), unless the
+  // optimum is a kink: the level where the plane passes a vertex of one of the hull's edges,
+  // which then carries the level. The refinement's last bracket says how near it must be.
+  PlaneGradient pg;
+  slice_girth(b, q, moved_anchor(best_y), horizontal, gs, &pg);
+  constexpr double kStationary = 0.005;  // mm of girth per mm of level
+  if (std::abs(pg.gc) > kStationary) {
+    const double bracket = std::max(c - a, 1e-9);
+    int32_t kink = -1;
+    double nearest = INFINITY;
+    for (int32_t v : pg.d.vertices()) {
+      const double off = std::abs(q.n.dot(b.V.row(v).transpose()) - best_y);
+      if (off < nearest) nearest = off, kink = v;
+    }
+    if (!(nearest <= bracket)) {
+      grad->why = "its optimum is not stationary in the level and no vertex sets it";
+      return best_r;
+    }
+    pg.d.add(kink, pg.gc * q.n);
+    pg.gn += pg.gc * b.V.row(kink).transpose();
+  }
+  if (!horizontal) carry_normal(b, d, r, plane_pts, q.n, pg.gn, pg.d);
+  grad->d = std::move(pg.d);
+  grad->available = true;
   return best_r;
 }
 
-ItemResult breadth_like(Body& b, const ItemDef& item, const ResolvedItem& r, int axis, double& lo_out, double& hi_out) {
+// The extent of the region's vertices along axis: lo_out, hi_out, and (when asked for) the
+// vertices that set them (those within kTie of the extreme).
+ItemResult breadth_like(Body& b, const ItemDef& item, const ResolvedItem& r, int axis, double& lo_out, double& hi_out,
+                        std::vector<int32_t>* lo_vertices = nullptr, std::vector<int32_t>* hi_vertices = nullptr) {
   double lo[3], hi[3];
   region_bounds(b, item.def.region, r.lo, r.hi, lo, hi);
   double mn = INFINITY, mx = -INFINITY;
-  for (Eigen::Index v = 0; v < b.V.rows(); ++v) {
-    if (r.part_mask && !(b.t.vertex_bit[static_cast<std::size_t>(v)] & r.part_mask)) continue;
+  auto inside = [&](Eigen::Index v) {
+    if (r.part_mask && !(b.t.vertex_bit[static_cast<std::size_t>(v)] & r.part_mask)) return false;
     const double x = b.V(v, 0), y = b.V(v, 1), z = b.V(v, 2);
-    if (x < lo[0] || x > hi[0] || y < lo[1] || y > hi[1] || z < lo[2] || z > hi[2]) continue;
+    return !(x < lo[0] || x > hi[0] || y < lo[1] || y > hi[1] || z < lo[2] || z > hi[2]);
+  };
+  for (Eigen::Index v = 0; v < b.V.rows(); ++v) {
+    if (!inside(v)) continue;
     mn = std::min(mn, b.V(v, axis));
     mx = std::max(mx, b.V(v, axis));
   }
   if (!(mx >= mn)) return fail(ItemStatus::EmptyRegion, "no vertex lies in the region of " + item.id);
   lo_out = mn;
   hi_out = mx;
+  if (lo_vertices || hi_vertices)
+    for (Eigen::Index v = 0; v < b.V.rows(); ++v) {
+      if (!inside(v)) continue;
+      if (lo_vertices && b.V(v, axis) <= mn + kTie) lo_vertices->push_back(static_cast<int32_t>(v));
+      if (hi_vertices && b.V(v, axis) >= mx - kTie) hi_vertices->push_back(static_cast<int32_t>(v));
+    }
   return ok(mx - mn);
 }
 
-ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r) {
+// The derivative of one recorded section path (PathResult::crossings): the polyline from a
+// through the crossings to the point q of the last segment nearest b, plus |b - q|; the
+// crossings carried to their edges and to the plane, and the plane kept through a and b as they
+// move (any such motion: the path is the shortest in the pencil of planes through them, so a
+// turn about the chord changes its length only to second order).
+void path_gradient(const Body& b, int ia, int ib, const PathResult& pr, VertexGradient& out) {
+  const Eigen::Vector3d a = b.L.row(ia).transpose(), e = b.L.row(ib).transpose();
+  std::vector<Eigen::Vector3d> P{a};
+  for (const auto& x : pr.crossings) P.push_back(edge_crossing(b.V, pr.plane, x[0], x[1]));
+  const std::size_t m = P.size() - 1;  // P[m]: the far end of the last segment
+  std::vector<Eigen::Vector3d> gP(P.size(), Eigen::Vector3d::Zero());
+  Eigen::Vector3d ge = Eigen::Vector3d::Zero();
+  auto unit = [](const Eigen::Vector3d& v) {
+    const double len = v.norm();
+    return Eigen::Vector3d(len > 0 ? Eigen::Vector3d(v / len) : Eigen::Vector3d::Zero());
+  };
+  for (std::size_t i = 0; i + 2 <= m; ++i) {
+    const Eigen::Vector3d u = unit(P[i + 1] - P[i]);
+    gP[i + 1] += u, gP[i] -= u;
+  }
+  if (m >= 1) {
+    // The last segment, P[m-1] -> P[m]: t |s| + |e - q|, q = P[m-1] + t s, t = the clamped
+    // projection of e (at an inner t the distance is stationary in t).
+    const Eigen::Vector3d s = P[m] - P[m - 1];
+    const double s2 = s.squaredNorm();
+    const double t = s2 > 0 ? std::clamp((e - P[m - 1]).dot(s) / s2, 0.0, 1.0) : 0.0;
+    const Eigen::Vector3d q = P[m - 1] + t * s, r = unit(e - q), sh = unit(s);
+    if (t > 0 && t < 1) {
+      const Eigen::Vector3d w = ((e - P[m - 1]) - sh * sh.dot(e - P[m - 1])) / std::sqrt(s2);
+      ge += sh, gP[m - 1] -= sh + w, gP[m] += w;
+    } else if (t >= 1) {
+      gP[m] += sh, gP[m - 1] -= sh;
+    }
+    ge += r, gP[m - 1] -= (1 - t) * r, gP[m] -= t * r;
+  }
+  Eigen::Vector3d gn = Eigen::Vector3d::Zero();
+  double gc = 0;
+  for (std::size_t i = 1; i <= m; ++i) {
+    const auto& x = pr.crossings[i - 1];
+    crossing_gradient(b.V, pr.plane.n, pr.plane.c, x[0], x[1], gP[i], out, gn, gc);
+  }
+  const Eigen::Vector3d ch = e - a, nn = pr.plane.n;
+  const double kappa = ch.squaredNorm() > 0 ? (gn.dot(ch) + gc * a.dot(ch)) / ch.squaredNorm() : 0.0;
+  b.add_point({ia}, gP[0] + (kappa + gc) * nn, out);
+  b.add_point({ib}, ge - kappa * nn, out);
+}
+
+ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGradient* grad) {
   const std::size_t n = r.points.size();
   const std::size_t segments = item.def.closed ? n : n - 1;
   double total = 0;
@@ -509,14 +737,19 @@ ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r) {
     const SurfaceAnchor a{b.L.row(ia).transpose(), b.t.landmark_faces[ia]};
     const SurfaceAnchor c{b.L.row(ib).transpose(), b.t.landmark_faces[ib]};
     const PathResult pr =
-        shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized());
+        shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized(), grad != nullptr);
     if (!pr.ok) {
       const bool boundary = pr.why.find("boundary") != std::string::npos;
       return fail(boundary ? ItemStatus::LoopOpen : ItemStatus::PathNotFound,
                   b.t.landmarks[ia].id + " -> " + b.t.landmarks[ib].id + ": " + pr.why);
     }
     total += pr.length;
+    if (grad && !pr.stationary && grad->why.empty())
+      grad->why = b.t.landmarks[ia].id + " -> " + b.t.landmarks[ib].id +
+                  ": the shortest section sits on a jump of the length in the plane's angle";
+    if (grad) path_gradient(b, ia, ib, pr, grad->d);
   }
+  if (grad) grad->available = grad->why.empty();
   return ok(total);
 }
 
@@ -530,22 +763,43 @@ double segment_sum(const Body& b, const Definition& d, const ResolvedItem& r) {
   return sum;
 }
 
-ItemResult plus_segments(ItemResult res, const Body& b, const Definition& d, const ResolvedItem& r) {
-  if (res.status == ItemStatus::Ok && !d.segments.empty()) res.value += segment_sum(b, d, r);
+void segment_gradient(const Body& b, const Definition& d, const ResolvedItem& r, VertexGradient& out) {
+  for (std::size_t i = 0; i < d.segments.size(); ++i) {
+    const Eigen::Vector3d v = b.at(r.segments[i].second) - b.at(r.segments[i].first);
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    const int axis = d.segments[i].axis;
+    if (axis < 0) {
+      if (v.norm() > 0) g = v.normalized();
+    } else {
+      g[axis] = v[axis] > 0 ? 1.0 : v[axis] < 0 ? -1.0 : 0.0;
+    }
+    g *= d.segments[i].sign;
+    b.add_point(r.segments[i].second, g, out);
+    b.add_point(r.segments[i].first, -g, out);
+  }
+}
+
+ItemResult plus_segments(ItemResult res, const Body& b, const Definition& d, const ResolvedItem& r,
+                         ItemGradient* grad) {
+  if (res.status == ItemStatus::Ok && !d.segments.empty()) {
+    res.value += segment_sum(b, d, r);
+    if (grad && grad->available) segment_gradient(b, d, r, grad->d);
+  }
   return res;
 }
 
-ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r);
+ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGradient* grad);
 
-ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r) {
-  ItemResult res = evaluate_kind(b, item, r);
+// grad: nullptr, or where the item's derivative goes (ItemGradient::available says whether).
+ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGradient* grad = nullptr) {
+  ItemResult res = evaluate_kind(b, item, r, grad);
   switch (item.def.kind) {
     case Kind::Height:
     case Kind::Distance:
     case Kind::Breadth:
     case Kind::SurfacePath:
     case Kind::SeatedHeight:
-      res = plus_segments(std::move(res), b, item.def, r);
+      res = plus_segments(std::move(res), b, item.def, r, grad);
       break;
     default:
       break;
@@ -556,8 +810,16 @@ ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r) {
   return res;
 }
 
-ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r) {
+ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGradient* grad) {
   const auto& F = b.t.topo.faces();
+  // The derivative of the kinds that are a few points and vertices (the others fill it in).
+  VertexGradient* g = nullptr;
+  if (grad && item.def.kind != Kind::Conditioning && item.def.kind != Kind::Girth &&
+      item.def.kind != Kind::SurfacePath) {
+    grad->available = true;
+    g = &grad->d;
+  }
+  const Eigen::Vector3d ey = Eigen::Vector3d::UnitY(), ez = Eigen::Vector3d::UnitZ();
   for (int l : r.surface_landmarks) {
     const int32_t f = b.t.landmarks[l].face;
     const Eigen::Vector3d p0 = b.V.row(F(f, 0)), p1 = b.V.row(F(f, 1)), p2 = b.V.row(F(f, 2));
@@ -570,39 +832,75 @@ ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r) {
     case Kind::Conditioning:
       return fail(ItemStatus::NotMeasured, item.id + " is a conditioning variable, not a body dimension");
     case Kind::Height:
+      if (g) {
+        b.add_point(r.points[0], ey, *g);
+        std::vector<int32_t> lowest;
+        for (Eigen::Index v = 0; v < b.V.rows(); ++v)
+          if (b.V(v, 1) <= b.floor + kTie) lowest.push_back(static_cast<int32_t>(v));
+        for (int32_t v : lowest) g->add(v, -ey / static_cast<double>(lowest.size()));
+      }
       return ok(b.at(r.points[0]).y() - b.floor);
     case Kind::Distance: {
       Eigen::Vector3d v = b.at(r.points[1]) - b.at(r.points[0]);
       if (d.projection == Projection::Horizontal) v.y() = 0;
       if (d.projection == Projection::Vertical) v = Eigen::Vector3d(0, v.y(), 0);
+      if (g && v.norm() > 0) b.add_point(r.points[1], v.normalized(), *g), b.add_point(r.points[0], -v.normalized(), *g);
       return ok(v.norm());
     }
     case Kind::Breadth: {
       double lo, hi;
-      ItemResult res = breadth_like(b, item, r, static_cast<int>(d.axis), lo, hi);
-      if (res.status != ItemStatus::Ok || d.extent_side == 0 || r.points.empty()) return res;
-      const double from = b.at(r.points[0])[static_cast<int>(d.axis)];
+      std::vector<int32_t> vlo, vhi;
+      const int axis = static_cast<int>(d.axis);
+      ItemResult res = breadth_like(b, item, r, axis, lo, hi, g ? &vlo : nullptr, g ? &vhi : nullptr);
+      if (res.status != ItemStatus::Ok) return res;
+      const bool from_point = d.extent_side != 0 && !r.points.empty();
+      if (g) {
+        if (!from_point || d.extent_side > 0) add_mean(vhi, axis, 1.0, *g);
+        if (!from_point || d.extent_side < 0) add_mean(vlo, axis, -1.0, *g);
+        if (from_point) b.add_point(r.points[0], Eigen::Vector3d::Unit(axis) * (d.extent_side > 0 ? -1.0 : 1.0), *g);
+      }
+      if (!from_point) return res;
+      const double from = b.at(r.points[0])[axis];
       return ok(d.extent_side > 0 ? hi - from : from - lo);
     }
     case Kind::Chain:
+      if (g) segment_gradient(b, d, r, *g);
       return ok(segment_sum(b, d, r));
     case Kind::SeatedHeight: {
       double lo, hi;
-      ItemResult seat = breadth_like(b, item, r, 2, lo, hi);
+      std::vector<int32_t> vlo;
+      ItemResult seat = breadth_like(b, item, r, 2, lo, hi, g ? &vlo : nullptr);
       if (seat.status != ItemStatus::Ok) return seat;
       const Eigen::Vector3d p = b.at(r.points[0]), hip = b.at(r.points[1]);
+      if (g) {
+        b.add_point(r.points[0], ey, *g);
+        b.add_point(r.points[1], ez - ey, *g);
+        add_mean(vlo, 2, -1.0, *g);
+      }
       return ok(p.y() - hip.y() + (hip.z() - lo));
     }
     case Kind::Girth:
-      return girth(b, item, r);
+      return girth(b, item, r, grad);
     case Kind::SurfacePath:
-      return surface_path(b, item, r);
+      return surface_path(b, item, r, grad);
     case Kind::Volume:
     case Kind::Weight: {
       if (!b.t.closed)
         return fail(ItemStatus::OpenMesh, "the mesh has " + std::to_string(b.t.topo.boundary_edge_count()) +
                                               " boundary edges: it encloses no volume");
       const double litres = enclosed_volume(b.V, F) * 1e-6;
+      if (g) {
+        // d(6 vol)/da = b x c for each face (a, b, c), relative to the centroid like the value.
+        const double s = 1e-6 / 6.0 * (d.kind == Kind::Volume ? 1.0 : b.t.density.kg_per_litre);
+        const Eigen::RowVector3d o = b.V.colwise().mean();
+        for (Eigen::Index f = 0; f < F.rows(); ++f) {
+          const Eigen::Vector3d p0 = (b.V.row(F(f, 0)) - o).transpose(), p1 = (b.V.row(F(f, 1)) - o).transpose(),
+                                p2 = (b.V.row(F(f, 2)) - o).transpose();
+          g->add(F(f, 0), s * p1.cross(p2));
+          g->add(F(f, 1), s * p2.cross(p0));
+          g->add(F(f, 2), s * p0.cross(p1));
+        }
+      }
       return ok(d.kind == Kind::Volume ? litres : litres * b.t.density.kg_per_litre);
     }
     case Kind::Reach: {
@@ -610,10 +908,20 @@ ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r) {
       // front of the back wall (the most posterior point of the region), plus the straightened
       // arm: shoulder -> elbow -> wrist joint centres -> thumb tip.
       double lo, hi;
-      ItemResult wall = breadth_like(b, item, r, 2, lo, hi);
+      std::vector<int32_t> vlo;
+      ItemResult wall = breadth_like(b, item, r, 2, lo, hi, g ? &vlo : nullptr);
       if (wall.status != ItemStatus::Ok) return wall;
       const Eigen::Vector3d s = b.at(r.points[0]), e = b.at(r.points[1]), w = b.at(r.points[2]),
                             tip = b.at(r.points[3]);
+      if (g) {
+        auto unit = [](const Eigen::Vector3d& v) { return v.norm() > 0 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::Zero(); };
+        const Eigen::Vector3d u1 = unit(e - s), u2 = unit(w - e), u3 = unit(tip - w);
+        b.add_point(r.points[0], ez - u1, *g);
+        b.add_point(r.points[1], u1 - u2, *g);
+        b.add_point(r.points[2], u2 - u3, *g);
+        b.add_point(r.points[3], u3, *g);
+        add_mean(vlo, 2, -1.0, *g);
+      }
       return ok((s.z() - lo) + (e - s).norm() + (w - e).norm() + (tip - w).norm());
     }
   }
@@ -688,6 +996,38 @@ MeasureResult Tape::measure(const MatrixX3d& V, const std::vector<int>& items) c
   Body body(V, *impl_);
   for (std::size_t k = 0; k < items.size(); ++k)
     out.results[k] = evaluate(body, impl_->items[items[k]], impl_->resolved[items[k]]);
+  return out;
+}
+
+MeasureResult Tape::measure_with_gradients(const MatrixX3d& V, const std::vector<int>& items,
+                                           std::vector<ItemGradient>& gradients) const {
+  gradients.assign(items.size(), ItemGradient{});
+  if (V.rows() != impl_->topo.vertex_count() || !V.allFinite()) {
+    MeasureResult bad = measure(V, items);  // checks the indices; every result InvalidBody
+    for (auto& g : gradients) g.why = "invalid body";
+    return bad;
+  }
+  for (int i : items)
+    if (i < 0 || static_cast<std::size_t>(i) >= impl_->items.size())
+      throw InvalidInputError("item index " + std::to_string(i) + " is outside [0, " +
+                              std::to_string(impl_->items.size()) + ")");
+  MeasureResult out;
+  out.items = items;
+  out.results.resize(items.size());
+  Body body(V, *impl_);
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    ItemGradient& g = gradients[k];
+    out.results[k] = evaluate(body, impl_->items[items[k]], impl_->resolved[items[k]], &g);
+    if (out.results[k].status != ItemStatus::Ok) {
+      g = ItemGradient{};
+      g.why = out.results[k].message.empty() ? item_status_name(out.results[k].status) : out.results[k].message;
+    } else if (!g.available) {
+      if (g.why.empty()) g.why = "no analytic derivative for this kind";
+      g.d = VertexGradient{};
+    } else {
+      g.d.compress();
+    }
+  }
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "measure/density.h"
+#include "measure/gradient.h"
 #include "measure/items.h"
 #include "measure/landmarks.h"
 #include "mesh/tri_mesh.h"
@@ -45,6 +46,16 @@ struct ItemResult {
   double value = std::numeric_limits<double>::quiet_NaN();  // in the item's unit; NaN unless Ok
   ItemStatus status = ItemStatus::NotMeasured;
   std::string message;  // empty when Ok; otherwise what went wrong and where
+};
+
+// An item's derivative with respect to the vertices of the body it was measured on
+// (measure_with_gradients). available is false where the tape has no analytic derivative for
+// the item on this body (why says which): conditioning items, items it could not take, and a
+// highest-separate girth whose level no single vertex sets. Callers difference those.
+struct ItemGradient {
+  bool available = false;
+  VertexGradient d;  // compressed (sorted by vertex, repeated vertices summed)
+  std::string why;
 };
 
 struct MeasureResult {
@@ -86,6 +97,13 @@ class Tape {
   // every result InvalidBody. Throws InvalidInputError for an item index out of range.
   MeasureResult measure(const MatrixX3d& V) const;
   MeasureResult measure(const MatrixX3d& V, const std::vector<int>& items) const;
+  // The same values, and each item's derivative in the vertices of V (one ItemGradient per
+  // entry of items). Exact for every kind except where the value is taken at a searched
+  // optimum (max/min girths, the shortest section plane of a surface path), whose search
+  // parameter it holds fixed (its derivative there is zero: envelope theorem); docs/adjustment.md.
+  // About the cost of one measure().
+  MeasureResult measure_with_gradients(const MatrixX3d& V, const std::vector<int>& items,
+                                       std::vector<ItemGradient>& gradients) const;
 
   // Positions of all landmarks on body V (#landmarks by 3).
   MatrixX3d landmark_positions(const MatrixX3d& V) const;

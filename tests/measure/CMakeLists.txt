@@ -1,6 +1,6 @@
 manikin_add_gtest(measure_tests template_values_test.cpp primitives_test.cpp robustness_test.cpp symmetry_test.cpp
                   measure_capi_test.cpp makehuman_bodies_test.cpp definition_text_test.cpp
-                  protocol_items_test.cpp)
+                  protocol_items_test.cpp gradient_test.cpp)
 
 # The CLI end to end: write the template, measure it, render it.
 set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
