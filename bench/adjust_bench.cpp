@@ -4,9 +4,12 @@
 // The adjustment takes the synthesized body and moves the requested items onto their values
 // while keeping every other item (the "typical request"); also all 25 ANSUR II items at once
 // onto a subject's values (what the population builder asks), and the per-process setup
-// (eigenfunctions, finite-difference Jacobian).
+// (eigenfunctions, reference Jacobian). Each adjustment twice: with the tape's analytic
+// gradients (the default) and, as the in-run "before", with the finite-difference Jacobian at
+// the reference corrected by Broyden updates (AdjusterOptions::analytic_gradients = false).
 //
-//   build/bench/adjust_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bench/adjust_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
+//                            --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -38,17 +41,20 @@ const body::Template& tmpl() {
   return t;
 }
 
-std::shared_ptr<const adjust::Adjuster> make_adjuster() {
+std::shared_ptr<const adjust::Adjuster> make_adjuster(bool analytic) {
   const auto& t = tmpl();
   auto tape = std::make_shared<const measure::Tape>(t.mesh.F, t.mesh.V.rows(), t.landmarks);
   auto measurer = std::make_shared<const adjust::TapeMeasurer>(tape, t.mesh.V.rows());
   auto basis = std::make_shared<const adjust::DeformationBasis>(t.mesh, t.mirror, adjust::BasisOptions{});
-  return std::make_shared<const adjust::Adjuster>(measurer, basis, t.mesh);
+  adjust::AdjusterOptions o;
+  o.analytic_gradients = analytic;
+  return std::make_shared<const adjust::Adjuster>(measurer, basis, t.mesh, o);
 }
 
-std::shared_ptr<const adjust::Adjuster> shared_adjuster() {
-  static const auto a = make_adjuster();
-  return a;
+std::shared_ptr<const adjust::Adjuster> shared_adjuster(bool analytic) {
+  static const auto a = make_adjuster(true);
+  static const auto fd = make_adjuster(false);
+  return analytic ? a : fd;
 }
 
 // The requests of synth_bench, cycled: a woman from 4 items, a man from 3, a man from 7.
@@ -108,29 +114,31 @@ void BM_SynthesizeUnadjustedBaseline(benchmark::State& state) {
   }
 }
 
-void adjust_typical(benchmark::State& state, bool check) {
-  const auto a = shared_adjuster();
+void adjust_typical(benchmark::State& state, bool check, bool analytic) {
+  const auto a = shared_adjuster(analytic);
   const auto& p = prepared();
-  int k = 0, reached = 0, n = 0, iterations = 0;
+  int k = 0, reached = 0, n = 0, iterations = 0, refreshes = 0;
   for (auto _ : state) {
     auto req = p[static_cast<std::size_t>(k % 3)].req;
     req.check_intersections = check;
     const adjust::AdjustResult r = a->adjust(p[static_cast<std::size_t>(k % 3)].V, req);
     benchmark::DoNotOptimize(r.V.data());
-    reached += r.reached, iterations += r.iterations, ++n, ++k;
+    reached += r.reached, iterations += r.iterations, refreshes += r.jacobian_refreshes, ++n, ++k;
   }
   state.counters["reached_share"] = static_cast<double>(reached) / n;
   state.counters["iterations"] = static_cast<double>(iterations) / n;
+  state.counters["fd_refreshes"] = static_cast<double>(refreshes) / n;
 }
 
-void BM_AdjustTypical(benchmark::State& state) { adjust_typical(state, true); }
-void BM_AdjustTypicalNoIntersectionCheck(benchmark::State& state) { adjust_typical(state, false); }
+void BM_AdjustTypical(benchmark::State& state) { adjust_typical(state, true, true); }
+void BM_AdjustTypicalNoIntersectionCheck(benchmark::State& state) { adjust_typical(state, false, true); }
+void BM_AdjustTypicalFiniteDifference(benchmark::State& state) { adjust_typical(state, true, false); }
 
 // All measured items of the tape onto the values of another body (the synthesized man of
 // request 2 adjusted onto the woman of request 0's measurements): the population builder's
 // kind of request, every item a target.
-void BM_AdjustAllItems(benchmark::State& state) {
-  const auto a = shared_adjuster();
+void adjust_all_items(benchmark::State& state, bool analytic) {
+  const auto a = shared_adjuster(analytic);
   const auto& p = prepared();
   std::vector<int> all;
   const auto& items = a->measurer().items();
@@ -153,15 +161,24 @@ void BM_AdjustAllItems(benchmark::State& state) {
   state.counters["reached_share"] = static_cast<double>(reached) / n;
 }
 
+void BM_AdjustAllItems(benchmark::State& state) { adjust_all_items(state, true); }
+void BM_AdjustAllItemsFiniteDifference(benchmark::State& state) { adjust_all_items(state, false); }
+
 void BM_AdjusterSetup(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(make_adjuster().get());
+  for (auto _ : state) benchmark::DoNotOptimize(make_adjuster(true).get());
+}
+void BM_AdjusterSetupFiniteDifference(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(make_adjuster(false).get());
 }
 
 BENCHMARK(BM_SynthesizeUnadjustedBaseline)->Unit(benchmark::kMillisecond)->Iterations(6);
 BENCHMARK(BM_AdjustTypical)->Unit(benchmark::kMillisecond)->Iterations(6);
 BENCHMARK(BM_AdjustTypicalNoIntersectionCheck)->Unit(benchmark::kMillisecond)->Iterations(6);
+BENCHMARK(BM_AdjustTypicalFiniteDifference)->Unit(benchmark::kMillisecond)->Iterations(6);
 BENCHMARK(BM_AdjustAllItems)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_AdjustAllItemsFiniteDifference)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_AdjusterSetup)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_AdjusterSetupFiniteDifference)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   if (argc > 3) bo.symmetric = std::atoi(argv[3]) != 0;
   if (argc > 4) ao.max_energy = std::atof(argv[4]);
   if (argc > 5) bo.contact_radius = std::atof(argv[5]);
+  if (argc > 6) ao.analytic_gradients = std::atoi(argv[6]) != 0;
   const std::string shared = std::getenv("MANIKIN_SHARED_DIR") ? std::getenv("MANIKIN_SHARED_DIR")
                                                                  : MANIKIN_DEFAULT_SHARED_DIR;
   const body::Template t = body::load_template(shared);
@@ -51,9 +52,10 @@ int main(int argc, char** argv) {
   t0 = Clock::now();
   const adjust::Adjuster adjuster(measurer, basis, t.mesh, ao);
   const double jacobian_ms = ms_since(t0);
-  std::printf("space: %d eigenfunctions, order %d, %s, %ld modes, %zu glued contact pairs, max_energy %g; basis %.0f ms, Jacobian %.0f ms\n",
+  std::printf("space: %d eigenfunctions, order %d, %s, %ld modes, %zu glued contact pairs, max_energy %g, %s Jacobian; basis %.0f ms, Jacobian %.0f ms\n",
               bo.eigenfunctions, bo.energy_order, bo.symmetric ? "symmetric" : "asymmetric",
-              static_cast<long>(basis->mode_count()), basis->glued_pairs(), ao.max_energy, basis_ms, jacobian_ms);
+              static_cast<long>(basis->mode_count()), basis->glued_pairs(), ao.max_energy,
+              ao.analytic_gradients ? "analytic" : "finite-difference", basis_ms, jacobian_ms);
 
   {
     // Where the time of one adjustment goes, on the template (the machine is shared: wall times).

@@ -67,9 +67,35 @@ Adjuster::Adjuster(std::shared_ptr<const ItemMeasurer> measurer, std::shared_ptr
     if (!std::isfinite(m0[k].value))
       throw MeshError("the tape cannot take " + items[static_cast<std::size_t>(measured[k])].id +
                       " on the reference body: " + m0[k].why);
-  const Eigen::MatrixXd Jm = jacobian_at(reference.V, measured, m0);
+  // Analytic rows where the measurer has them, finite differences for the others.
+  Eigen::MatrixXd Jm = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(measured.size()), basis_->mode_count());
+  std::vector<char> analytic(measured.size(), 0);
+  std::vector<ItemValue> values;
+  gradient_rows(reference.V, measured, values, Jm, analytic);
+  std::vector<int> rest;
+  std::vector<ItemValue> rest_m0;
+  for (std::size_t k = 0; k < measured.size(); ++k)
+    if (!analytic[k]) rest.push_back(measured[k]), rest_m0.push_back(m0[k]);
+  if (!rest.empty()) {
+    const Eigen::MatrixXd Jr = jacobian_at(reference.V, rest, rest_m0);
+    for (std::size_t k = 0, q = 0; k < measured.size(); ++k)
+      if (!analytic[k]) Jm.row(static_cast<Eigen::Index>(k)) = Jr.row(static_cast<Eigen::Index>(q++));
+  }
   jacobian_ = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(items.size()), basis_->mode_count());
   for (std::size_t k = 0; k < measured.size(); ++k) jacobian_.row(measured[k]) = Jm.row(static_cast<Eigen::Index>(k));
+}
+
+bool Adjuster::gradient_rows(const MatrixX3d& V, const std::vector<int>& items, std::vector<ItemValue>& values,
+                             Eigen::MatrixXd& J, std::vector<char>& analytic) const {
+  analytic.assign(items.size(), 0);
+  std::vector<measure::ItemGradient> g;
+  if (!options_.analytic_gradients || !measurer_->vertex_gradients(V, items, values, g)) return false;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (!g[k].available || !std::isfinite(values[k].value)) continue;
+    J.row(static_cast<Eigen::Index>(k)) = basis_->project(g[k].d).transpose();
+    analytic[k] = 1;
+  }
+  return true;
 }
 
 Eigen::MatrixXd Adjuster::jacobian_at(const MatrixX3d& V0, const std::vector<int>& items,
@@ -178,8 +204,20 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     scale[a] = ac.scale;
     sigma2[a] = ac.hard ? std::pow(kHardSigma * ac.tolerance, 2) : ac.scale * ac.scale;
   }
-  auto measure_active = [&](const MatrixX3d& V, Eigen::VectorXd& m) {
-    const auto r = measurer_->measure(V, active_items);
+  // exact[a]: row a of J is the analytic derivative on the current body (else it is the
+  // reference's finite differences, or a refresh's, corrected by Broyden's updates).
+  std::vector<char> exact(static_cast<std::size_t>(na), 0);
+  bool analytic = false;
+  if (na > 0) {
+    std::vector<ItemValue> v0;
+    analytic = gradient_rows(V0, active_items, v0, J, exact);
+    for (char e : exact) out.differenced_items += e ? 0 : 1;
+  }
+  // The active items' values on V; with analytic gradients also their rows (Jt, exact_t).
+  auto measure_active = [&](const MatrixX3d& V, Eigen::VectorXd& m, Eigen::MatrixXd* Jt, std::vector<char>* exact_t) {
+    std::vector<ItemValue> r;
+    if (Jt) gradient_rows(V, active_items, r, *Jt, *exact_t);
+    else r = measurer_->measure(V, active_items);
     m.resize(na);
     for (Eigen::Index a = 0; a < na; ++a) m[a] = r[static_cast<std::size_t>(a)].value;
     return m.allFinite();
@@ -245,28 +283,43 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     double t = 1.0;
     bool accepted = false;
     MatrixX3d V_try;
+    Eigen::MatrixXd J_try;
+    std::vector<char> exact_try;
     for (int h = 0; h <= kLineSearchHalvings; ++h, t *= 0.5) {
       V_try = body_at(c + t * step);
-      if (measure_active(V_try, m_try) && merit(m_try) < f0) {
+      if (analytic) J_try = J;
+      if (measure_active(V_try, m_try, analytic ? &J_try : nullptr, &exact_try) && merit(m_try) < f0) {
         accepted = true;
         break;
       }
     }
     if (!accepted) {
       // The Jacobian carried over from the reference (and Broyden's updates) no longer
-      // describes this body: take it afresh here, once per kMaxRefreshes, and try again.
-      if (refreshes >= kMaxRefreshes) break;
+      // describes this body: take it afresh here, once per kMaxRefreshes, and try again. With
+      // analytic gradients only the differenced rows can be stale.
+      const bool stale = std::find(exact.begin(), exact.end(), 0) != exact.end();
+      if (refreshes >= kMaxRefreshes || !stale) break;
       ++refreshes;
-      std::vector<ItemValue> m0(static_cast<std::size_t>(na));
-      for (Eigen::Index a = 0; a < na; ++a) m0[static_cast<std::size_t>(a)].value = m[a];
-      J = jacobian_at(V, active_items, m0);
+      std::vector<int> rest;
+      std::vector<ItemValue> m0;
+      for (Eigen::Index a = 0; a < na; ++a)
+        if (!exact[static_cast<std::size_t>(a)]) rest.push_back(active_items[static_cast<std::size_t>(a)]), m0.push_back({m[a], ""});
+      const Eigen::MatrixXd Jr = jacobian_at(V, rest, m0);
+      for (Eigen::Index a = 0, q = 0; a < na; ++a)
+        if (!exact[static_cast<std::size_t>(a)]) J.row(a) = Jr.row(q++);
       --it;
       continue;
     }
     last_gain = (f0 - merit(m_try)) / std::max(f0, 1e-300);
     const Eigen::VectorXd dc = t * step;
-    // Broyden's update: the Jacobian along the step becomes what the tape just saw.
+    // Broyden's update: the Jacobian along the step becomes what the tape just saw; the rows
+    // with an analytic gradient on the new body take it instead.
     J += ((m_try - m) - J * dc) * dc.transpose() / dc.squaredNorm();
+    if (analytic) {
+      for (Eigen::Index a = 0; a < na; ++a)
+        if (exact_try[static_cast<std::size_t>(a)]) J.row(a) = J_try.row(a);
+      exact = exact_try;
+    }
     c += dc;
     m = m_try;
     V = std::move(V_try);

@@ -84,7 +84,9 @@ struct AdjustResult {
   std::vector<ItemReport> items;   // every item of the measurer, in its order
   bool reached = false;            // every Target (weight 0) and Keep item within its tolerance
   int iterations = 0;
-  int jacobian_refreshes = 0;      // times the Jacobian was taken afresh on the body at hand
+  int jacobian_refreshes = 0;      // times the Jacobian was taken afresh on the body at hand by
+                                   // finite differences (of the items without analytic gradients)
+  int differenced_items = 0;       // active items without an analytic gradient on the input body
   double energy = 0;               // c^T W c of the change
   bool energy_bounded = false;     // the change hit max_energy (the targets need more)
   double max_displacement = 0;     // mm, largest vertex move
@@ -99,6 +101,10 @@ struct AdjusterOptions {
   // smoothest mode is 1). See docs/adjustment.md for how it was chosen.
   double max_energy = 1.0e5;
   double fd_step = 1.0;  // mm (RMS displacement of one mode) for the finite-difference Jacobian
+  // Take the Jacobian from the measurer's analytic gradients (ItemMeasurer::vertex_gradients)
+  // on every body the solve reaches, differencing only the items that have none; false: the
+  // finite-difference Jacobian at the reference, corrected by Broyden updates, for every item.
+  bool analytic_gradients = true;
 };
 
 class Adjuster {
@@ -126,6 +132,11 @@ class Adjuster {
   // zero along a mode whose step the tape cannot take). m0: the items' values on V.
   Eigen::MatrixXd jacobian_at(const MatrixX3d& V, const std::vector<int>& items,
                               const std::vector<ItemValue>& m0) const;
+  // The values of `items` on V and, for each item with an analytic gradient there, its row of
+  // dm/dc in J (analytic[k] = 1; other rows are left as they are). False when the measurer has
+  // no gradients (or analytic_gradients is off): then nothing is written.
+  bool gradient_rows(const MatrixX3d& V, const std::vector<int>& items, std::vector<ItemValue>& values,
+                     Eigen::MatrixXd& J, std::vector<char>& analytic) const;
 
  private:
   std::shared_ptr<const ItemMeasurer> measurer_;

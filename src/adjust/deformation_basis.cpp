@@ -157,6 +157,21 @@ Eigen::VectorXd DeformationBasis::project(const MatrixX3d& G) const {
   return g;
 }
 
+Eigen::VectorXd DeformationBasis::project(const measure::VertexGradient& g) const {
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(mode_count());
+  const auto& vs = g.vertices();
+  const auto& ds = g.derivatives();
+  for (int a = 0; a < 3; ++a) {
+    auto seg = out.segment(first_[a], first_[a + 1] - first_[a]);
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      if (vs[i] < 0 || vs[i] >= vertex_count())
+        throw TopologyError("a gradient names vertex " + std::to_string(vs[i]) + " of " + std::to_string(vertex_count()));
+      if (ds[i][a] != 0) seg.noalias() += ds[i][a] * functions_[a].row(vs[i]).transpose();
+    }
+  }
+  return out;
+}
+
 double DeformationBasis::energy(const Eigen::VectorXd& c) const {
   return c.dot(weights_.cwiseProduct(c));
 }

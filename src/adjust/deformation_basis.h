@@ -25,9 +25,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "measure/gradient.h"
 #include "mesh/tri_mesh.h"
 
 namespace mnk::adjust {
+
+// Row-major: a vertex's values of every mode lie together, for projecting sparse gradients.
+using ModeMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct BasisOptions {
   int eigenfunctions = 120;  // nontrivial eigenfunctions computed (modes: ~1.5x this when symmetric)
@@ -65,19 +69,21 @@ class DeformationBasis {
   // Modes are ordered axis by axis: those of axis a are [first_mode(a), first_mode(a + 1)).
   Eigen::Index first_mode(int a) const { return first_[a]; }
   // #V by (modes of axis a): the RMS-1 eigenfunctions that move axis a.
-  const Eigen::MatrixXd& functions(int a) const { return functions_[a]; }
+  const ModeMatrix& functions(int a) const { return functions_[a]; }
 
   // D(c): #V by 3 displacement of coefficient vector c (mode_count entries).
   MatrixX3d displacement(const Eigen::VectorXd& c) const;
   // Row-vector times basis: for a #V by 3 field G (e.g. a measurement's vertex gradient), the
   // mode_count vector g_j = <G, mode_j> (the derivative along each mode).
   Eigen::VectorXd project(const MatrixX3d& G) const;
+  // The same for a sparse gradient (a tape item's): the cost is its number of vertices.
+  Eigen::VectorXd project(const measure::VertexGradient& g) const;
   // Energy c^T W c.
   double energy(const Eigen::VectorXd& c) const;
 
  private:
   BasisOptions options_;
-  Eigen::MatrixXd functions_[3];
+  ModeMatrix functions_[3];
   Eigen::Index first_[4] = {0, 0, 0, 0};
   std::vector<int> axis_;
   Eigen::VectorXd weights_, eigenvalues_;

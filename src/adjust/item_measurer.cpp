@@ -23,8 +23,8 @@ TapeMeasurer::TapeMeasurer(std::shared_ptr<const measure::Tape> tape, Eigen::Ind
   }
 }
 
-std::vector<ItemValue> TapeMeasurer::measure(const MatrixX3d& V, const std::vector<int>& items) const {
-  const measure::MeasureResult r = tape_->measure(V, items);
+namespace {
+std::vector<ItemValue> values_of(const measure::MeasureResult& r, const std::vector<int>& items) {
   std::vector<ItemValue> out(items.size());
   for (std::size_t k = 0; k < items.size(); ++k) {
     if (r.results[k].status == measure::ItemStatus::Ok) {
@@ -35,6 +35,17 @@ std::vector<ItemValue> TapeMeasurer::measure(const MatrixX3d& V, const std::vect
     }
   }
   return out;
+}
+}  // namespace
+
+std::vector<ItemValue> TapeMeasurer::measure(const MatrixX3d& V, const std::vector<int>& items) const {
+  return values_of(tape_->measure(V, items), items);
+}
+
+bool TapeMeasurer::vertex_gradients(const MatrixX3d& V, const std::vector<int>& items, std::vector<ItemValue>& values,
+                                    std::vector<measure::ItemGradient>& gradients) const {
+  values = values_of(tape_->measure_with_gradients(V, items, gradients), items);
+  return true;
 }
 
 }  // namespace mnk::adjust

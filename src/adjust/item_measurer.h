@@ -4,11 +4,13 @@
 // body before it measures (its measure() does the posing; the finite-difference Jacobian of
 // adjuster.h then differentiates through the posing as well).
 //
-// Analytic derivatives, where a tape has them, come through vertex_gradients(): the gradient
-// of each item with respect to the rest vertex positions. A posed tape computes its gradient G_p
-// on the posed body and maps it back through the fixed blended joint transforms of linear blend
-// skinning, G_rest(v) = sum_j w_vj R_j^T G_p(v) (posing is linear in the rest vertices for fixed
-// transforms). The default says "none" and the adjuster differentiates numerically.
+// Analytic derivatives, where a tape has them, come through vertex_gradients(): the values and
+// the (sparse) gradient of each item with respect to the rest vertex positions, in one pass. A
+// posed tape computes its gradient on the posed body (measure::Tape::measure_with_gradients)
+// and maps it back through the per-vertex skinning matrices of its posture,
+// g_rest(v) = A_v^T g_posed(v) (measure::VertexGradient::pull_back; posing is linear in the rest
+// vertices for fixed joint transforms). The default says "none" and the adjuster differentiates
+// numerically; so it does for each item whose gradient is not available.
 //
 // Thread-safety: implementations are immutable; measure() may be called from several threads.
 #pragma once
@@ -42,11 +44,12 @@ class ItemMeasurer {
   virtual Eigen::Index vertex_count() const = 0;
   // Values of items[k] (indices into items()) on the rest body V (#V by 3, mm, body frame).
   virtual std::vector<ItemValue> measure(const MatrixX3d& V, const std::vector<int>& items) const = 0;
-  // Analytic hook (see the header comment): one #V by 3 gradient per item, or false when this
-  // measurer has none (the default).
-  virtual bool vertex_gradients(const MatrixX3d& V, const std::vector<int>& items,
-                                std::vector<MatrixX3d>& gradients) const {
-    (void)V, (void)items, (void)gradients;
+  // Analytic hook (see the header comment): the values of items on V (as measure()) and one
+  // gradient per item (ItemGradient::available false where it has none), or false when this
+  // measurer has no derivatives at all (the default).
+  virtual bool vertex_gradients(const MatrixX3d& V, const std::vector<int>& items, std::vector<ItemValue>& values,
+                                std::vector<measure::ItemGradient>& gradients) const {
+    (void)V, (void)items, (void)values, (void)gradients;
     return false;
   }
   // Index of item `id`, or -1.
@@ -60,6 +63,8 @@ class TapeMeasurer final : public ItemMeasurer {
   const std::vector<ItemInfo>& items() const override { return items_; }
   Eigen::Index vertex_count() const override { return n_vertices_; }
   std::vector<ItemValue> measure(const MatrixX3d& V, const std::vector<int>& items) const override;
+  bool vertex_gradients(const MatrixX3d& V, const std::vector<int>& items, std::vector<ItemValue>& values,
+                        std::vector<measure::ItemGradient>& gradients) const override;
   // By id or alias (the protocol table's ANSUR II column ids have the thesis ids as aliases).
   int find(const std::string& id) const override { return tape_->find_item(id); }
 
