@@ -162,7 +162,14 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
   else mode[i] = ItemMode::Free;
 
   AdjustResult out;
-  const auto before = measurer_->measure(V0, measured);
+  // The input body's values, with their analytic gradients in the same pass when there are.
+  std::vector<ItemValue> before;
+  Eigen::MatrixXd J_before = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(measured.size()), basis_->mode_count());
+  std::vector<char> exact_before;
+  const bool analytic = gradient_rows(V0, measured, before, J_before, exact_before);
+  if (!analytic) before = measurer_->measure(V0, measured);
+  std::vector<int> measured_index(items.size(), -1);  // item -> its position in `measured`
+  for (std::size_t k = 0; k < measured.size(); ++k) measured_index[static_cast<std::size_t>(measured[k])] = static_cast<int>(k);
   std::vector<double> before_value(items.size(), kNaN);
   std::vector<Active> active;
   for (std::size_t k = 0; k < measured.size(); ++k) {
@@ -207,12 +214,11 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
   // exact[a]: row a of J is the analytic derivative on the current body (else it is the
   // reference's finite differences, or a refresh's, corrected by Broyden's updates).
   std::vector<char> exact(static_cast<std::size_t>(na), 0);
-  bool analytic = false;
-  if (na > 0) {
-    std::vector<ItemValue> v0;
-    analytic = gradient_rows(V0, active_items, v0, J, exact);
-    for (char e : exact) out.differenced_items += e ? 0 : 1;
+  for (Eigen::Index a = 0; a < na && analytic; ++a) {
+    const auto k = static_cast<std::size_t>(measured_index[static_cast<std::size_t>(active_items[static_cast<std::size_t>(a)])]);
+    if (exact_before[k]) J.row(a) = J_before.row(static_cast<Eigen::Index>(k)), exact[static_cast<std::size_t>(a)] = 1;
   }
+  for (char e : exact) out.differenced_items += e ? 0 : 1;
   // The active items' values on V; with analytic gradients also their rows (Jt, exact_t).
   auto measure_active = [&](const MatrixX3d& V, Eigen::VectorXd& m, Eigen::MatrixXd* Jt, std::vector<char>* exact_t) {
     std::vector<ItemValue> r;
@@ -333,8 +339,17 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
   out.max_displacement = D.rowwise().norm().maxCoeff();
   out.rms_displacement = std::sqrt(D.squaredNorm() / static_cast<double>(nv));
 
-  // The report: every item measured on the result.
-  const auto after = measurer_->measure(out.V, measured);
+  // The report: every item measured on the result (the active ones were, by the last step).
+  std::vector<ItemValue> after(measured.size());
+  {
+    std::vector<int> rest, rest_k;
+    for (std::size_t k = 0; k < measured.size(); ++k)
+      if (mode[static_cast<std::size_t>(measured[k])] == ItemMode::Free) rest.push_back(measured[k]), rest_k.push_back(static_cast<int>(k));
+    for (Eigen::Index a = 0; a < na; ++a)
+      after[static_cast<std::size_t>(measured_index[static_cast<std::size_t>(active_items[static_cast<std::size_t>(a)])])].value = m[a];
+    const auto r = rest.empty() ? std::vector<ItemValue>{} : measurer_->measure(out.V, rest);
+    for (std::size_t q = 0; q < rest.size(); ++q) after[static_cast<std::size_t>(rest_k[q])] = r[q];
+  }
   out.items.resize(items.size());
   for (std::size_t i = 0; i < items.size(); ++i) {
     ItemReport& r = out.items[i];

@@ -15,6 +15,19 @@ void VertexGradient::append(const VertexGradient& other, double s) {
 }
 
 void VertexGradient::compress() {
+  if (vertex_.empty()) return;
+  const int32_t top = *std::max_element(vertex_.begin(), vertex_.end());
+  if (vertex_.size() > 4096 && static_cast<std::size_t>(top) < 4 * vertex_.size()) {
+    // Dense terms (a volume's: three per face): accumulate by vertex instead of sorting.
+    std::vector<Eigen::Vector3d> acc(static_cast<std::size_t>(top) + 1, Eigen::Vector3d::Zero());
+    std::vector<char> used(acc.size(), 0);
+    for (std::size_t i = 0; i < vertex_.size(); ++i) acc[vertex_[i]] += d_[i], used[vertex_[i]] = 1;
+    vertex_.clear();
+    d_.clear();
+    for (std::size_t v = 0; v < acc.size(); ++v)
+      if (used[v]) vertex_.push_back(static_cast<int32_t>(v)), d_.push_back(acc[v]);
+    return;
+  }
   std::vector<std::size_t> order(vertex_.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return vertex_[a] < vertex_[b]; });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <Eigen/Dense>
 
 #include "core/error.h"
@@ -231,6 +232,9 @@ struct Body {
   std::vector<std::vector<int32_t>> buckets;  // horizontal-slice index, built on first use
   double bucket_y0 = 0, bucket_h = kBucket;
   SliceScratch scratch;
+  // Section paths between two landmarks, by (from, to): items share segments (the arm's
+  // cervicale -> acromion -> olecranon -> wrist), and each is searched once per body.
+  std::map<std::pair<int, int>, PathResult> paths;
 
   Body(const MatrixX3d& V_, const detail::TapeImpl& t_) : V(V_), t(t_) {
     L.resize(static_cast<Eigen::Index>(t.landmarks.size()), 3);
@@ -736,8 +740,12 @@ ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r, Ite
     const int ia = r.points[s][0], ib = r.points[(s + 1) % n][0];
     const SurfaceAnchor a{b.L.row(ia).transpose(), b.t.landmark_faces[ia]};
     const SurfaceAnchor c{b.L.row(ib).transpose(), b.t.landmark_faces[ib]};
-    const PathResult pr =
-        shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized(), grad != nullptr);
+    auto cached = b.paths.find({ia, ib});
+    if (cached == b.paths.end())
+      cached = b.paths.emplace(std::make_pair(ia, ib),
+                               shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized(),
+                                                   grad != nullptr)).first;
+    const PathResult& pr = cached->second;
     if (!pr.ok) {
       const bool boundary = pr.why.find("boundary") != std::string::npos;
       return fail(boundary ? ItemStatus::LoopOpen : ItemStatus::PathNotFound,
