@@ -34,7 +34,19 @@ double item_tolerance(const model::ShapeModel& m, const std::string& id) {
 Synthesizer::Synthesizer(std::shared_ptr<const model::ShapeModel> model)
     : model_(std::move(model)),
       topology_(std::make_shared<const iic::IicTopology>(model_->faces, model_->samples.vertex_count())),
-      decoder_(topology_) {}
+      decoder_(topology_) {
+  const model::ShapeModel& m = *model_;
+  for (const model::GenderModel& gm : m.genders) {
+    ItemPlan p;
+    for (std::size_t k = 1; k < m.size_items.size(); ++k) p.tape_items.push_back(gm.tape->find_item(m.size_items[k]));
+    for (const auto& id : m.size_items) p.tolerance.push_back(item_tolerance(m, id));
+    plans_.push_back(std::move(p));
+  }
+}
+
+const Synthesizer::ItemPlan& Synthesizer::plan(const model::GenderModel& gm) const {
+  return plans_[static_cast<std::size_t>(&gm - model_->genders.data())];
+}
 
 Synthesizer::~Synthesizer() = default;
 
@@ -128,145 +140,196 @@ MatrixX3d Synthesizer::blend_and_decode(const model::GenderModel& gm, const std:
   return V;
 }
 
-Result Synthesizer::synthesize(const Request& request) {
-  const model::ShapeModel& m = *model_;
-  const model::GenderModel& gm = m.gender(request.gender);
-  const Checked in = check(request);
+Eigen::VectorXd Synthesizer::complete(const model::GenderModel& gm, const Checked& in, int local_space,
+                                      Completion completion) const {
+  if (completion == Completion::ConditionalGaussian) return gm.completion->complete(in.given, in.values);
+  // The thesis: the mean of the local space's members, the given items as given.
+  const auto row = gm.manifold.neighbors().row(local_space);
+  Eigen::VectorXd sizes = Eigen::VectorXd::Zero(gm.sizes.cols());
+  for (Eigen::Index j = 0; j < row.size(); ++j) sizes += gm.sizes.row(row[j]).transpose();
+  sizes /= static_cast<double>(row.size());
+  for (std::size_t j = 0; j < in.given.size(); ++j) sizes[in.given[j]] = in.values[static_cast<Eigen::Index>(j)];
+  return sizes;
+}
 
-  Result out;
-  out.gender = request.gender;
-  out.local_space = choose_local_space(gm, in);
-  if (request.completion == Completion::ConditionalGaussian) {
-    out.sizes = gm.completion->complete(in.given, in.values);
-  } else {
-    const auto row = gm.manifold.neighbors().row(out.local_space);
-    out.sizes = Eigen::VectorXd::Zero(gm.sizes.cols());
-    for (Eigen::Index j = 0; j < row.size(); ++j) out.sizes += gm.sizes.row(row[j]).transpose();
-    out.sizes /= static_cast<double>(row.size());
-    for (std::size_t j = 0; j < in.given.size(); ++j) out.sizes[in.given[j]] = in.values[static_cast<Eigen::Index>(j)];
-  }
-  out.parameter = gm.map.evaluate_in(out.local_space, out.sizes);
-  const manifold::LocalWeights lw = gm.manifold.weights_in(out.local_space, out.parameter);
+Synthesizer::LocalWeights Synthesizer::local_weights(const model::GenderModel& gm, int local_space,
+                                                     const Eigen::VectorXd& sizes) const {
+  LocalWeights out;
+  out.parameter = gm.map.evaluate_in(local_space, sizes);
+  const manifold::LocalWeights lw = gm.manifold.weights_in(local_space, out.parameter);
   out.samples = lw.indices;
   out.weights = project_to_simplex(lw.weights);
-  out.weights_projected = (lw.weights.array() < 0).any();
-  out.V = blend_and_decode(gm, out.samples, out.weights, request.blend);
+  out.projected = (lw.weights.array() < 0).any();
+  return out;
+}
 
-  // Tape item of every size item (age has none): size item k >= 1 is prior row k - 1.
-  std::vector<int> tape_items;
-  for (std::size_t k = 1; k < m.size_items.size(); ++k) tape_items.push_back(gm.tape->find_item(m.size_items[k]));
+namespace {
+
+// The refinement (stage 6): the minimum-Mahalanobis change of the body's sample code (the
+// gender's code covariance) that moves the requested items onto their values (variance
+// (0.1 tolerance)^2) and the unrequested ones toward their completed values (variance: their
+// conditional variance given the request). Unrequested items thus move as the population's
+// correlations with the requested ones imply, and no further than their own spread allows.
+// The whole change stays within kMaxChange = 6 population standard deviations (Mahalanobis)
+// of the blend (bench: manikin eval --scenarios b,d on 100 people; 3 left the requested items
+// of (d) 9.6 mm off on average, 6 leaves 5.8 mm), so a request the samples cannot reach (beyond
+// their range, or an item whose survey definition the tape does not follow) bends the body only
+// so far; a step after which the tape cannot take a requested item any more is undone and ends
+// the refinement. The change is L J^T Y for an item-space vector Y, so its length is
+// sqrt(Y^T (J L J^T) Y).
+constexpr double kMaxChange = 6.0;
+constexpr double kUnrequestedPull = 0.5;
+
+// The items one step pulls on (indices into the plan's tape items), their residuals (target -
+// measured) and variances; done when every requested item is within its tolerance.
+struct RefineTargets {
+  std::vector<Eigen::Index> active;
+  std::vector<double> residual, variance;
+  bool done = true;
+};
+
+RefineTargets refine_targets(const measure::MeasureResult& mr, const std::vector<bool>& given,
+                             const std::vector<double>& tolerance, const Eigen::VectorXd& sizes,
+                             const Eigen::VectorXd& cond_sd, double refine_tolerance) {
+  RefineTargets t;
+  for (std::size_t q = 0; q < mr.results.size(); ++q) {
+    const std::size_t k = q + 1;
+    const auto& res = mr.results[q];
+    if (res.status != measure::ItemStatus::Ok) continue;
+    const double tol = tolerance[k] * refine_tolerance;
+    const double r = sizes[static_cast<Eigen::Index>(k)] - res.value;
+    if (given[k] && std::abs(r) > tol) t.done = false;
+    // Unrequested items: pulled toward their completed value (the conditional mean, the best
+    // estimate) with half their conditional spread, but no tighter than their ISO limit.
+    const double sd = given[k] ? 0.1 * tol : std::max(tolerance[k], kUnrequestedPull * cond_sd[static_cast<Eigen::Index>(k)]);
+    if (!(sd > 0)) continue;
+    t.active.push_back(static_cast<Eigen::Index>(q));
+    t.residual.push_back(r);
+    t.variance.push_back(sd * sd);
+  }
+  return t;
+}
+
+// The item-space step for the targets (all, or the requested ones only), by the item-space solve
+// (J L J^T + S) y = r; a vector over all q tape items.
+Eigen::VectorXd refine_step(const model::GenderModel& gm, const RefineTargets& t, const std::vector<bool>& given,
+                            Eigen::Index q_all, bool requested_only) {
+  const auto na = static_cast<Eigen::Index>(t.active.size());
+  std::vector<Eigen::Index> use;
+  for (Eigen::Index a = 0; a < na; ++a)
+    if (!requested_only || given[static_cast<std::size_t>(t.active[static_cast<std::size_t>(a)]) + 1]) use.push_back(a);
+  const auto nu = static_cast<Eigen::Index>(use.size());
+  Eigen::VectorXd step = Eigen::VectorXd::Zero(q_all);
+  if (nu == 0) return step;
+  Eigen::MatrixXd A(nu, nu);
+  Eigen::VectorXd r(nu);
+  for (Eigen::Index i = 0; i < nu; ++i) {
+    const auto ai = static_cast<std::size_t>(use[static_cast<std::size_t>(i)]);
+    r[i] = t.residual[ai];
+    for (Eigen::Index j = 0; j < nu; ++j)
+      A(i, j) = gm.refine.JLJt(t.active[ai], t.active[static_cast<std::size_t>(use[static_cast<std::size_t>(j)])]);
+    A(i, i) += t.variance[ai];
+  }
+  const Eigen::VectorXd y = A.ldlt().solve(r);
+  for (Eigen::Index i = 0; i < nu; ++i) step[t.active[static_cast<std::size_t>(use[static_cast<std::size_t>(i)])]] = y[i];
+  return step;
+}
+
+// The largest t in (0, 1] with |Y + t step| <= kMaxChange in the J L J^T norm (a quadratic in t).
+double refine_step_bound(const model::GenderModel& gm, const Eigen::VectorXd& Y, const Eigen::VectorXd& step) {
+  const Eigen::VectorXd Ms = gm.refine.JLJt * step;
+  const double aa = step.dot(Ms), bb = 2.0 * Y.dot(Ms), cc = Y.dot(gm.refine.JLJt * Y) - kMaxChange * kMaxChange;
+  double t = 1.0;
+  if (aa > 0 && aa + bb + cc > 0) t = std::clamp((-bb + std::sqrt(std::max(0.0, bb * bb - 4 * aa * cc))) / (2 * aa), 0.0, 1.0);
+  return t;
+}
+
+}  // namespace
+
+int Synthesizer::refine(const model::GenderModel& gm, const Checked& in, const Eigen::VectorXd& sizes,
+                        const Request& request, MatrixX3d& V) const {
+  const model::ShapeModel& m = *model_;
+  const ItemPlan& p = plan(gm);
   std::vector<bool> given(m.size_items.size(), false);
   for (int k : in.given) given[static_cast<std::size_t>(k)] = true;
   const Eigen::VectorXd cond_sd = gm.completion->conditional_sd(in.given);
-
-  // Refinement: the minimum-Mahalanobis change of the body's sample code (the gender's code
-  // covariance) that moves the requested items onto their values (variance (0.1 tolerance)^2)
-  // and the unrequested ones toward their completed values (variance: their conditional
-  // variance given the request). Unrequested items thus move as the population's correlations
-  // with the requested ones imply, and no further than their own spread allows.
-  // The whole change stays within kMaxChange = 6 population standard deviations (Mahalanobis)
-  // of the blend (bench: manikin eval --scenarios b,d on 100 people; 3 left the requested items
-  // of (d) 9.6 mm off on average, 6 leaves 5.8 mm), so a request the samples cannot reach (beyond their range, or an item whose
-  // survey definition the tape does not follow) bends the body only so far; a step after which
-  // the tape cannot take a requested item any more is undone and ends the refinement.
-  // The change is L J^T Y for an item-space vector Y, so its length is sqrt(Y^T (J L J^T) Y).
-  constexpr double kMaxChange = 6.0;
-  constexpr double kUnrequestedPull = 0.5;
-  const auto q_all = static_cast<Eigen::Index>(tape_items.size());
+  const auto q_all = static_cast<Eigen::Index>(p.tape_items.size());
+  auto length = [&](const Eigen::VectorXd& v) { return std::sqrt(std::max(0.0, v.dot(gm.refine.JLJt * v))); };
   Eigen::VectorXd Y = Eigen::VectorXd::Zero(q_all);
   MatrixX3d before_step;
+  int steps = 0;
   for (int it = 0; it < request.refine_iterations; ++it) {
-    const measure::MeasureResult mr = gm.tape->measure(out.V, tape_items);
+    const measure::MeasureResult mr = gm.tape->measure(V, p.tape_items);
     bool lost = false;
-    for (std::size_t q = 0; q < tape_items.size(); ++q)
+    for (std::size_t q = 0; q < p.tape_items.size(); ++q)
       if (given[q + 1] && mr.results[q].status != measure::ItemStatus::Ok) lost = true;
     if (lost) {
       if (it > 0) {
-        out.V = before_step;
-        out.refine_iterations = it - 1;
+        V = before_step;
+        steps = it - 1;
       }
       break;  // the final measurement reports what the tape cannot take
     }
-    std::vector<Eigen::Index> active;
-    std::vector<double> residual, variance;
-    bool done = true;
-    for (std::size_t q = 0; q < tape_items.size(); ++q) {
-      const std::size_t k = q + 1;
-      const auto& res = mr.results[q];
-      if (res.status != measure::ItemStatus::Ok) continue;
-      const double tol = item_tolerance(m, m.size_items[k]) * request.refine_tolerance;
-      const double r = out.sizes[static_cast<Eigen::Index>(k)] - res.value;
-      if (given[k] && std::abs(r) > tol) done = false;
-      // Unrequested items: pulled toward their completed value (the conditional mean, the best
-      // estimate) with half their conditional spread, but no tighter than their ISO limit.
-      const double sd = given[k] ? 0.1 * tol
-                                 : std::max(item_tolerance(m, m.size_items[k]), kUnrequestedPull * cond_sd[static_cast<Eigen::Index>(k)]);
-      if (!(sd > 0)) continue;
-      active.push_back(static_cast<Eigen::Index>(q));
-      residual.push_back(r);
-      variance.push_back(sd * sd);
-    }
-    if (done && it > 0) break;
-    const auto na = static_cast<Eigen::Index>(active.size());
-    if (na == 0) break;
-    // The step for a set of items (item-space vector over all q), by the item-space solve.
-    auto solve_step = [&](bool requested_only) {
-      std::vector<Eigen::Index> use;
-      for (Eigen::Index a = 0; a < na; ++a)
-        if (!requested_only || given[static_cast<std::size_t>(active[static_cast<std::size_t>(a)]) + 1]) use.push_back(a);
-      const auto nu = static_cast<Eigen::Index>(use.size());
-      Eigen::VectorXd step = Eigen::VectorXd::Zero(q_all);
-      if (nu == 0) return step;
-      Eigen::MatrixXd A(nu, nu);
-      Eigen::VectorXd r(nu);
-      for (Eigen::Index i = 0; i < nu; ++i) {
-        const auto ai = static_cast<std::size_t>(use[static_cast<std::size_t>(i)]);
-        r[i] = residual[ai];
-        for (Eigen::Index j = 0; j < nu; ++j) A(i, j) = gm.refine.JLJt(active[ai], active[static_cast<std::size_t>(use[static_cast<std::size_t>(j)])]);
-        A(i, i) += variance[ai];
-      }
-      const Eigen::VectorXd y = A.ldlt().solve(r);
-      for (Eigen::Index i = 0; i < nu; ++i) step[active[static_cast<std::size_t>(use[static_cast<std::size_t>(i)])]] = y[i];
-      return step;
-    };
-    auto length = [&](const Eigen::VectorXd& v) { return std::sqrt(std::max(0.0, v.dot(gm.refine.JLJt * v))); };
+    const RefineTargets targets = refine_targets(mr, given, p.tolerance, sizes, cond_sd, request.refine_tolerance);
+    if (targets.done && it > 0) break;
+    if (targets.active.empty()) break;
     // The requested items come first: when the full step would leave the bound, the step
     // serves the requested items alone, and is shortened to the bound if even that leaves it.
-    Eigen::VectorXd step = solve_step(false);
-    if (length(Y + step) > kMaxChange) step = solve_step(true);
-    // Largest t in (0, 1] with |Y + t step| <= kMaxChange: a quadratic in t.
-    const Eigen::VectorXd Ms = gm.refine.JLJt * step;
-    const double aa = step.dot(Ms), bb = 2.0 * Y.dot(Ms), cc = Y.dot(gm.refine.JLJt * Y) - kMaxChange * kMaxChange;
-    double t = 1.0;
-    if (aa > 0 && aa + bb + cc > 0) t = std::clamp((-bb + std::sqrt(std::max(0.0, bb * bb - 4 * aa * cc))) / (2 * aa), 0.0, 1.0);
+    Eigen::VectorXd step = refine_step(gm, targets, given, q_all, false);
+    if (length(Y + step) > kMaxChange) step = refine_step(gm, targets, given, q_all, true);
+    const double t = refine_step_bound(gm, Y, step);
     if (!(t > 1e-3)) break;  // the change has reached its bound
     Y += t * step;
+    // Apply: the code change L J^T (t step) mapped to vertices by the sample basis.
     const Eigen::VectorXf delta = (gm.refine.LJt * (t * step)).cast<float>();
-    before_step = out.V;
+    before_step = V;
     const Eigen::VectorXf change = model_->samples.basis.transpose() * delta;  // 3 #V: x0 y0 z0 x1 ...
-    out.V += Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(change.data(), out.V.rows(), 3)
-                 .cast<double>();
-    out.V.col(1).array() -= out.V.col(1).minCoeff();
-    out.refine_iterations = it + 1;
+    V += Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(change.data(), V.rows(), 3)
+             .cast<double>();
+    V.col(1).array() -= V.col(1).minCoeff();
+    steps = it + 1;
   }
+  return steps;
+}
 
-  // Every item measured on the result.
-  const measure::MeasureResult all = gm.tape->measure(out.V);
+std::vector<ItemOutcome> Synthesizer::report(const model::GenderModel& gm, const Checked& in,
+                                             const Eigen::VectorXd& sizes, const MatrixX3d& V) const {
+  const model::ShapeModel& m = *model_;
+  const measure::MeasureResult all = gm.tape->measure(V);
+  std::vector<ItemOutcome> out;
   for (std::size_t t = 0; t < m.items.size(); ++t) {
     ItemOutcome o;
     o.id = m.items[t].id;
     o.requested_value = kNaN;
     o.target = kNaN;
     const int k = m.size_index(o.id);
-    if (k >= 0) o.target = out.sizes[k];
+    if (k >= 0) o.target = sizes[k];
     for (std::size_t j = 0; j < in.given.size(); ++j)
       if (in.given[j] == k) o.requested = true, o.requested_value = in.values[static_cast<Eigen::Index>(j)];
     const auto& res = all.results[t];
     o.achieved = res.value;
     o.status = res.status;
     o.message = res.message;
-    out.items.push_back(std::move(o));
+    out.push_back(std::move(o));
   }
+  return out;
+}
+
+Result Synthesizer::synthesize(const Request& request) {
+  const model::GenderModel& gm = model_->gender(request.gender);
+  const Checked in = check(request);
+  Result out;
+  out.gender = request.gender;
+  out.local_space = choose_local_space(gm, in);
+  out.sizes = complete(gm, in, out.local_space, request.completion);
+  LocalWeights lw = local_weights(gm, out.local_space, out.sizes);
+  out.parameter = std::move(lw.parameter);
+  out.samples = std::move(lw.samples);
+  out.weights = std::move(lw.weights);
+  out.weights_projected = lw.projected;
+  out.V = blend_and_decode(gm, out.samples, out.weights, request.blend);
+  out.refine_iterations = refine(gm, in, out.sizes, request, out.V);
+  out.items = report(gm, in, out.sizes, out.V);
   return out;
 }
 

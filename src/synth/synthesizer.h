@@ -83,17 +83,51 @@ class Synthesizer {
 
   const model::ShapeModel& model() const { return *model_; }
 
- private:
+  // The stages of synthesize(), in order; each is a function of its inputs (tested on its own in
+  // tests/synth/synthesizer_stages_test.cpp).
   struct Checked {
     std::vector<int> given;    // size item indices
-    Eigen::VectorXd values;
+    Eigen::VectorXd values;    // their values, in the order of `given`
   };
+  // 1. The request checked (the errors of synthesize()).
   Checked check(const Request& request) const;
+  // 2. The local space: the sample nearest to the request in standardized given items.
   int choose_local_space(const model::GenderModel& gm, const Checked& in) const;
+  // 3. Every size item: the given ones as given, the others completed.
+  Eigen::VectorXd complete(const model::GenderModel& gm, const Checked& in, int local_space,
+                           Completion completion) const;
+  // 4. The shape parameter of the sizes in the local space's RBF map, and the manifold's local
+  // weights there, projected onto the simplex.
+  struct LocalWeights {
+    Eigen::VectorXd parameter;
+    std::vector<int> samples;
+    Eigen::VectorXd weights;
+    bool projected = false;
+  };
+  LocalWeights local_weights(const model::GenderModel& gm, int local_space, const Eigen::VectorXd& sizes) const;
+  // 5. The members' blend (IIC, decoded and placed where their linear blend stands, or linear),
+  // soles on the floor.
   MatrixX3d blend_and_decode(const model::GenderModel& gm, const std::vector<int>& members,
                              const Eigen::VectorXd& weights, Blend blend);
+  // 6. The adjustment of the body onto the sizes (the refinement of the sample code, see
+  // synthesizer.cpp); returns the steps taken.
+  int refine(const model::GenderModel& gm, const Checked& in, const Eigen::VectorXd& sizes, const Request& request,
+             MatrixX3d& V) const;
+  // 7. Every item of the model measured on V, beside what was asked and aimed at.
+  std::vector<ItemOutcome> report(const model::GenderModel& gm, const Checked& in, const Eigen::VectorXd& sizes,
+                                  const MatrixX3d& V) const;
+
+ private:
+  // Per gender, built once: the tape item of each size item k >= 1 (age, k = 0, has none) and
+  // each size item's accuracy scale (its ISO 20685 limit; 1 kg, 1 year).
+  struct ItemPlan {
+    std::vector<int> tape_items;    // size item k >= 1 -> entry k - 1
+    std::vector<double> tolerance;  // per size item
+  };
+  const ItemPlan& plan(const model::GenderModel& gm) const;
 
   std::shared_ptr<const model::ShapeModel> model_;
+  std::vector<ItemPlan> plans_;  // by model::Gender
   std::shared_ptr<const iic::IicTopology> topology_;
   iic::Decoder decoder_;
 };

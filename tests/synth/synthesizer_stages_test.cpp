@@ -1,0 +1,165 @@
+// Each stage of the synthesizer on its own (synthesizer.h, "The stages of synthesize()"), on the
+// committed default model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "model/model_file.h"
+#include "model/model_store.h"
+#include "synth/synthesizer.h"
+
+namespace {
+
+using namespace mnk;
+using synth::Synthesizer;
+
+std::shared_ptr<const model::ShapeModel> default_model() {
+  static const auto m =
+      model::load_shape_model(model::ModelFile::open(std::string(MANIKIN_SOURCE_DIR) + "/models/default.mnk"));
+  return m;
+}
+
+synth::Request woman() {
+  synth::Request r;
+  r.gender = model::Gender::Female;
+  r.items = {{"age", 34}, {"stature", 1640}, {"hip_circumference", 1010}, {"weight", 64}};
+  return r;
+}
+
+TEST(SynthesizerStages, CheckKeepsTheOrderAndRefusesBadItems) {
+  Synthesizer s(default_model());
+  const auto in = s.check(woman());
+  const auto& m = *default_model();
+  ASSERT_EQ(in.given.size(), 4u);
+  EXPECT_EQ(in.given[1], m.size_index("stature"));
+  EXPECT_EQ(in.values[1], 1640);
+  auto bad = woman();
+  bad.items.push_back({"waist_girth", 800});
+  EXPECT_THROW(s.check(bad), NotFoundError);
+  bad = woman();
+  bad.items.push_back({"stature", 1650});
+  EXPECT_THROW(s.check(bad), InvalidInputError);
+  bad = woman();
+  bad.items.push_back({"gender", 0});
+  EXPECT_THROW(s.check(bad), InvalidInputError);
+  bad = woman();
+  bad.items[1].second = 2600;
+  EXPECT_THROW(s.check(bad), RangeError);
+  bad = woman();
+  bad.refine_iterations = 11;
+  EXPECT_THROW(s.check(bad), InvalidInputError);
+}
+
+TEST(SynthesizerStages, LocalSpaceIsTheSampleWithTheGivenSizes) {
+  Synthesizer s(default_model());
+  const auto& gm = default_model()->gender(model::Gender::Male);
+  for (int sample : {0, 17, static_cast<int>(gm.sizes.rows()) - 1}) {
+    Synthesizer::Checked in;
+    for (Eigen::Index k = 1; k < gm.sizes.cols(); ++k) in.given.push_back(static_cast<int>(k));
+    in.values = gm.sizes.row(sample).tail(gm.sizes.cols() - 1).transpose();
+    EXPECT_EQ(s.choose_local_space(gm, in), sample);
+  }
+}
+
+TEST(SynthesizerStages, CompletionKeepsTheGivenItems) {
+  Synthesizer s(default_model());
+  const auto& gm = default_model()->gender(model::Gender::Female);
+  const auto in = s.check(woman());
+  const int local = s.choose_local_space(gm, in);
+  for (auto c : {synth::Completion::ConditionalGaussian, synth::Completion::LocalAverage}) {
+    const Eigen::VectorXd sizes = s.complete(gm, in, local, c);
+    ASSERT_EQ(sizes.size(), gm.sizes.cols());
+    for (std::size_t j = 0; j < in.given.size(); ++j)
+      EXPECT_NEAR(sizes[in.given[j]], in.values[static_cast<Eigen::Index>(j)], 1e-9);
+    EXPECT_TRUE(sizes.allFinite());
+  }
+  // The thesis' completion: an unrequested item is the mean over the local space.
+  const Eigen::VectorXd la = s.complete(gm, in, local, synth::Completion::LocalAverage);
+  const auto row = gm.manifold.neighbors().row(local);
+  const int k = default_model()->size_index("chest_circumference");
+  double mean = 0;
+  for (Eigen::Index j = 0; j < row.size(); ++j) mean += gm.sizes(row[j], k);
+  EXPECT_NEAR(la[k], mean / static_cast<double>(row.size()), 1e-9);
+}
+
+TEST(SynthesizerStages, LocalWeightsAreConvexOverTheLocalSpace) {
+  Synthesizer s(default_model());
+  const auto& gm = default_model()->gender(model::Gender::Female);
+  const auto in = s.check(woman());
+  const int local = s.choose_local_space(gm, in);
+  const auto lw = s.local_weights(gm, local, s.complete(gm, in, local, synth::Completion::ConditionalGaussian));
+  ASSERT_EQ(lw.samples.size(), static_cast<std::size_t>(lw.weights.size()));
+  EXPECT_NEAR(lw.weights.sum(), 1.0, 1e-12);
+  EXPECT_GE(lw.weights.minCoeff(), 0.0);
+  EXPECT_TRUE(lw.parameter.allFinite());
+}
+
+TEST(SynthesizerStages, BlendOfOneMemberIsThatSample) {
+  Synthesizer s(default_model());
+  const auto& m = *default_model();
+  const auto& gm = m.gender(model::Gender::Female);
+  MatrixX3d sample = m.samples.body(gm.samples[5]);
+  sample.col(1).array() -= sample.col(1).minCoeff();
+  const Eigen::VectorXd one = Eigen::VectorXd::Ones(1);
+  const MatrixX3d linear = s.blend_and_decode(gm, {5}, one, synth::Blend::Linear);
+  EXPECT_LT((linear - sample).cwiseAbs().maxCoeff(), 1e-9);
+  // IIC: encode and decode one body gives it back (up to the decode's accuracy), placed as it was.
+  const MatrixX3d iic = s.blend_and_decode(gm, {5}, one, synth::Blend::Iic);
+  EXPECT_LT((iic - sample).rowwise().norm().maxCoeff(), 1.0);
+  EXPECT_NEAR(iic.col(1).minCoeff(), 0.0, 1e-9);
+}
+
+TEST(SynthesizerStages, RefinementMovesRequestedItemsTowardTheirValues) {
+  Synthesizer s(default_model());
+  const auto& m = *default_model();
+  const auto& gm = m.gender(model::Gender::Female);
+  auto req = woman();
+  const auto in = s.check(req);
+  const int local = s.choose_local_space(gm, in);
+  const Eigen::VectorXd sizes = s.complete(gm, in, local, req.completion);
+  const auto lw = s.local_weights(gm, local, sizes);
+  const MatrixX3d blend = s.blend_and_decode(gm, lw.samples, lw.weights, req.blend);
+  MatrixX3d V = blend;
+  req.refine_iterations = 0;
+  EXPECT_EQ(s.refine(gm, in, sizes, req, V), 0);
+  EXPECT_EQ((V - blend).cwiseAbs().maxCoeff(), 0.0);
+  req.refine_iterations = 3;
+  const int steps = s.refine(gm, in, sizes, req, V);
+  EXPECT_GE(steps, 1);
+  EXPECT_LE(steps, 3);
+  const int hip = gm.tape->find_item("hip_circumference");
+  const double before = gm.tape->measure(blend, {hip}).results[0].value;
+  const double after = gm.tape->measure(V, {hip}).results[0].value;
+  EXPECT_LT(std::abs(after - 1010), std::abs(before - 1010));
+  EXPECT_NEAR(V.col(1).minCoeff(), 0.0, 1e-9);
+}
+
+TEST(SynthesizerStages, ReportHasEveryItemWithWhatWasAskedAndMeasured) {
+  Synthesizer s(default_model());
+  const auto& m = *default_model();
+  const auto& gm = m.gender(model::Gender::Female);
+  const auto in = s.check(woman());
+  const MatrixX3d V = m.samples.body(gm.samples[3]);
+  const Eigen::VectorXd sizes = gm.sizes.row(3).transpose();
+  const auto items = s.report(gm, in, sizes, V);
+  ASSERT_EQ(items.size(), m.items.size());
+  const auto measured = gm.tape->measure(V);
+  int requested = 0;
+  for (std::size_t t = 0; t < items.size(); ++t) {
+    const auto& o = items[t];
+    requested += o.requested;
+    if (o.id == "stature") {
+      EXPECT_TRUE(o.requested);
+      EXPECT_EQ(o.requested_value, 1640);
+      EXPECT_EQ(o.target, sizes[m.size_index("stature")]);
+    }
+    if (measured.results[t].status == measure::ItemStatus::Ok) {
+      EXPECT_EQ(o.achieved, measured.results[t].value);
+    }
+  }
+  EXPECT_EQ(requested, 4);
+}
+
+}  // namespace
