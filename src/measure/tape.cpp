@@ -38,6 +38,8 @@ const char* item_status_name(ItemStatus s) {
       return "invalid body";
     case ItemStatus::LoopOutsideRegion:
       return "loop outside its region";
+    case ItemStatus::PoseFailed:
+      return "posture not posed";
   }
   return "unknown";
 }
@@ -102,10 +104,15 @@ struct detail::TapeImpl {
   PartLabels parts;
   std::vector<uint32_t> vertex_bit;  // 1 << part of each vertex (0: none), when labelled
   std::vector<uint32_t> face_bits;   // per face: the parts all its corners share (AND of bits)
+  std::shared_ptr<const MeshPoser> poser;
+  std::vector<std::string> mesh_postures;  // the distinct mesh postures the items need
+  std::vector<int> item_posture;           // per item: index into mesh_postures, -1 = as given
+  std::vector<std::string> item_posture_name;  // per item: its mesh posture ("" = as given)
 
   TapeImpl(const MatrixX3i& F, Eigen::Index nv, LandmarkSet lm, std::vector<ItemDef> it, DensityModel d,
-           PartLabels pl)
-      : topo(F, nv), landmarks(std::move(lm)), items(std::move(it)), density(d), parts(std::move(pl)) {
+           PartLabels pl, std::shared_ptr<const MeshPoser> ps)
+      : topo(F, nv), landmarks(std::move(lm)), items(std::move(it)), density(d), parts(std::move(pl)),
+        poser(std::move(ps)) {
     closed = topo.boundary_edge_count() == 0;
     if (!parts.names.empty() || !parts.vertex_part.empty()) {
       if (parts.names.size() > 32) throw InvalidInputError("at most 32 body parts");
@@ -132,6 +139,26 @@ struct detail::TapeImpl {
       landmark_faces.push_back(l.face >= 0 ? face_neighbourhood(topo, l.face) : std::vector<int32_t>{});
     }
     for (const auto& item : items) resolved.push_back(resolve(item));
+    for (const auto& item : items) {
+      // Volume and weight are the body's, not a posture's: skinning changes a mesh's volume by
+      // artefacts of the blend (docs/skeleton.md), a person's stays.
+      const bool posed = !item.posture.empty() && item.def.kind != Kind::Volume && item.def.kind != Kind::Weight &&
+                         item.def.kind != Kind::Conditioning;
+      std::string name = posed ? mesh_posture(item.posture) : "";
+      int at = -1;
+      if (!name.empty()) {
+        const auto f = std::find(mesh_postures.begin(), mesh_postures.end(), name);
+        at = static_cast<int>(f - mesh_postures.begin());
+        if (f == mesh_postures.end()) {
+          if (poser) poser->check_posture(name);
+          mesh_postures.push_back(name);
+        }
+      }
+      if (item.def.from_seat && item.def.kind != Kind::Height)
+        throw InvalidInputError("item " + item.id + ": only a height is taken from the seat");
+      item_posture.push_back(at);
+      item_posture_name.push_back(std::move(name));
+    }
   }
 
   Ref ref(const PointRef& p, const std::string& item, ResolvedItem& r) const {
@@ -156,7 +183,8 @@ struct detail::TapeImpl {
       if (!d.loop_region.lo[a].point.landmarks.empty()) r.loop_lo[a] = ref(d.loop_region.lo[a].point, item.id, r);
       if (!d.loop_region.hi[a].point.landmarks.empty()) r.loop_hi[a] = ref(d.loop_region.hi[a].point, item.id, r);
     }
-    if (!d.parts.empty() && (d.kind == Kind::Girth || d.kind == Kind::Breadth) && !vertex_bit.empty()) {
+    if (!d.parts.empty() && (d.kind == Kind::Girth || d.kind == Kind::Breadth || d.kind == Kind::Height) &&
+        !vertex_bit.empty()) {
       for (const auto& name : d.parts) {
         const auto at = std::find(parts.names.begin(), parts.names.end(), name);
         if (at == parts.names.end())
@@ -181,7 +209,7 @@ struct detail::TapeImpl {
     };
     switch (d.kind) {
       case Kind::Height:
-        need(1, "a height");
+        if (d.extreme == 0) need(1, "a height");
         break;
       case Kind::Distance:
         need(2, "a distance");
@@ -229,6 +257,7 @@ struct Body {
   const detail::TapeImpl& t;
   MatrixX3d L;  // landmark positions
   double floor = 0;
+  double seat = NAN;  // the seat plane of a seated mesh posture
   std::vector<std::vector<int32_t>> buckets;  // horizontal-slice index, built on first use
   double bucket_y0 = 0, bucket_h = kBucket;
   SliceScratch scratch;
@@ -236,7 +265,7 @@ struct Body {
   // cervicale -> acromion -> olecranon -> wrist), and each is searched once per body.
   std::map<std::pair<int, int>, PathResult> paths;
 
-  Body(const MatrixX3d& V_, const detail::TapeImpl& t_) : V(V_), t(t_) {
+  Body(const MatrixX3d& V_, const detail::TapeImpl& t_, double seat_ = NAN) : V(V_), t(t_), seat(seat_) {
     L.resize(static_cast<Eigen::Index>(t.landmarks.size()), 3);
     for (std::size_t i = 0; i < t.landmarks.size(); ++i) L.row(i) = landmark_position(t.landmarks[i], V).transpose();
     floor = V.col(1).minCoeff();
@@ -839,15 +868,44 @@ ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r, It
   switch (d.kind) {
     case Kind::Conditioning:
       return fail(ItemStatus::NotMeasured, item.id + " is a conditioning variable, not a body dimension");
-    case Kind::Height:
-      if (g) {
-        b.add_point(r.points[0], ey, *g);
-        std::vector<int32_t> lowest;
-        for (Eigen::Index v = 0; v < b.V.rows(); ++v)
-          if (b.V(v, 1) <= b.floor + kTie) lowest.push_back(static_cast<int32_t>(v));
-        for (int32_t v : lowest) g->add(v, -ey / static_cast<double>(lowest.size()));
+    case Kind::Height: {
+      double y;
+      if (d.extreme != 0) {
+        double lo, hi;
+        std::vector<int32_t> vlo, vhi;
+        ItemResult res = breadth_like(b, item, r, 1, lo, hi, g ? &vlo : nullptr, g ? &vhi : nullptr);
+        if (res.status != ItemStatus::Ok) return res;
+        y = d.extreme > 0 ? hi : lo;
+        // With a point: the vertical distance from it to the extreme vertex (acromion down to
+        // the bottom of the flexed elbow).
+        if (!r.points.empty()) {
+          if (g) {
+            const double s = b.at(r.points[0]).y() >= y ? 1.0 : -1.0;
+            b.add_point(r.points[0], s * ey, *g);
+            add_mean(d.extreme > 0 ? vhi : vlo, 1, -s, *g);
+          }
+          return ok(std::abs(b.at(r.points[0]).y() - y));
+        }
+        if (g) add_mean(d.extreme > 0 ? vhi : vlo, 1, 1.0, *g);
+      } else {
+        y = b.at(r.points[0]).y();
+        if (g) b.add_point(r.points[0], ey, *g);
       }
-      return ok(b.at(r.points[0]).y() - b.floor);
+      if (!d.from_seat) {
+        if (g) {
+          std::vector<int32_t> lowest;
+          for (Eigen::Index v = 0; v < b.V.rows(); ++v)
+            if (b.V(v, 1) <= b.floor + kTie) lowest.push_back(static_cast<int32_t>(v));
+          add_mean(lowest, 1, -1.0, *g);
+        }
+        return ok(y - b.floor);
+      }
+      if (std::isnan(b.seat))
+        return fail(ItemStatus::PoseFailed, item.id + " is taken from the seat, and its posture '" + item.posture +
+                                                "' has no seat on this body");
+      if (grad) grad->available = false, grad->why = "taken from the seat, which the poser places";
+      return ok(y - b.seat);
+    }
     case Kind::Distance: {
       Eigen::Vector3d v = b.at(r.points[1]) - b.at(r.points[0]);
       if (d.projection == Projection::Horizontal) v.y() = 0;
@@ -945,9 +1003,9 @@ const DensityModel& checked(const DensityModel& density) {
 }  // namespace
 
 Tape::Tape(const MatrixX3i& F, Eigen::Index n_vertices, LandmarkSet landmarks, std::vector<ItemDef> items,
-           DensityModel density, PartLabels parts)
+           DensityModel density, PartLabels parts, std::shared_ptr<const MeshPoser> poser)
     : impl_(std::make_unique<detail::TapeImpl>(F, n_vertices, std::move(landmarks), std::move(items),
-                                               checked(density), std::move(parts))) {}
+                                               checked(density), std::move(parts), std::move(poser))) {}
 
 Tape::Tape(std::unique_ptr<detail::TapeImpl> impl) : impl_(std::move(impl)) {}
 
@@ -967,6 +1025,9 @@ const std::vector<ItemDef>& Tape::items() const {
 const LandmarkSet& Tape::landmarks() const {
   return impl_->landmarks;
 }
+const std::vector<std::string>& Tape::item_mesh_postures() const {
+  return impl_->item_posture_name;
+}
 
 int Tape::find_item(std::string_view id) const {
   for (std::size_t i = 0; i < impl_->items.size(); ++i)
@@ -983,49 +1044,93 @@ MeasureResult Tape::measure(const MatrixX3d& V) const {
   return measure(V, all);
 }
 
-MeasureResult Tape::measure(const MatrixX3d& V, const std::vector<int>& items) const {
+namespace {
+
+// measure() and measure_with_gradients(): gradients, when given, has one entry per item.
+MeasureResult measure_items(const detail::TapeImpl& t, const MatrixX3d& V, const std::vector<int>& items,
+                            std::vector<ItemGradient>* gradients) {
   for (int i : items)
-    if (i < 0 || static_cast<std::size_t>(i) >= impl_->items.size())
+    if (i < 0 || static_cast<std::size_t>(i) >= t.items.size())
       throw InvalidInputError("item index " + std::to_string(i) + " is outside [0, " +
-                              std::to_string(impl_->items.size()) + ")");
+                              std::to_string(t.items.size()) + ")");
   MeasureResult out;
   out.items = items;
   out.results.resize(items.size());
   std::string bad;
-  if (V.rows() != impl_->topo.vertex_count())
+  if (V.rows() != t.topo.vertex_count())
     bad = "the body has " + std::to_string(V.rows()) + " vertices, the topology " +
-          std::to_string(impl_->topo.vertex_count());
+          std::to_string(t.topo.vertex_count());
   else if (!V.allFinite())
     bad = "the body has non-finite coordinates";
   if (!bad.empty()) {
     for (auto& r : out.results) r = fail(ItemStatus::InvalidBody, bad);
     return out;
   }
-  Body body(V, *impl_);
-  for (std::size_t k = 0; k < items.size(); ++k)
-    out.results[k] = evaluate(body, impl_->items[items[k]], impl_->resolved[items[k]]);
+  // Each mesh posture the chosen items need, posed once.
+  std::vector<int> slot(t.mesh_postures.size(), -1);
+  std::vector<std::string> names;
+  for (int i : items) {
+    const int p = t.item_posture[static_cast<std::size_t>(i)];
+    if (p >= 0 && slot[static_cast<std::size_t>(p)] < 0) {
+      slot[static_cast<std::size_t>(p)] = static_cast<int>(names.size());
+      names.push_back(t.mesh_postures[static_cast<std::size_t>(p)]);
+    }
+  }
+  std::vector<PosedMesh> posed;
+  std::string pose_error;
+  if (!names.empty()) {
+    if (!t.poser) {
+      pose_error = "this tape has no poser";
+    } else {
+      try {
+        posed = t.poser->pose(V, names);
+        if (posed.size() != names.size()) throw InternalError("the poser returned the wrong number of meshes");
+        for (const auto& m : posed)
+          if (m.V.rows() != V.rows() || m.V.cols() != 3 || !m.V.allFinite())
+            throw InternalError("the poser returned a malformed or non-finite mesh");
+      } catch (const Error& e) {
+        pose_error = e.what();
+        posed.clear();
+      }
+    }
+  }
+  std::vector<Body> bodies;
+  bodies.reserve(posed.size() + 1);
+  bodies.emplace_back(V, t);
+  for (const auto& m : posed) bodies.emplace_back(m.V, t, m.seat_height);
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const auto i = static_cast<std::size_t>(items[k]);
+    const int p = t.item_posture[i];
+    if (p >= 0 && !pose_error.empty()) {
+      out.results[k] = fail(ItemStatus::PoseFailed, "cannot pose the body '" + t.mesh_postures[static_cast<std::size_t>(p)] +
+                                                        "' for " + t.items[i].id + ": " + pose_error);
+      continue;
+    }
+    Body& body = bodies[p < 0 ? 0 : static_cast<std::size_t>(slot[static_cast<std::size_t>(p)]) + 1];
+    // A posed item's derivative would go back through the posing, whose joints move with the
+    // body: not taken here (the caller differences the item).
+    ItemGradient* g = gradients && p < 0 ? &(*gradients)[k] : nullptr;
+    out.results[k] = evaluate(body, t.items[i], t.resolved[i], g);
+    if (gradients && p >= 0)
+      (*gradients)[k].why = "measured on the body posed into '" + t.mesh_postures[static_cast<std::size_t>(p)] +
+                            "': the derivative through the posing is not taken";
+  }
   return out;
+}
+
+
+}  // namespace
+
+MeasureResult Tape::measure(const MatrixX3d& V, const std::vector<int>& items) const {
+  return measure_items(*impl_, V, items, nullptr);
 }
 
 MeasureResult Tape::measure_with_gradients(const MatrixX3d& V, const std::vector<int>& items,
                                            std::vector<ItemGradient>& gradients) const {
   gradients.assign(items.size(), ItemGradient{});
-  if (V.rows() != impl_->topo.vertex_count() || !V.allFinite()) {
-    MeasureResult bad = measure(V, items);  // checks the indices; every result InvalidBody
-    for (auto& g : gradients) g.why = "invalid body";
-    return bad;
-  }
-  for (int i : items)
-    if (i < 0 || static_cast<std::size_t>(i) >= impl_->items.size())
-      throw InvalidInputError("item index " + std::to_string(i) + " is outside [0, " +
-                              std::to_string(impl_->items.size()) + ")");
-  MeasureResult out;
-  out.items = items;
-  out.results.resize(items.size());
-  Body body(V, *impl_);
+  MeasureResult out = measure_items(*impl_, V, items, &gradients);
   for (std::size_t k = 0; k < items.size(); ++k) {
     ItemGradient& g = gradients[k];
-    out.results[k] = evaluate(body, impl_->items[items[k]], impl_->resolved[items[k]], &g);
     if (out.results[k].status != ItemStatus::Ok) {
       g = ItemGradient{};
       g.why = out.results[k].message.empty() ? item_status_name(out.results[k].status) : out.results[k].message;
