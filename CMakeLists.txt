@@ -23,7 +23,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(MANIKIN_BUILD_TESTS "Build the test suite" ON)
 option(MANIKIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(MANIKIN_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(MANIKIN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang and MANIKIN_SANITIZE; the debug-asan preset)" OFF)
 option(MANIKIN_BUILD_BINDINGS "Build and test the C#, Java and Rust bindings (each when its toolchain is found)" ON)
 option(MANIKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MANIKIN_SANITIZE_THREAD "Build with ThreadSanitizer (not together with MANIKIN_SANITIZE)" OFF)
@@ -61,7 +61,7 @@ endif()
 if(MANIKIN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-if(MANIKIN_BUILD_FUZZERS OR MANIKIN_SANITIZE)  # the sanitizer build holds the synthesis fuzzer
+if(MANIKIN_BUILD_FUZZERS)  # in the debug-asan build, on its sanitized library
   add_subdirectory(fuzz)
 endif()
 

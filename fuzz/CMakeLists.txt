@@ -3,42 +3,30 @@
 # population_fuzzer, landmarks_fuzzer (the scan landmark CSV). Needs clang; fuzz/run-fuzzers.sh
 # configures, builds and runs them.
 #
-# synth_request_fuzzer (the synthesis request through the C API) needs the whole library, which
-# the clang debug-asan build (MANIKIN_SANITIZE) already has with ASan and UBSan: it is defined
-# there, linked against that build's static library, instead of compiling everything a second
-# time here. The library then has no coverage instrumentation: libFuzzer is guided by the
-# request decoder's branches only, and the sanitizers and invariants find the faults.
-if(MANIKIN_SANITIZE AND NOT MANIKIN_BUILD_FUZZERS)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    add_executable(synth_request_fuzzer synth_request_fuzzer.cpp)
-    target_link_libraries(synth_request_fuzzer PRIVATE manikin_static)
-    target_compile_options(synth_request_fuzzer PRIVATE -fsanitize=fuzzer)
-    target_link_options(synth_request_fuzzer PRIVATE -fsanitize=fuzzer)
-    target_compile_definitions(synth_request_fuzzer PRIVATE
-                               MANIKIN_FUZZ_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.mnk")
-  endif()
-  return()
-endif()
+# They live in the clang debug-asan build (MANIKIN_SANITIZE, the preset turns MANIKIN_BUILD_FUZZERS
+# on), which compiles the library once with ASan + UBSan for the test suite and for the fuzzers
+# alike: every fuzzer links that build's static library. The readers (and the C API the synthesis
+# fuzzer enters through) also get libFuzzer's coverage instrumentation, so that it is guided by
+# their branches; the numeric core stays without it and runs the sanitized test suite at full
+# -O1 speed. Assertions are on (Debug, and _GLIBCXX_ASSERTIONS from the preset), so Eigen's and
+# libstdc++'s bounds checks count as findings.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "MANIKIN_BUILD_FUZZERS needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+  message(FATAL_ERROR "MANIKIN_BUILD_FUZZERS needs clang (libFuzzer): use the debug-asan preset")
+endif()
+if(NOT MANIKIN_SANITIZE)
+  message(FATAL_ERROR "MANIKIN_BUILD_FUZZERS needs MANIKIN_SANITIZE=ON: use the debug-asan preset")
 endif()
 
-# The readers and the mesh core, compiled again with coverage instrumentation and sanitizers.
-# Assertions stay on (-UNDEBUG) so that Eigen's and libstdc++'s bounds checks count as findings.
 get_target_property(manikin_sources manikin_obj SOURCES)
-list(FILTER manikin_sources INCLUDE REGEX "/src/(io|mesh|model)/[^/]*\\.cpp$|/src/population/(population_file|float_codec)\\.cpp$|/src/scan/landmark_csv\\.cpp$")
-set(fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
-               -UNDEBUG -D_GLIBCXX_ASSERTIONS)
-add_library(manikin_fuzz_core STATIC ${manikin_sources})
-target_include_directories(manikin_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include
-                                                    ${PROJECT_BINARY_DIR}/include)
-target_link_libraries(manikin_fuzz_core PUBLIC Eigen3::Eigen PkgConfig::XXHASH ZLIB::ZLIB)
-target_compile_options(manikin_fuzz_core PUBLIC ${fuzz_flags} PRIVATE -fsanitize=fuzzer-no-link)
-target_link_options(manikin_fuzz_core PUBLIC -fsanitize=address,undefined)
+list(FILTER manikin_sources INCLUDE REGEX
+     "/src/(io|mesh|model|capi)/[^/]*\\.cpp$|/src/population/(population_file|float_codec)\\.cpp$|/src/scan/landmark_csv\\.cpp$")
+set_source_files_properties(${manikin_sources} TARGET_DIRECTORY manikin_obj
+                            PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 
 function(manikin_add_fuzzer name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE manikin_fuzz_core)
+  target_link_libraries(${name} PRIVATE manikin_static)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${name} PRIVATE ${ARGN})
@@ -58,5 +46,8 @@ target_include_directories(model_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 manikin_add_fuzzer(population_fuzzer population_fuzzer.cpp)
 # The seed corpus of population_fuzzer, written by the real writer (fuzz/run-fuzzers.sh runs it).
 add_executable(population_seeds population_seeds.cpp)
-target_link_libraries(population_seeds PRIVATE manikin_fuzz_core)
+target_link_libraries(population_seeds PRIVATE manikin_static)
+target_include_directories(population_seeds PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
+manikin_add_fuzzer(synth_request_fuzzer synth_request_fuzzer.cpp
+                   MANIKIN_FUZZ_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.mnk")

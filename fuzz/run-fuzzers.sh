@@ -1,36 +1,29 @@
 #!/bin/sh
-# Builds the libFuzzer targets with clang and runs each for SECONDS (default 60) on a temporary
-# copy of its seed corpus (fuzz/corpus/<name>/; the population seeds are written by the real
-# writer, fuzz/population_seeds.cpp). Prints the executions per fuzzer and exits
-# non-zero if any of them finds a crash, sanitizer report, leak, timeout or oversized allocation;
-# the reproducer is kept in $BUILD/fuzz-findings/.
-# synth_request_fuzzer lives in the debug-asan build (build-asan/, configured here if missing;
-# scripts/test-sanitizers.sh builds it first in CI), as it needs the whole library instrumented.
-#   usage: fuzz/run-fuzzers.sh [SECONDS]      (MANIKIN_FUZZ_BUILD_DIR overrides build-fuzz/)
+# Builds the libFuzzer targets and runs each for SECONDS (default 60) on a temporary copy of its
+# seed corpus (fuzz/corpus/<name>/; the population seeds are written by the real writer,
+# fuzz/population_seeds.cpp), as many at once as there are cores. Prints the executions per
+# fuzzer and exits non-zero if any of them finds a crash, sanitizer report, leak, timeout or
+# oversized allocation; the reproducer is kept in $BUILD/fuzz-findings/.
+# The fuzzers are targets of the debug-asan build (build-asan/, configured here if missing), on
+# the same ASan + UBSan library the sanitizer test stage runs (fuzz/CMakeLists.txt): CI builds
+# the library once for both.
+#   usage: fuzz/run-fuzzers.sh [SECONDS]      (MANIKIN_FUZZ_BUILD_DIR overrides build-asan/)
+# Environment: MANIKIN_SHARED_DIR (default ../shared), for configuring.
 set -eu
 seconds=${1:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${MANIKIN_FUZZ_BUILD_DIR:-$root/build-fuzz}
-readers="obj ply stl off target model csv ansur population landmarks"
-fuzzers=$readers
-# The synthesis fuzzer needs the ASan build of the whole library: with the sanitizer stages
-# (MANIKIN_SANITIZERS=1, scripts/test.sh) or when asked for (MANIKIN_FUZZ_SYNTH=1).
-if [ "${MANIKIN_SANITIZERS:-0}" != 0 ] || [ "${MANIKIN_FUZZ_SYNTH:-0}" != 0 ]; then
-  fuzzers="$readers synth_request"
-fi
-asan_build=$root/build-asan
+build=${MANIKIN_FUZZ_BUILD_DIR:-$root/build-asan}
+fuzzers="obj ply stl off target model csv ansur population landmarks synth_request"
+jobs=$(nproc 2>/dev/null || echo 2)
 
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DMANIKIN_BUILD_FUZZERS=ON -DMANIKIN_BUILD_TESTS=OFF \
-  -DMANIKIN_BUILD_BENCHMARKS=OFF -DMANIKIN_SPARSE_BACKEND=EIGEN >/dev/null
-targets=""
-for f in $readers; do targets="$targets ${f}_fuzzer"; done
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  shared=$(cd "${MANIKIN_SHARED_DIR:-$root/../shared}" && pwd)
+  (cd "$root" && cmake --preset debug-asan -B "$build" -DMANIKIN_SHARED_DIR="$shared" >/dev/null)
+fi
+targets="population_seeds"
+for f in $fuzzers; do targets="$targets ${f}_fuzzer"; done
 # shellcheck disable=SC2086
-cmake --build "$build" -j2 --target $targets population_seeds >/dev/null
-case " $fuzzers " in
-  *" synth_request "*)
-    [ -f "$asan_build/CMakeCache.txt" ] || (cd "$root" && cmake --preset debug-asan >/dev/null)
-    cmake --build "$asan_build" -j2 --target synth_request_fuzzer >/dev/null ;;
-esac
+cmake --build "$build" -j"$jobs" --target $targets >/dev/null
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -49,10 +42,8 @@ run_one() {
   # synthesis fuzzer opens the default model, whose sample basis is one larger block.
   malloc_limit=64 timeout=10
   [ "$f" = synth_request ] && malloc_limit=512 timeout=60
-  binary=$build/fuzz/${f}_fuzzer
-  [ "$f" = synth_request ] && binary=$asan_build/fuzz/synth_request_fuzzer
-  if "$binary" -max_total_time="$seconds" -timeout=$timeout -malloc_limit_mb=$malloc_limit -rss_limit_mb=2048 \
-       -print_final_stats=1 -artifact_prefix="$work/$f-out/" "$work/$f" >"$log" 2>&1; then
+  if "$build/fuzz/${f}_fuzzer" -max_total_time="$seconds" -timeout=$timeout -malloc_limit_mb=$malloc_limit \
+       -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/$f-out/" "$work/$f" >"$log" 2>&1; then
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
     echo "${f}_fuzzer: ok, $runs executions in ${seconds} s, corpus $(find "$work/$f" -type f | wc -l) inputs" \
       >"$work/$f.result"
@@ -61,8 +52,7 @@ run_one() {
   fi
 }
 
-# As many at once as there are cores (each fuzzer is one process on one core).
-jobs=$(nproc 2>/dev/null || echo 2)
+# $jobs at once (each fuzzer is one process on one core; all run equally long).
 running=0
 for f in $fuzzers; do
   run_one "$f" &

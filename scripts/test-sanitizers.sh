@@ -7,7 +7,8 @@
 #      preset (ThreadSanitizer), building only what they need.
 # Any sanitizer report fails the test it happens in. Suppressions (scripts/sanitizers/) cover
 # only reports inside the uninstrumented Fortran/C libraries (ARPACK, OpenBLAS, CHOLMOD, gomp).
-# Prints the build and test time of each stage.
+# Prints the build and test time of each stage: wall, and user + sys CPU (on a loaded machine
+# the CPU time over the cores is the better estimate of a quiet run).
 #   usage: scripts/test-sanitizers.sh [asan|tsan]...   (default: both)
 # Environment: MANIKIN_SHARED_DIR (default ../shared).
 set -euo pipefail
@@ -27,20 +28,22 @@ tsan_tests='capi\.capi_synth_test|capi\.capi_model_test|capi\.capi_conventions_t
 tsan_targets=(capi_synth_test capi_model_test capi_conventions_test shape_model_fixture model_fixture model_tests
               population_tests iic_tests linalg_tests measure_tests)
 
-now() { date +%s; }
 report=()
+
+timed() {  # label command... : runs it, adds "label: W s wall, C s CPU" to the report
+  local label=$1 t
+  shift
+  { t=$( { TIMEFORMAT="%R %U %S"; time "$@" >&3 2>&4; } 2>&1 ); } 3>&1 4>&2
+  report+=("$(awk -v l="$label" '{printf "%s: %.0f s wall, %.0f s CPU (user + sys)", l, $1, $2 + $3}' <<<"$t")")
+}
 
 run_stage() {  # name preset ctest-args... ; builds targets from $targets (empty: all)
   local name=$1 preset=$2; shift 2
-  local build=$src/build-$name t0 t1 t2
-  t0=$(now)
+  local build=$src/build-$name
   (cd "$src" && cmake --preset "$preset" -DMANIKIN_SHARED_DIR="$shared" >/dev/null)
   # shellcheck disable=SC2086
-  cmake --build "$build" -j"$jobs" ${targets:+--target $targets}
-  t1=$(now)
-  (cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 1800 "$@")
-  t2=$(now)
-  report+=("$name: build $((t1 - t0)) s, tests $((t2 - t1)) s")
+  timed "$name build" cmake --build "$build" -j"$jobs" ${targets:+--target $targets}
+  timed "$name tests" ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 1800 "$@"
 }
 
 for stage in $stages; do

@@ -1,17 +1,23 @@
 #!/usr/bin/env bash
-# The whole test suite: build, every CTest test (unit, C API, header, install, ABI, CLI, SDK
-# example); the suite again under AddressSanitizer + UBSan (scripts/test-sanitizers.sh asan);
-# each libFuzzer target for MANIKIN_FUZZ_SECONDS (default 60) seconds (the synthesis fuzzer
-# from the ASan build); the threaded tests under ThreadSanitizer (test-sanitizers.sh tsan).
-# MANIKIN_SANITIZERS=1 turns on both sanitizer stages and the synthesis fuzzer. It is 0 (off)
-# until one full run on a quiet machine has shown zero reports and the CI time they add.
+# The whole test suite, as CI runs it (.ci/run):
+#   1. the Release build and every CTest test (unit, C API, header, install, ABI, CLI, bindings,
+#      SDK examples);
+#   2. the suite again under AddressSanitizer + UBSan with leak checking, in the clang
+#      debug-asan build (scripts/test-sanitizers.sh asan);
+#   3. each libFuzzer target, synthesis request included, for MANIKIN_FUZZ_SECONDS (default 60)
+#      seconds, two at a time, on that same ASan build (fuzz/run-fuzzers.sh);
+#   4. the threaded tests under ThreadSanitizer (scripts/test-sanitizers.sh tsan).
+# MANIKIN_SANITIZERS=0 leaves out 2 and 4 (a quick local run); the default, 1, runs everything.
+# docs/testing.md lists the stages, what each leaves out and why, and their times.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=${MANIKIN_BUILD_DIR:-$src/build}
+sanitizers=${MANIKIN_SANITIZERS:-1}
+SECONDS=0
 "$src/scripts/build.sh"
 (cd "$build" && ctest --output-on-failure -j"$(nproc 2>/dev/null || echo 2)" --timeout 900)
-sanitizers=${MANIKIN_SANITIZERS:-0}
-export MANIKIN_SANITIZERS=$sanitizers
+echo "release build and tests: $SECONDS s"
 [ "$sanitizers" = 0 ] || "$src/scripts/test-sanitizers.sh" asan
 "$src/fuzz/run-fuzzers.sh" "${MANIKIN_FUZZ_SECONDS:-60}"
 [ "$sanitizers" = 0 ] || "$src/scripts/test-sanitizers.sh" tsan
+echo "scripts/test.sh: $SECONDS s in all"

@@ -6,7 +6,10 @@ target_include_directories(manikin_obj
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(manikin_obj PRIVATE MANIKIN_BUILDING_LIBRARY)
 # Debug info lets the ABI guard (abidw/abidiff) see the public types; it costs no run time.
-target_compile_options(manikin_obj PRIVATE -g)
+# The sanitizer builds keep their own (line tables): the ABI guard runs in the Release suite.
+if(NOT MANIKIN_SANITIZE AND NOT MANIKIN_SANITIZE_THREAD)
+  target_compile_options(manikin_obj PRIVATE -g)
+endif()
 target_link_libraries(manikin_obj
   PUBLIC  Eigen3::Eigen
   PRIVATE manikin_warnings PkgConfig::ARPACK PkgConfig::XXHASH nanoflann::nanoflann PNG::PNG ZLIB::ZLIB)
@@ -54,7 +57,12 @@ target_include_directories(manikin PUBLIC
 set_target_properties(manikin PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   LINK_DEPENDS ${MANIKIN_VERSION_SCRIPT})
-target_link_options(manikin PRIVATE "LINKER:--version-script=${MANIKIN_VERSION_SCRIPT}" "LINKER:--no-undefined")
+target_link_options(manikin PRIVATE "LINKER:--version-script=${MANIKIN_VERSION_SCRIPT}")
+# Every symbol resolved at link time; not under the sanitizers, whose runtime the executable that
+# loads the library brings (clang links it into executables only).
+if(NOT MANIKIN_SANITIZE AND NOT MANIKIN_SANITIZE_THREAD)
+  target_link_options(manikin PRIVATE "LINKER:--no-undefined")
+endif()
 
 add_library(manikin_static STATIC $<TARGET_OBJECTS:manikin_obj>)
 target_link_libraries(manikin_static PUBLIC $<BUILD_INTERFACE:manikin_obj>)
