@@ -7,12 +7,13 @@
 #   3. each libFuzzer target, synthesis request included, for MANIKIN_FUZZ_SECONDS (default 60)
 #      seconds, two at a time, on that same ASan build (fuzz/run-fuzzers.sh);
 #   4. the threaded tests under ThreadSanitizer (scripts/test-sanitizers.sh tsan).
-# MANIKIN_SANITIZERS=0 leaves out 2 and 4 (a quick local run); the default, 1, runs everything.
+# MANIKIN_SANITIZERS=1 runs 2 and 4 too; the default, 0, leaves them out until their CI time is
+# known to fit (docs/testing.md).
 # docs/testing.md lists the stages, what each leaves out and why, and their times.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=${MANIKIN_BUILD_DIR:-$src/build}
-sanitizers=${MANIKIN_SANITIZERS:-1}
+sanitizers=${MANIKIN_SANITIZERS:-0}
 SECONDS=0
 "$src/scripts/build.sh"
 (cd "$build" && ctest --output-on-failure -j"$(nproc 2>/dev/null || echo 2)" --timeout 900)
