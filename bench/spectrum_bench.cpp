@@ -23,7 +23,7 @@ using mnk::spectrum::Kind;
 using mnk::spectrum::SpectrumOptions;
 
 const mnk::TriMesh& body() {
-  static const mnk::TriMesh b = mnk::test::makehuman_body();
+  static const mnk::TriMesh b = mnk::test::makehuman_base_body();
   return b;
 }
 

@@ -35,14 +35,7 @@ mnk::adjust::ItemMode to_mode(int m, const char* what) {
 
 extern "C" {
 
-int mnk_adjuster_options_init(mnk_adjuster_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_ADJUSTER_OPTIONS_VERSION, "mnk_adjuster_options");
-    *opts = mnk_adjuster_options MNK_ADJUSTER_OPTIONS_INIT;
-    opts->version = version;
-  });
-}
+MNK_CAPI_DEFINE_INIT(mnk_adjuster_options, MNK_ADJUSTER_OPTIONS, opts)
 
 int mnk_adjuster_new(mnk_adjuster** out, const mnk_template* tmpl, const mnk_tape* tape,
                      const mnk_adjuster_options* opts) {
@@ -76,14 +69,7 @@ void mnk_adjuster_free(mnk_adjuster* adjuster) {
   delete adjuster;
 }
 
-int mnk_adjust_request_init(mnk_adjust_request* req, uint32_t version) {
-  return guard(__func__, [&] {
-    require(req, "req");
-    mnk::capi::check_struct_version(version, MNK_ADJUST_REQUEST_VERSION, "mnk_adjust_request");
-    *req = mnk_adjust_request MNK_ADJUST_REQUEST_INIT;
-    req->version = version;
-  });
-}
+MNK_CAPI_DEFINE_INIT(mnk_adjust_request, MNK_ADJUST_REQUEST, req)
 
 int mnk_adjust_mesh(mnk_adjustment** out, const mnk_adjuster* adjuster, const mnk_mesh* body,
                     const mnk_adjust_request* req) {
@@ -157,14 +143,7 @@ int mnk_adjustment_mesh(mnk_mesh** out, const mnk_adjustment* adjustment) {
   });
 }
 
-int mnk_adjust_summary_init(mnk_adjust_summary* summary, uint32_t version) {
-  return guard(__func__, [&] {
-    require(summary, "summary");
-    mnk::capi::check_struct_version(version, MNK_ADJUST_SUMMARY_VERSION, "mnk_adjust_summary");
-    *summary = mnk_adjust_summary MNK_ADJUST_SUMMARY_INIT;
-    summary->version = version;
-  });
-}
+MNK_CAPI_DEFINE_INIT(mnk_adjust_summary, MNK_ADJUST_SUMMARY, summary)
 
 int mnk_adjustment_summary(const mnk_adjustment* adjustment, mnk_adjust_summary* out) {
   return guard(__func__, [&] {
@@ -192,14 +171,7 @@ size_t mnk_adjustment_item_count(const mnk_adjustment* adjustment) {
   return adjustment ? adjustment->result.items.size() : 0;
 }
 
-int mnk_adjust_item_report_init(mnk_adjust_item_report* report, uint32_t version) {
-  return guard(__func__, [&] {
-    require(report, "report");
-    mnk::capi::check_struct_version(version, MNK_ADJUST_ITEM_REPORT_VERSION, "mnk_adjust_item_report");
-    *report = mnk_adjust_item_report MNK_ADJUST_ITEM_REPORT_INIT;
-    report->version = version;
-  });
-}
+MNK_CAPI_DEFINE_INIT(mnk_adjust_item_report, MNK_ADJUST_ITEM_REPORT, report)
 
 int mnk_adjustment_item(const mnk_adjustment* adjustment, size_t index, mnk_adjust_item_report* out) {
   return guard(__func__, [&] {

@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <cstddef>
-#include <cstring>
 #include <string>
 
 #include "capi/guard.h"
@@ -17,26 +16,21 @@
 using mnk::capi::guard;
 using mnk::capi::require;
 
+// A version-1 struct ends before model_path.
+constexpr std::initializer_list<std::size_t> kEvalOptionsOlderSizes = {offsetof(mnk_eval_options, model_path)};
+
 int mnk_eval_options_init(mnk_eval_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_EVAL_OPTIONS_VERSION, "mnk_eval_options");
-    mnk_eval_options init = MNK_EVAL_OPTIONS_INIT;
-    init.version = version;
-    // A version-1 struct is shorter: write only its fields.
-    std::memcpy(opts, &init, version >= 2 ? sizeof init : offsetof(mnk_eval_options, model_path));
-  });
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_EVAL_OPTIONS_VERSION, "mnk_eval_options",
+                                mnk_eval_options MNK_EVAL_OPTIONS_INIT, kEvalOptionsOlderSizes);
 }
 
 int mnk_eval_run(mnk_eval_summary* out, const mnk_eval_options* options) {
   return guard(__func__, [&] {
     require(options, "options");
-    mnk::capi::check_struct_version(options->version, MNK_EVAL_OPTIONS_VERSION, "mnk_eval_options");
     const auto t0 = std::chrono::steady_clock::now();
-    // A version-1 caller's struct ends before model_path: copy only what it has.
-    mnk_eval_options o = MNK_EVAL_OPTIONS_INIT;
-    if (options->version >= 2) o = *options;
-    else std::memcpy(&o, options, offsetof(mnk_eval_options, model_path));
+    const mnk_eval_options o = mnk::capi::options_or_defaults(options, MNK_EVAL_OPTIONS_VERSION, "mnk_eval_options",
+                                                              mnk_eval_options MNK_EVAL_OPTIONS_INIT,
+                                                              kEvalOptionsOlderSizes);
     require(o.ansur_dir, "options->ansur_dir");
     require(o.out_dir, "options->out_dir");
     if ((o.scenarios & MNK_EVAL_SCENARIOS_ALL) == 0 || (o.scenarios & ~MNK_EVAL_SCENARIOS_ALL) != 0)

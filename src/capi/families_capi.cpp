@@ -59,14 +59,7 @@ int mnk_percentile_value(const mnk_model* model, int gender, const char* id, dou
   });
 }
 
-int mnk_boundary_options_init(mnk_boundary_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_BOUNDARY_OPTIONS_VERSION, "mnk_boundary_options");
-    *opts = mnk_boundary_options MNK_BOUNDARY_OPTIONS_INIT;
-    opts->version = version;
-  });
-}
+MNK_CAPI_DEFINE_INIT(mnk_boundary_options, MNK_BOUNDARY_OPTIONS, opts)
 
 int mnk_boundary_family(const mnk_model* model, const mnk_boundary_options* opts, double* points, size_t capacity,
                         size_t* needed, double* radius) {
@@ -86,20 +79,13 @@ int mnk_boundary_family(const mnk_model* model, const mnk_boundary_options* opts
   });
 }
 
-int mnk_sample_options_init(mnk_sample_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_SAMPLE_OPTIONS_VERSION, "mnk_sample_options");
-    *opts = mnk_sample_options MNK_SAMPLE_OPTIONS_INIT;
-    opts->version = version;
-  });
-}
+MNK_CAPI_DEFINE_INIT(mnk_sample_options, MNK_SAMPLE_OPTIONS, opts)
 
 int mnk_sample_sizes(const mnk_model* model, const mnk_sample_options* opts, double* sizes, size_t capacity,
                      size_t* needed, size_t* rejected) {
   return guard(__func__, [&] {
-    const mnk_sample_options o = opts ? *opts : mnk_sample_options MNK_SAMPLE_OPTIONS_INIT;
-    mnk::capi::check_struct_version(o.version, MNK_SAMPLE_OPTIONS_VERSION, "mnk_sample_options");
+    const mnk_sample_options o = mnk::capi::options_or_defaults(opts, MNK_SAMPLE_OPTIONS_VERSION, "mnk_sample_options",
+                                                                mnk_sample_options MNK_SAMPLE_OPTIONS_INIT);
     const auto& m = mnk::capi::shape_of(model);
     const auto& gm = gender_model(model, o.gender);
     if (o.count < 1 || o.count > (size_t{1} << 26)) throw mnk::InvalidInputError("count must be in [1, 2^26]");

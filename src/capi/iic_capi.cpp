@@ -250,20 +250,11 @@ int mnk_iic_blend(mnk_iic_coords** out, const mnk_iic_coords* const* sets, const
   });
 }
 
-int mnk_iic_decode_options_init(mnk_iic_decode_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_IIC_DECODE_OPTIONS_VERSION,
-                                "mnk_iic_decode_options", mnk_iic_decode_options MNK_IIC_DECODE_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_iic_decode_options, MNK_IIC_DECODE_OPTIONS, opts)
 
-int mnk_iic_handles_init(mnk_iic_handles* handles, uint32_t version) {
-  return mnk::capi::init_struct(__func__, handles, "handles", version, MNK_IIC_HANDLES_VERSION,
-                                "mnk_iic_handles", mnk_iic_handles MNK_IIC_HANDLES_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_iic_handles, MNK_IIC_HANDLES, handles)
 
-int mnk_iic_decode_report_init(mnk_iic_decode_report* report, uint32_t version) {
-  return mnk::capi::init_struct(__func__, report, "report", version, MNK_IIC_DECODE_REPORT_VERSION,
-                                "mnk_iic_decode_report", mnk_iic_decode_report MNK_IIC_DECODE_REPORT_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_iic_decode_report, MNK_IIC_DECODE_REPORT, report)
 
 int mnk_iic_decoder_new(mnk_iic_decoder** out, const mnk_iic_topology* t) {
   return guard(__func__, [&] {

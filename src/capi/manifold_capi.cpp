@@ -58,15 +58,9 @@ const mnk::manifold::ShapeManifold& of(const mnk_manifold* m) { return require(m
 
 extern "C" {
 
-int mnk_manifold_options_init(mnk_manifold_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_MANIFOLD_OPTIONS_VERSION,
-                                "mnk_manifold_options", mnk_manifold_options MNK_MANIFOLD_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_manifold_options, MNK_MANIFOLD_OPTIONS, opts)
 
-int mnk_manifold_info_init(mnk_manifold_info* info, uint32_t version) {
-  return mnk::capi::init_struct(__func__, info, "info", version, MNK_MANIFOLD_INFO_VERSION,
-                                "mnk_manifold_info", mnk_manifold_info MNK_MANIFOLD_INFO_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_manifold_info, MNK_MANIFOLD_INFO, info)
 
 int mnk_manifold_learn(mnk_manifold** out, const double* samples, size_t n_samples, size_t dimension,
                        const mnk_manifold_options* opts) {

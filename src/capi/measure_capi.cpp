@@ -1,6 +1,7 @@
 // C API of the template, its landmarks and the tape (include/manikin/measure.h).
 #include <cmath>
 #include <cstdio>
+#include <cstddef>
 #include <cstring>
 #include <memory>
 
@@ -71,8 +72,9 @@ int mnk_template_landmark(const mnk_template* tmpl, size_t index, mnk_landmark_i
 }
 
 int mnk_tape_options_init(mnk_tape_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_TAPE_OPTIONS_VERSION,
-                                "mnk_tape_options", mnk_tape_options MNK_TAPE_OPTIONS_INIT);
+  // A version-1 struct ends before `table`.
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_TAPE_OPTIONS_VERSION, "mnk_tape_options",
+                                mnk_tape_options MNK_TAPE_OPTIONS_INIT, {offsetof(mnk_tape_options, table)});
 }
 
 int mnk_tape_new(mnk_tape** out, const mnk_template* tmpl, const mnk_tape_options* opts) {

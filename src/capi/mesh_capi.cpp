@@ -31,20 +31,11 @@ mnk::io::Encoding to_encoding(int e) {
 
 extern "C" {
 
-int mnk_read_options_init(mnk_read_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_READ_OPTIONS_VERSION,
-                                "mnk_read_options", mnk_read_options MNK_READ_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_read_options, MNK_READ_OPTIONS, opts)
 
-int mnk_write_options_init(mnk_write_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_WRITE_OPTIONS_VERSION,
-                                "mnk_write_options", mnk_write_options MNK_WRITE_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_write_options, MNK_WRITE_OPTIONS, opts)
 
-int mnk_mesh_report_init(mnk_mesh_report* report, uint32_t version) {
-  return mnk::capi::init_struct(__func__, report, "report", version, MNK_MESH_REPORT_VERSION,
-                                "mnk_mesh_report", mnk_mesh_report MNK_MESH_REPORT_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_mesh_report, MNK_MESH_REPORT, report)
 
 int mnk_mesh_new(mnk_mesh** out, const double* vertices, size_t n_vertices, const int32_t* faces,
                  size_t n_faces) {

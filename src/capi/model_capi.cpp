@@ -75,15 +75,9 @@ mnk::model::BuildOptions to_build_options(const mnk_model_build_options& o) {
 
 extern "C" {
 
-int mnk_model_options_init(mnk_model_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_MODEL_OPTIONS_VERSION,
-                                "mnk_model_options", mnk_model_options MNK_MODEL_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_model_options, MNK_MODEL_OPTIONS, opts)
 
-int mnk_model_section_info_init(mnk_model_section_info* info, uint32_t version) {
-  return mnk::capi::init_struct(__func__, info, "info", version, MNK_MODEL_SECTION_INFO_VERSION,
-                                "mnk_model_section_info", mnk_model_section_info MNK_MODEL_SECTION_INFO_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_model_section_info, MNK_MODEL_SECTION_INFO, info)
 
 int mnk_model_open(mnk_model** out, const char* path, const mnk_model_options* opts) {
   return guard(__func__, [&] {
@@ -192,10 +186,7 @@ int mnk_model_item_id(const mnk_model* model, size_t index, char* buffer, size_t
   });
 }
 
-int mnk_model_item_info_init(mnk_model_item_info* info, uint32_t version) {
-  return mnk::capi::init_struct(__func__, info, "info", version, MNK_MODEL_ITEM_INFO_VERSION,
-                                "mnk_model_item_info", mnk_model_item_info MNK_MODEL_ITEM_INFO_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_model_item_info, MNK_MODEL_ITEM_INFO, info)
 
 int mnk_model_item_describe(const mnk_model* model, size_t index, mnk_model_item_info* info) {
   return guard(__func__, [&] {
@@ -233,10 +224,7 @@ int mnk_model_sample_count(const mnk_model* model, int gender, size_t* out) {
 
 // ---- Building a shape model ----
 
-int mnk_model_build_options_init(mnk_model_build_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_MODEL_BUILD_OPTIONS_VERSION,
-                                "mnk_model_build_options", mnk_model_build_options MNK_MODEL_BUILD_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_model_build_options, MNK_MODEL_BUILD_OPTIONS, opts)
 
 int mnk_model_build(const char* population_path, const char* shared_dir, const char* output_path,
                     const mnk_model_build_options* opts) {

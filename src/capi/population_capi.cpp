@@ -18,10 +18,7 @@
 using mnk::capi::guard;
 using mnk::capi::require;
 
-int mnk_population_options_init(mnk_population_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_POPULATION_OPTIONS_VERSION,
-                                "mnk_population_options", mnk_population_options MNK_POPULATION_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_population_options, MNK_POPULATION_OPTIONS, opts)
 
 double mnk_population_default_density(int male) {
   return male ? mnk::population::kDefaultDensityMale : mnk::population::kDefaultDensityFemale;

@@ -72,14 +72,7 @@ const char* mnk_poser_joint_name(const mnk_poser* poser, size_t index) {
   return poser->poser->rig().joints[index].name.c_str();
 }
 
-int mnk_pose_options_init(mnk_pose_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_POSE_OPTIONS_VERSION, "mnk_pose_options");
-    *opts = mnk_pose_options MNK_POSE_OPTIONS_INIT;
-    opts->version = version;
-  });
-}
+MNK_CAPI_DEFINE_INIT(mnk_pose_options, MNK_POSE_OPTIONS, opts)
 
 int mnk_body_pose(mnk_posed_body** out, const mnk_poser* poser, const mnk_mesh* body, const mnk_pose_options* opts) {
   return guard(__func__, [&] {

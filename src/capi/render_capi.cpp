@@ -11,10 +11,7 @@ using mnk::capi::require;
 
 extern "C" {
 
-int mnk_render_options_init(mnk_render_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_RENDER_OPTIONS_VERSION,
-                                "mnk_render_options", mnk_render_options MNK_RENDER_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_render_options, MNK_RENDER_OPTIONS, opts)
 
 int mnk_render_png(const mnk_mesh* mesh, const char* path, const mnk_render_options* opts) {
   return guard(__func__, [&] {

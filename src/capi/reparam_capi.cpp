@@ -48,15 +48,9 @@ const mnk_reparam& of(const mnk_reparam* r) { return *require(r, "reparam"); }
 
 extern "C" {
 
-int mnk_reparam_options_init(mnk_reparam_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_REPARAM_OPTIONS_VERSION,
-                                "mnk_reparam_options", mnk_reparam_options MNK_REPARAM_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_reparam_options, MNK_REPARAM_OPTIONS, opts)
 
-int mnk_reparam_report_init(mnk_reparam_report* report, uint32_t version) {
-  return mnk::capi::init_struct(__func__, report, "report", version, MNK_REPARAM_REPORT_VERSION,
-                                "mnk_reparam_report", mnk_reparam_report MNK_REPARAM_REPORT_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_reparam_report, MNK_REPARAM_REPORT, report)
 
 int mnk_reparam_fit(mnk_reparam** out, const mnk_manifold* manifold, const double* body_sizes, size_t n_samples,
                     size_t n_items, const mnk_reparam_options* opts) {

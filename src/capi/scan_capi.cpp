@@ -1,7 +1,6 @@
 // C API of scan fitting (include/manikin/scan.h).
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <memory>
 
 #include "capi/guard.h"
@@ -27,14 +26,7 @@ struct mnk_scan_fit {
 
 extern "C" {
 
-int mnk_scan_fitter_options_init(mnk_scan_fitter_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_SCAN_FITTER_OPTIONS_VERSION, "mnk_scan_fitter_options");
-    *opts = mnk_scan_fitter_options MNK_SCAN_FITTER_OPTIONS_INIT;
-    opts->version = version;
-  });
-}
+MNK_CAPI_DEFINE_INIT(mnk_scan_fitter_options, MNK_SCAN_FITTER_OPTIONS, opts)
 
 int mnk_scan_fitter_new(mnk_scan_fitter** out, const char* shared_dir, const mnk_scan_fitter_options* opts) {
   return guard(__func__, [&] {
@@ -150,12 +142,8 @@ int mnk_scan_fit_body(const mnk_scan_fit* fit, int frame, mnk_mesh** out) {
 }
 
 int mnk_scan_fit_summary_init(mnk_scan_fit_summary* summary, uint32_t version) {
-  return guard(__func__, [&] {
-    require(summary, "summary");
-    mnk::capi::check_struct_version(version, MNK_SCAN_FIT_SUMMARY_VERSION, "mnk_scan_fit_summary");
-    std::memset(summary, 0, sizeof *summary);
-    summary->version = version;
-  });
+  return mnk::capi::init_struct(__func__, summary, "summary", version, MNK_SCAN_FIT_SUMMARY_VERSION,
+                                "mnk_scan_fit_summary", mnk_scan_fit_summary{});  // all zero
 }
 
 int mnk_scan_fit_get_summary(const mnk_scan_fit* fit, mnk_scan_fit_summary* s) {

@@ -35,10 +35,7 @@ mnk::spectrum::SpectrumOptions to_options(const mnk_spectrum_options& o) {
 
 extern "C" {
 
-int mnk_spectrum_options_init(mnk_spectrum_options* opts, uint32_t version) {
-  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_SPECTRUM_OPTIONS_VERSION,
-                                "mnk_spectrum_options", mnk_spectrum_options MNK_SPECTRUM_OPTIONS_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_spectrum_options, MNK_SPECTRUM_OPTIONS, opts)
 
 int mnk_mesh_spectrum(const mnk_mesh* mesh, const mnk_spectrum_options* opts, double* buffer,
                       size_t capacity, size_t* needed) {

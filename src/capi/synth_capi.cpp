@@ -65,10 +65,7 @@ int mnk_synth_new(mnk_synth** out, const mnk_model* model) {
 
 void mnk_synth_free(mnk_synth* synth) { delete synth; }
 
-int mnk_synth_request_init(mnk_synth_request* req, uint32_t version) {
-  return mnk::capi::init_struct(__func__, req, "req", version, MNK_SYNTH_REQUEST_VERSION,
-                                "mnk_synth_request", mnk_synth_request MNK_SYNTH_REQUEST_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_synth_request, MNK_SYNTH_REQUEST, req)
 
 int mnk_synth_generate(mnk_body** out, mnk_synth* synth, const mnk_synth_request* req) {
   return guard(__func__, [&] {
@@ -106,10 +103,7 @@ int mnk_body_mesh(mnk_mesh** out, const mnk_body* body) {
 
 size_t mnk_body_item_count(const mnk_body* body) { return body ? body->result.items.size() : 0; }
 
-int mnk_body_item_info_init(mnk_body_item_info* info, uint32_t version) {
-  return mnk::capi::init_struct(__func__, info, "info", version, MNK_BODY_ITEM_INFO_VERSION,
-                                "mnk_body_item_info", mnk_body_item_info MNK_BODY_ITEM_INFO_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_body_item_info, MNK_BODY_ITEM_INFO, info)
 
 int mnk_body_item(const mnk_body* body, size_t index, mnk_body_item_info* info) {
   return guard(__func__, [&] {
@@ -132,10 +126,7 @@ size_t mnk_body_landmark_count(const mnk_body* body) {
   return body ? static_cast<size_t>(body->landmarks.rows()) : 0;
 }
 
-int mnk_body_landmark_info_init(mnk_body_landmark_info* info, uint32_t version) {
-  return mnk::capi::init_struct(__func__, info, "info", version, MNK_BODY_LANDMARK_INFO_VERSION,
-                                "mnk_body_landmark_info", mnk_body_landmark_info MNK_BODY_LANDMARK_INFO_INIT);
-}
+MNK_CAPI_DEFINE_INIT(mnk_body_landmark_info, MNK_BODY_LANDMARK_INFO, info)
 
 int mnk_body_landmark(const mnk_body* body, size_t index, mnk_body_landmark_info* info) {
   return guard(__func__, [&] {

@@ -32,14 +32,7 @@ static_assert(MNK_TETRA_DEFAULT_QUALITY == mnk::tetra::kDefaultQuality, "one hom
 
 extern "C" {
 
-int mnk_tetra_options_init(mnk_tetra_options* opts, uint32_t version) {
-  return guard(__func__, [&] {
-    require(opts, "opts");
-    mnk::capi::check_struct_version(version, MNK_TETRA_OPTIONS_VERSION, "mnk_tetra_options");
-    *opts = mnk_tetra_options MNK_TETRA_OPTIONS_INIT;
-    opts->version = version;
-  });
-}
+MNK_CAPI_DEFINE_INIT(mnk_tetra_options, MNK_TETRA_OPTIONS, opts)
 
 int mnk_tetrahedralize(mnk_tetmesh** out, const mnk_mesh* surface, const mnk_tetra_options* opts) {
   return guard(__func__, [&] {

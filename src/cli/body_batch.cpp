@@ -11,6 +11,15 @@
 
 namespace cli {
 
+void add_batch_options(CLI::App& app, BatchOptions& o, const std::string& out_dir_help) {
+  app.add_option("--out-dir", o.out_dir, out_dir_help)->required();
+  app.add_option("--format", o.format, "body file format: obj, stl, ply or off (default obj)");
+  add_number(app, "--extrapolate", o.extrapolation,
+             "the share of each item's range a body may lie beyond it (as generate; default 0.2)");
+  app.add_option("--threads", o.threads, "threads for the bodies (default 0: all cores)");
+  app.add_option("--model", o.model, "the model (default: $MANIKIN_MODEL or the built-in default)");
+}
+
 namespace {
 
 // One job's body: writes its mesh, fills the achieved values by item id.

@@ -2,12 +2,26 @@
 // thread, a shared progress bar, every body's achieved items, and a contact sheet.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
 #include "manikin/manikin.h"
 
 namespace cli {
+
+// The options of the commands that make many bodies into one folder (family, sample).
+struct BatchOptions {
+  std::string out_dir;
+  std::string format = "obj";  // the bodies' file extension
+  double extrapolation = 0.2;  // mnk_synth_request.extrapolation, as generate's --extrapolate
+  unsigned threads = 0;        // 0: all cores
+  std::string model;           // --model; "" for $MANIKIN_MODEL or the built-in model (model_path)
+};
+
+// Adds --out-dir (required; `out_dir_help` says what goes there), --format, --extrapolate,
+// --threads and --model to `app`.
+void add_batch_options(CLI::App& app, BatchOptions& o, const std::string& out_dir_help);
 
 struct BodyJob {
   int gender = MNK_GENDER_FEMALE;

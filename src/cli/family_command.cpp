@@ -43,10 +43,10 @@ std::string boundary_point_name(std::size_t index, std::size_t k) {
 }  // namespace
 
 int family_command(const Args& args) {
-  std::string kind, gender_text, items_text, percentiles_text = "5,50,95", out_dir, model_option, format = "obj";
-  double accommodation = 90, extrapolation = 0.2;
+  std::string kind, gender_text, items_text, percentiles_text = "5,50,95";
+  double accommodation = 90;
   bool diagonals = false;
-  unsigned threads = 0;
+  BatchOptions batch;
   CLI::App app = command_app("family", "Percentile manikins or a boundary family (multivariate accommodation) of the model's population, "
                "with a summary CSV and a contact-sheet PNG.");
   app.add_option("kind", kind, "percentile or boundary")->required()->check(CLI::IsMember({"percentile", "boundary"}));
@@ -55,12 +55,7 @@ int family_command(const Args& args) {
   app.add_option("--percentiles", percentiles_text, "comma-separated percentiles in (0, 100) (default 5,50,95)");
   app.add_option("--accommodation", accommodation, "boundary: percent of the population inside (default 90)");
   app.add_flag("--diagonals", diagonals, "boundary: also the 2^k diagonal points");
-  app.add_option("--out-dir", out_dir, "where the bodies, summary.csv and contact-sheet.png go")->required();
-  app.add_option("--format", format, "body file format: obj, stl, ply or off (default obj)");
-  app.add_option("--extrapolate", extrapolation,
-                 "the share of each item's range a manikin may lie beyond it (as generate; default 0.2)");
-  app.add_option("--threads", threads, "threads (default 0: all cores)");
-  app.add_option("--model", model_option, "the model (default: $MANIKIN_MODEL or the built-in default)");
+  add_batch_options(app, batch, "where the bodies, summary.csv and contact-sheet.png go");
   if (const auto exit = parse_options(app, args)) return *exit;
   std::vector<int> genders;
   if (gender_text == "both" && kind == "percentile") genders = {MNK_GENDER_FEMALE, MNK_GENDER_MALE};
@@ -69,12 +64,12 @@ int family_command(const Args& args) {
   const std::vector<std::string> items = split_list(items_text);
   if (items.empty()) return usage_error("family", "--items names no item");
 
-  mnk_model* model = open_shape_model(model_path(model_option));
+  mnk_model* model = open_shape_model(model_path(batch.model));
   if (!model) return kFailure;
   const std::vector<std::string> ids = size_items(model);
   std::vector<BodyJob> jobs;
   std::vector<std::string> names;
-  const auto dir = std::filesystem::path(out_dir);
+  const auto dir = std::filesystem::path(batch.out_dir);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   auto fail = [&](const std::string& what) {
@@ -130,10 +125,10 @@ int family_command(const Args& args) {
                 jobs.size(), accommodation, radius, k);
   }
   for (std::size_t j = 0; j < jobs.size(); ++j) {
-    jobs[j].file = (dir / (names[j] + "." + format)).string();
-    jobs[j].extrapolation = extrapolation;
+    jobs[j].file = (dir / (names[j] + "." + batch.format)).string();
+    jobs[j].extrapolation = batch.extrapolation;
   }
-  const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, threads, true, kind.c_str());
+  const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, batch.threads, true, kind.c_str());
 
   // Summary: one row per manikin; per item its target, achieved value and error, and whether
   // the error is within the item's ISO 20685 limit.
@@ -175,7 +170,7 @@ int family_command(const Args& args) {
   mnk_model_free(model);
   std::printf("%zu of %zu manikins written to %s; %zu of %zu item values within their ISO limit of the target; "
               "summary.csv, contact-sheet.png\n",
-              jobs.size() - failed, jobs.size(), out_dir.c_str(), checked - outside, checked);
+              jobs.size() - failed, jobs.size(), batch.out_dir.c_str(), checked - outside, checked);
   return failed || !sheet_ok ? kFailure : kOk;
 }
 

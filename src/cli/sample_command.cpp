@@ -75,28 +75,22 @@ Moments moments(const std::vector<double>& X, std::size_t n, std::size_t p) {
 }  // namespace
 
 int sample_command(const Args& args) {
-  std::string gender_text, out_dir, model_option, targets_path, format = "obj";
+  std::string gender_text, targets_path;
   std::vector<std::string> given_text;
   std::size_t n = 10;
   uint64_t seed = 1;
-  unsigned threads = 0;
   bool sizes_only = false, no_range = false;
-  double extrapolation = 0.2;
+  BatchOptions batch;
   CLI::App app = command_app("sample", "Draws people from the model's population (its body-size Gaussian: new people, not copies of "
                "the model's sample people) and makes their bodies in parallel.");
   app.add_option("--gender", gender_text, "female or male")->required();
   app.add_option("--n", n, "how many people (default 10)");
   app.add_option("--seed", seed, "the same seed gives the same people (default 1)");
-  app.add_option("--out-dir", out_dir, "where people.csv, summary.csv and the bodies go")->required();
+  add_batch_options(app, batch, "where people.csv, summary.csv and the bodies go");
   app.add_option("--given", given_text, "condition on ITEM=VALUE (repeatable)");
   app.add_option("--targets", targets_path, "reweight to the marginals of a CSV: id,mean,sd per line");
-  app.add_option("--threads", threads, "threads for the bodies (default 0: all cores)");
-  app.add_option("--format", format, "body file format: obj, stl, ply or off (default obj)");
   app.add_flag("--sizes-only", sizes_only, "only draw the people (people.csv); make no bodies");
-  app.add_option("--extrapolate", extrapolation,
-                 "the share of each item's range people may lie beyond it (as generate; default 0.2)");
   app.add_flag("--no-range", no_range, "keep people outside the synthesizer's item ranges (they will fail)");
-  app.add_option("--model", model_option, "the model (default: $MANIKIN_MODEL or the built-in default)");
   if (const auto exit = parse_options(app, args)) return *exit;
   const int gender = parse_gender(gender_text);
   if (gender < 0) return usage_error("sample", "--gender must be female or male");
@@ -117,7 +111,7 @@ int sample_command(const Args& args) {
   std::vector<mnk_marginal_target> targets;
   if (!targets_path.empty() && !read_targets(targets_path, target_ids, targets)) return kFailure;
 
-  mnk_model* model = open_shape_model(model_path(model_option));
+  mnk_model* model = open_shape_model(model_path(batch.model));
   if (!model) return kFailure;
   const std::vector<std::string> ids = size_items(model);
   const std::size_t p = ids.size();
@@ -130,7 +124,7 @@ int sample_command(const Args& args) {
   so.targets = targets.data();
   so.target_count = targets.size();
   so.within_range = no_range ? 0 : 1;
-  so.extrapolation = extrapolation;
+  so.extrapolation = batch.extrapolation;
   std::vector<double> X(n * p);
   std::size_t rejected = 0;
   if (mnk_sample_sizes(model, &so, X.data(), X.size(), nullptr, &rejected) != MNK_OK) {
@@ -138,13 +132,13 @@ int sample_command(const Args& args) {
     return report_failure("cannot draw people");
   }
   std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
+  std::filesystem::create_directories(batch.out_dir, ec);
   if (ec) {
     mnk_model_free(model);
-    std::fprintf(stderr, "manikin sample: cannot make %s: %s\n", out_dir.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "manikin sample: cannot make %s: %s\n", batch.out_dir.c_str(), ec.message().c_str());
     return kFailure;
   }
-  const auto dir = std::filesystem::path(out_dir);
+  const auto dir = std::filesystem::path(batch.out_dir);
   {
     std::ofstream people(dir / "people.csv");
     people << "person,gender";
@@ -189,11 +183,11 @@ int sample_command(const Args& args) {
     jobs[i].gender = gender;
     jobs[i].ids = ids;
     jobs[i].values.assign(X.begin() + static_cast<std::ptrdiff_t>(i * p), X.begin() + static_cast<std::ptrdiff_t>((i + 1) * p));
-    jobs[i].file = (dir / (std::to_string(i + 1) + "." + format)).string();
-    jobs[i].extrapolation = extrapolation;
+    jobs[i].file = (dir / (std::to_string(i + 1) + "." + batch.format)).string();
+    jobs[i].extrapolation = batch.extrapolation;
   }
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, threads, false, "sample");
+  const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, batch.threads, false, "sample");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ofstream summary(dir / "summary.csv");
   summary << "person,file";
@@ -212,7 +206,7 @@ int sample_command(const Args& args) {
   }
   mnk_model_free(model);
   std::printf("%zu of %zu bodies written to %s in %.1f s (%.2f bodies/s); achieved items in %s\n", n - failed, n,
-              out_dir.c_str(), seconds, static_cast<double>(n) / seconds, (dir / "summary.csv").string().c_str());
+              batch.out_dir.c_str(), seconds, static_cast<double>(n) / seconds, (dir / "summary.csv").string().c_str());
   return failed ? kFailure : kOk;
 }
 

@@ -17,9 +17,20 @@ void CsvReader::end_line() {
   line_start_ = pos_;
 }
 
+bool CsvReader::skip_comment_line() {
+  if (comment_ == '\0') return false;
+  std::size_t at = pos_;
+  while (at < bytes_.size() && (bytes_[at] == ' ' || bytes_[at] == '\t')) ++at;
+  if (at == bytes_.size() || bytes_[at] != comment_) return false;
+  pos_ = at;
+  while (pos_ < bytes_.size() && !is_line_break(bytes_[pos_])) ++pos_;
+  if (pos_ < bytes_.size()) end_line();
+  return true;
+}
+
 bool CsvReader::next(CsvRecord& record) {
   while (pos_ < bytes_.size())
-    if (!read_record(record)) return true;
+    if (!skip_comment_line() && !read_record(record)) return true;
   return false;
 }
 

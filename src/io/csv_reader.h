@@ -1,5 +1,5 @@
-// The project's one CSV reader (RFC 4180), for the ANSUR II tables, split.csv and the people
-// files of `manikin generate --batch` (through mnk_table_read). Fields are separated by commas
+// The project's one CSV reader (RFC 4180), for the ANSUR II tables, split.csv, the people
+// files of `manikin generate --batch` (through mnk_table_read) and the scan landmark files. Fields are separated by commas
 // and records by CRLF, LF or a lone CR; a field in double quotes may hold commas, line breaks and
 // doubled quotes (""). Unquoted fields are kept as they are (spaces included, RFC 4180); blank
 // lines are skipped. Bytes are passed through (ANSUR II is Latin-1).
@@ -20,8 +20,11 @@ struct CsvRecord {
 
 class CsvReader {
  public:
-  // `name` (a path) starts every error message.
-  CsvReader(std::string_view bytes, std::string_view name) : bytes_(bytes), name_(name) {}
+  // `name` (a path) starts every error message. With a `comment` character, a line whose first
+  // character other than spaces and tabs is that one is skipped whole (the scan landmark files'
+  // '#' lines); the default, '\0', has no comments.
+  CsvReader(std::string_view bytes, std::string_view name, char comment = '\0')
+      : bytes_(bytes), name_(name), comment_(comment) {}
 
   // The next record; false at the end. ParseError "name:line:column: ..." on a quote inside an
   // unquoted field, text after a closing quote, or a quoted field that never ends.
@@ -38,9 +41,11 @@ class CsvReader {
   // Reads one record from pos_; true when it is a blank line.
   bool read_record(CsvRecord& record);
   void end_line();  // consumes a line break at pos_ (CRLF, LF or CR)
+  bool skip_comment_line();  // at a line's start: skips it when it is a comment
 
   std::string_view bytes_;
   std::string name_;
+  char comment_;
   std::size_t pos_ = 0;
   std::size_t line_ = 1;
   std::size_t line_start_ = 0;  // offset of the current line's first byte

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "io/json_object.h"
 #include "io/mesh_io.h"
 
 namespace mnk::skeleton {
@@ -80,13 +81,7 @@ int Rig::joint(std::string_view wanted) const {
 }
 
 Rig parse_rig(std::string_view json_text, const std::string& source, int64_t vertex_limit) {
-  json doc;
-  try {
-    doc = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    throw ParseError(source + ": byte " + std::to_string(e.byte) + ": not valid JSON (" + e.what() + ")");
-  }
-  if (!doc.is_object()) throw ParseError(source + ": the top level is not a JSON object");
+  const json doc = io::parse_json_object(json_text, source);
   Rig rig;
   if (const auto it = doc.find("name"); it != doc.end() && it->is_string()) rig.name = it->get<std::string>();
 

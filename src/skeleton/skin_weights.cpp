@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "io/json_object.h"
 #include "io/mesh_io.h"
 
 namespace mnk::skeleton {
@@ -25,13 +26,7 @@ double SkinWeights::weight(std::size_t v, int bone) const {
 SkinWeights parse_skin_weights(std::string_view json_text, const std::string& source, const Rig& rig,
                                int64_t vertex_count, int64_t vertex_limit) {
   using nlohmann::json;
-  json doc;
-  try {
-    doc = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    throw ParseError(source + ": byte " + std::to_string(e.byte) + ": not valid JSON (" + e.what() + ")");
-  }
-  if (!doc.is_object()) throw ParseError(source + ": the top level is not a JSON object");
+  const json doc = io::parse_json_object(json_text, source);
   const auto wit = doc.find("weights");
   if (wit == doc.end() || !wit->is_object()) throw ParseError(source + ": missing object \"weights\"");
   if (vertex_count < 0 || vertex_count > vertex_limit)

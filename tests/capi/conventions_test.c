@@ -94,6 +94,33 @@ static void unknown_struct_version_is_refused(void **state) {
   assert_null(mesh);
 }
 
+/* A caller compiled against an older header has an older, shorter struct: _init writes only
+ * the fields of the version it is given, never past that version's end. */
+static void older_struct_versions_are_written_only_as_far_as_they_reach(void **state) {
+  union {
+    mnk_tape_options o;
+    unsigned char bytes[sizeof(mnk_tape_options)];
+  } tape;
+  union {
+    mnk_eval_options o;
+    unsigned char bytes[sizeof(mnk_eval_options)];
+  } eval;
+  size_t i;
+  (void)state;
+  memset(tape.bytes, 0xAB, sizeof tape.bytes);
+  assert_int_equal(mnk_tape_options_init(&tape.o, 1), MNK_OK);
+  assert_int_equal(tape.o.version, 1);
+  assert_true(tape.o.density_kg_per_l == 1.0);
+  for (i = offsetof(mnk_tape_options, table); i < sizeof tape.bytes; ++i) assert_int_equal(tape.bytes[i], 0xAB);
+  assert_int_equal(mnk_tape_options_init(&tape.o, 2), MNK_OK);
+  assert_int_equal(tape.o.table, MNK_TAPE_TABLE_THESIS);
+
+  memset(eval.bytes, 0xAB, sizeof eval.bytes);
+  assert_int_equal(mnk_eval_options_init(&eval.o, 1), MNK_OK);
+  assert_int_equal(eval.o.pca_rank, 40);
+  for (i = offsetof(mnk_eval_options, model_path); i < sizeof eval.bytes; ++i) assert_int_equal(eval.bytes[i], 0xAB);
+}
+
 static void *fail_on_other_thread(void *arg) {
   mnk_mesh *mesh = NULL;
   (void)arg;
@@ -118,6 +145,7 @@ int main(void) {
       cmocka_unit_test(error_last_is_never_null_and_says_why),
       cmocka_unit_test(options_init_checks_version),
       cmocka_unit_test(unknown_struct_version_is_refused),
+      cmocka_unit_test(older_struct_versions_are_written_only_as_far_as_they_reach),
       cmocka_unit_test(errors_are_thread_local),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -42,6 +42,16 @@ TEST(CsvReader, KeepsSpacesAndSkipsBlankLines) {
   EXPECT_TRUE(parse_csv("", "p.csv").empty());
 }
 
+TEST(CsvReader, CommentLinesAreSkippedWholeOnlyWhenAsked) {
+  CsvReader reader("# a \"quoted\", note\n  # indented\r\na,\"#not\"\n#last", "p.csv", '#');
+  CsvRecord r;
+  ASSERT_TRUE(reader.next(r));
+  EXPECT_EQ(r.fields, (Fields{"a", "#not"}));
+  EXPECT_EQ(r.line, 3u);
+  EXPECT_FALSE(reader.next(r));
+  EXPECT_EQ(parse_csv("#x,y\n", "p.csv")[0].fields, (Fields{"#x", "y"}));  // no comments by default
+}
+
 TEST(CsvReader, BrokenQuotingNamesLineAndColumn) {
   EXPECT_EQ(error_of("a,b\nc,d\"e\n"), "p.csv:2:4: a quote inside an unquoted field (quote the whole field and double the quote)");
   EXPECT_EQ(error_of("a,\"b\"c\n"), "p.csv:1:6: text after the closing quote of a field");

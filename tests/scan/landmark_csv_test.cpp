@@ -17,6 +17,23 @@ TEST(LandmarkCsv, ReadsRowsWithHeaderCommentsAndSpaces) {
   EXPECT_EQ(p[1].name, "menton");
 }
 
+TEST(LandmarkCsv, ReadsQuotedFieldsAsTheOneCsvReaderDoes) {
+  const auto p = parse_landmark_csv("# \"hand\" picked, 2 rows\n\"crotch\",\"1.5\",800,2\nmenton,0,1500,90", "lm.csv");
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].name, "crotch");
+  EXPECT_DOUBLE_EQ(p[0].position.x(), 1.5);
+  EXPECT_DOUBLE_EQ(p[1].position.z(), 90.0);
+}
+
+TEST(LandmarkCsv, ErrorsNameLineAndColumn) {
+  try {
+    parse_landmark_csv("name,x,y,z\ncrotch,1,x,3\n", "lm.csv");
+    FAIL() << "accepted";
+  } catch (const ParseError& e) {
+    EXPECT_STREQ(e.what(), "lm.csv:2:10: coordinate y of 'crotch' is not a finite number");
+  }
+}
+
 TEST(LandmarkCsv, RefusesMalformedRowsWithTheLine) {
   const char* bad[] = {"crotch,1,2\n",        "crotch,1,2,3,4\n",  ",1,2,3\n",        "crotch,1,x,3\n",
                        "crotch,1,nan,3\n",    "crotch,1,inf,3\n",  "cr otch,1,2,3\n", "a,1,2,3\na,1,2,3\n",

@@ -40,33 +40,6 @@ TriMesh uv_sphere(int n_lat, int n_lon, double radius) {
   return m;
 }
 
-TriMesh staggered_torus(int n_major, int n_minor, double R, double r) {
-  TriMesh m;
-  m.V.resize(n_major * n_minor, 3);
-  for (int i = 0; i < n_major; ++i)
-    for (int j = 0; j < n_minor; ++j) {
-      const double u = 2 * M_PI * i / n_major, w = 2 * M_PI * (j + 0.5 * (i % 2)) / n_minor;
-      m.V.row(i * n_minor + j) << (R + r * std::cos(w)) * std::cos(u), (R + r * std::cos(w)) * std::sin(u),
-          r * std::sin(w);
-    }
-  // n_major must be even so that the stagger closes up.
-  m.F.resize(2 * n_major * n_minor, 3);
-  int k = 0;
-  for (int i = 0; i < n_major; ++i)
-    for (int j = 0; j < n_minor; ++j) {
-      const int i1 = (i + 1) % n_major, j1 = (j + 1) % n_minor;
-      const int a = i * n_minor + j, b = i1 * n_minor + j, c = i1 * n_minor + j1, d = i * n_minor + j1;
-      if (i % 2 == 0) {  // ring i+1 is shifted forward: split along a-c... a-b-c is the short way
-        m.F.row(k++) << a, b, d;
-        m.F.row(k++) << b, c, d;
-      } else {
-        m.F.row(k++) << a, b, c;
-        m.F.row(k++) << a, c, d;
-      }
-    }
-  return m;
-}
-
 namespace {
 
 // A closed planar curve of perimeter 2 pi radius, sampled at n points of equal arc length:
@@ -112,12 +85,6 @@ TriMesh tube(int n_around, int n_along, double radius, double length, double ben
       m.F.row(k++) << a, c, d;
     }
   return m;
-}
-
-TriMesh makehuman_body() {
-  io::ReadOptions o;
-  o.group = "body";
-  return io::read_mesh(makehuman_base_obj(), o);
 }
 
 TriMesh makehuman_body_with(const std::vector<std::pair<std::string, double>>& targets) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mesh/tri_mesh.h"
+#include "support/makehuman_bodies.h"
 
 namespace mnk::test {
 
@@ -14,21 +15,15 @@ namespace mnk::test {
 // single vertex at each pole.
 TriMesh uv_sphere(int n_lat, int n_lon, double radius = 1.0);
 
-// A closed torus whose rings are rotated by half a step from one to the next (staggered),
-// triangulated along alternating diagonals: a second meshing of test::torus' surface.
-TriMesh staggered_torus(int n_major, int n_minor, double R, double r);
-
 // An open tube (cylinder, n_around by n_along quads split into triangles) of the given radius
 // and length. With bend != 0 the cross-section is bent from a circle into a flattened, kidney-
 // like closed curve of the same length, vertices at equal arc length: an isometric deformation
 // of the surface (edge lengths change only at second order in the mesh size).
 TriMesh tube(int n_around, int n_along, double radius, double length, double bend = 0.0);
 
-// The MakeHuman base body (group "body", 13,380 vertices).
-TriMesh makehuman_body();
-
 // The base body with weighted morph targets added (paths relative to the targets folder, e.g.
-// "torso/torso-scale-horiz-incr.target"); same topology as makehuman_body().
+// "torso/torso-scale-horiz-incr.target"); the topology of makehuman_base_body()
+// (support/makehuman_bodies.h).
 TriMesh makehuman_body_with(const std::vector<std::pair<std::string, double>>& targets);
 
 // `count` distinct adult bodies on the base topology, composed deterministically from three

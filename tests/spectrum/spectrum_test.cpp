@@ -38,7 +38,7 @@ TEST(Spectrum, UnitSphereLaplaceBeltramiIsLTimesLPlusOne) {
 }
 
 TEST(Spectrum, RigidMotionLeavesTheDescriptorsUnchanged) {
-  const TriMesh body = test::makehuman_body();
+  const TriMesh body = test::makehuman_base_body();
   TriMesh moved = body;
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
   moved.V = (body.V * R.transpose()).rowwise() + Eigen::RowVector3d(3.0, -12.5, 40.0);
@@ -72,7 +72,7 @@ TEST(Spectrum, ParameterizationIndependenceReport) {
   };
   const Pair pairs[] = {
       {"icosphere(4) vs UV sphere 35x72", test::icosphere(4), test::uv_sphere(35, 72)},
-      {"torus 96x32 vs staggered torus 96x32", test::torus(96, 32, 2.0, 0.75), test::staggered_torus(96, 32, 2.0, 0.75)},
+      {"torus 96x32 vs staggered torus 96x32", test::torus(96, 32, 2.0, 0.75), test::torus(96, 32, 2.0, 0.75, true)},
   };
   for (const Pair& p : pairs) {
     const double mds = relative_difference(spectrum_of(p.a, Kind::MDS, 50).descriptor, spectrum_of(p.b, Kind::MDS, 50).descriptor);
@@ -127,7 +127,7 @@ TEST(Spectrum, EigenvectorsOnRequest) {
 }
 
 TEST(Spectrum, BatchMatchesSingleSolvesWithAndWithoutWarmStart) {
-  const TriMesh a = test::makehuman_body();
+  const TriMesh a = test::makehuman_base_body();
   const TriMesh b = test::makehuman_body_with({{"torso/torso-scale-horiz-incr.target", 0.8}});
   SpectrumOptions o;
   o.k = 40;

@@ -20,7 +20,10 @@ inline std::string makehuman_base_obj() { return shared_dir() + "/data/makehuman
 TriMesh icosphere(int subdivisions, double radius = 1.0);
 
 // A closed torus with major radius R, minor r, n_major x n_minor quads split into triangles.
-TriMesh torus(int n_major, int n_minor, double R, double r);
+// `staggered`: each ring is rotated by half a step from the one before and the quads are split
+// along alternating diagonals, a second meshing of the same surface (n_major must be even so
+// that the stagger closes up).
+TriMesh torus(int n_major, int n_minor, double R, double r, bool staggered = false);
 
 // An open square grid (n x n quads) in the z = 0 plane, side length 1: one boundary loop.
 TriMesh grid(int n);

@@ -44,12 +44,13 @@ TriMesh icosphere(int subdivisions, double radius) {
   return m;
 }
 
-TriMesh torus(int n_major, int n_minor, double R, double r) {
+TriMesh torus(int n_major, int n_minor, double R, double r, bool staggered) {
   TriMesh m;
   m.V.resize(n_major * n_minor, 3);
   for (int i = 0; i < n_major; ++i)
     for (int j = 0; j < n_minor; ++j) {
-      const double u = 2 * M_PI * i / n_major, w = 2 * M_PI * j / n_minor;
+      const double shift = staggered ? 0.5 * (i % 2) : 0.0;
+      const double u = 2 * M_PI * i / n_major, w = 2 * M_PI * (j + shift) / n_minor;
       m.V.row(i * n_minor + j) << (R + r * std::cos(w)) * std::cos(u), (R + r * std::cos(w)) * std::sin(u),
           r * std::sin(w);
     }
@@ -57,10 +58,15 @@ TriMesh torus(int n_major, int n_minor, double R, double r) {
   int k = 0;
   for (int i = 0; i < n_major; ++i)
     for (int j = 0; j < n_minor; ++j) {
-      const int a = i * n_minor + j, b = ((i + 1) % n_major) * n_minor + j;
-      const int c = ((i + 1) % n_major) * n_minor + (j + 1) % n_minor, d = i * n_minor + (j + 1) % n_minor;
-      m.F.row(k++) << a, b, c;
-      m.F.row(k++) << a, c, d;
+      const int i1 = (i + 1) % n_major, j1 = (j + 1) % n_minor;
+      const int a = i * n_minor + j, b = i1 * n_minor + j, c = i1 * n_minor + j1, d = i * n_minor + j1;
+      if (staggered && i % 2 == 0) {  // ring i+1 is shifted forward: a-b-d and b-c-d are the short way
+        m.F.row(k++) << a, b, d;
+        m.F.row(k++) << b, c, d;
+      } else {
+        m.F.row(k++) << a, b, c;
+        m.F.row(k++) << a, c, d;
+      }
     }
   return m;
 }
