@@ -18,8 +18,12 @@ jobs=$(nproc 2>/dev/null || echo 2)
 stages=${*:-asan tsan}
 supp=$src/scripts/sanitizers
 
-# Tests left out of the ASan run, with the reason (a regex for ctest -E).
+# Tests left out of the ASan run, with the reason (a regex for ctest -E). Not built in that tree
+# at all (CMakeLists.txt): the bindings and their SDK examples (the JVM, Mono and Rust hosts
+# would need the ASan runtime preloaded into a runtime that is not instrumented) and the install
+# test (its consumer project would need the sanitizer flags too).
 asan_skip=(
+  'abi\.guard'  # compares the Release library's full debug info with abi/; this build has line tables only
 )
 
 # The threaded tests (ctest -R) and the targets they need; the fixtures they require
