@@ -1,12 +1,15 @@
 #include "io/atomic_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/error.h"
@@ -45,6 +48,28 @@ void write_in_place(const std::string& path, std::string_view bytes) {
   if (!ok) throw IoError("cannot write '" + path + "': " + why);
 }
 
+// The temporary files a killed writer of `path` left behind ("<path>.partial-<pid>-<n>" of a
+// process that no longer runs) are removed, so that killing and resuming a long build leaves
+// nothing but its output. A live process's temporary file is never touched.
+void remove_stale_partials(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const std::string prefix = (slash == std::string::npos ? path : path.substr(slash + 1)) + ".partial-";
+  const std::string folder = folder_of(path);
+  DIR* dir = ::opendir(folder.c_str());
+  if (!dir) return;
+  while (const dirent* e = ::readdir(dir)) {
+    const std::string leaf = e->d_name;
+    if (leaf.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = leaf.substr(prefix.size());
+    const auto dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos || rest.find_first_not_of("0123456789-") != std::string::npos) continue;
+    const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+    if (pid <= 0 || pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    ::unlink((folder + "/" + leaf).c_str());
+  }
+  ::closedir(dir);
+}
+
 }  // namespace
 
 void check_can_create(const std::string& path) {
@@ -65,6 +90,7 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
     write_in_place(path, bytes);  // renaming over a device would replace the device
     return;
   }
+  remove_stale_partials(path);
   // Unique per process and call, so two threads writing different files never share one.
   static std::atomic<unsigned> counter{0};
   const std::string temp = path + ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
