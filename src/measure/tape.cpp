@@ -321,6 +321,18 @@ struct Body {
 };
 
 // Bounds of a region on this body: lo/hi per axis (infinite when unbounded).
+// The centroid `c` of `pts` and the eigen-decomposition of their scatter matrix: the
+// least-squares plane's normal is the first eigenvector (for the girth and its gradient alike).
+Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> scatter_eigen(const std::vector<Eigen::Vector3d>& pts,
+                                                             Eigen::Vector3d& c) {
+  c.setZero();
+  for (const auto& q : pts) c += q;
+  c /= static_cast<double>(pts.size());
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  for (const auto& q : pts) M += (q - c) * (q - c).transpose();
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M);
+}
+
 void region_bounds(const Body& b, const Region& reg, const Ref* lo_ref, const Ref* hi_ref, double lo[3], double hi[3]) {
   for (int a = 0; a < 3; ++a) {
     lo[a] = lo_ref[a].empty() ? -INFINITY : b.at(lo_ref[a])[a] + reg.lo[a].offset;
@@ -469,12 +481,8 @@ void carry_normal(const Body& b, const Definition& d, const ResolvedItem& r, con
     add(1, d2.cross(gm)), add(2, gm.cross(d1)), add(0, -(d2.cross(gm) + gm.cross(d1)));
   } else {
     // n: the scatter matrix's least eigenvector; dn = sum_k e_k (e_k^T dM n) / (l_0 - l_k).
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (const auto& q : pts) c += q;
-    c /= static_cast<double>(pts.size());
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-    for (const auto& q : pts) M += (q - c) * (q - c).transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
+    Eigen::Vector3d c;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es = scatter_eigen(pts, c);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Eigen::Vector3d q = pts[i] - c;
       Eigen::Vector3d g = Eigen::Vector3d::Zero();
@@ -521,12 +529,8 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGradie
     } else if (pts.size() == 3) {
       n = (pts[1] - pts[0]).cross(pts[2] - pts[0]);
     } else {  // least-squares plane of 4 or more points
-      Eigen::Vector3d c = Eigen::Vector3d::Zero();
-      for (const auto& q : pts) c += q;
-      c /= static_cast<double>(pts.size());
-      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-      for (const auto& q : pts) M += (q - c) * (q - c).transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
+      Eigen::Vector3d c;
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es = scatter_eigen(pts, c);
       n = es.eigenvectors().col(0) * scale * scale;
       if (es.eigenvalues()[1] < 1e-12 * scale * scale) n.setZero();  // collinear points
     }
