@@ -16,16 +16,7 @@ set(base_obj "${SHARED_DIR}/data/makehuman-hm08/base.obj")
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 
-# run(<expected exit code> args...): runs the tool, fails unless it exits with that code;
-# leaves stdout and stderr in `out` and `err`.
-function(run expected)
-  execute_process(COMMAND "${MANIKIN}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
-  if(NOT rc STREQUAL "${expected}")
-    message(FATAL_ERROR "manikin ${ARGN}: exit ${rc}, expected ${expected}\nstdout:\n${o}\nstderr:\n${e}")
-  endif()
-  set(out "${o}" PARENT_SCOPE)
-  set(err "${e}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/run_tool.cmake")
 
 # expect_match(<text> <regex> <what>)
 function(expect_match text regex what)
