@@ -56,6 +56,17 @@ void BM_MeasureProtocolAll(benchmark::State& state) {
 }
 BENCHMARK(BM_MeasureProtocolAll)->Unit(benchmark::kMillisecond);
 
+// The same items with their gradients (the posed ones carried back through the posing): what one
+// Gauss-Newton step of the protocol adjustment measures. BM_MeasureProtocolAll is its baseline.
+void BM_MeasureProtocolAllWithGradients(benchmark::State& state) {
+  const auto& tape = protocol_tape();
+  std::vector<int> all(tape.items().size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  std::vector<mnk::measure::ItemGradient> g;
+  for (auto _ : state) benchmark::DoNotOptimize(tape.measure_with_gradients(tmpl().mesh.V, all, g));
+}
+BENCHMARK(BM_MeasureProtocolAllWithGradients)->Unit(benchmark::kMillisecond);
+
 // The posing part of the call above alone: the skeleton once, then every mesh posture the
 // protocol table needs.
 void BM_PoseProtocolPostures(benchmark::State& state) {
@@ -64,9 +75,11 @@ void BM_PoseProtocolPostures(benchmark::State& state) {
   for (const auto& p : protocol_tape().item_mesh_postures())
     if (!p.empty() && std::find(postures.begin(), postures.end(), p) == postures.end()) postures.push_back(p);
   state.SetLabel(std::to_string(postures.size()) + " postures");
-  for (auto _ : state) benchmark::DoNotOptimize(poser->pose(tmpl().mesh.V, postures));
+  const bool derivatives = state.range(0) != 0;
+  for (auto _ : state) benchmark::DoNotOptimize(poser->pose(tmpl().mesh.V, postures, derivatives));
 }
-BENCHMARK(BM_PoseProtocolPostures)->Unit(benchmark::kMillisecond);
+// Arg 1: with each posture's derivative (what measure_with_gradients asks for).
+BENCHMARK(BM_PoseProtocolPostures)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // One kind: the items of that kind only.
 void BM_MeasureKind(benchmark::State& state) {

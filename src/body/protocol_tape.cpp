@@ -5,6 +5,7 @@
 #include "body/joint_points.h"
 #include "core/error.h"
 #include "pose/pose.h"
+#include "pose/pose_derivative.h"
 
 namespace mnk::body {
 
@@ -19,31 +20,65 @@ measure::PartLabels part_labels(const skeleton::BodyPartMap& parts) {
 
 namespace {
 
+// pose/pose_derivative.h as the tape's PoseGradient: exact for the bone rotations held fixed.
+class Gradient final : public measure::PoseGradient {
+ public:
+  Gradient(const pose::Poser& poser, pose::PosedBody posed)
+      : derivative_(poser, std::move(posed), pose::PoseOptions{}.skinning) {}
+  void pull_back(measure::VertexGradient& g) const override {
+    measure::VertexGradient rest;
+    std::vector<int32_t> vertex;
+    std::vector<Eigen::Vector3d> d;
+    derivative_.pull_back(g.vertices(), g.derivatives(), vertex, d);
+    for (std::size_t i = 0; i < vertex.size(); ++i) rest.add(vertex[i], d[i]);
+    g = std::move(rest);
+  }
+
+ private:
+  pose::PoseDerivative derivative_;
+};
+
 // The rig's poser as the tape's: the body's skeleton regressed once, then each posture's bone
-// motions, dual-quaternion skinning and the floor kept (pose::PoseOptions defaults).
+// motions, dual-quaternion skinning and the floor kept (pose::PoseOptions defaults). With a
+// reference body, each posture's bone rotations are those it takes on the reference.
 class RigPoser final : public measure::MeshPoser {
  public:
-  explicit RigPoser(const skeleton::BodyRig& rig)
+  explicit RigPoser(const skeleton::BodyRig& rig, const MatrixX3d* reference = nullptr)
       : poser_(rig, skeleton::JointRegressor(rig.rig,
                                              skeleton::parse_regressor_table(skeleton::builtin_regressor_text(),
                                                                              "src/skeleton/joint_regressor.txt"),
-                                             skeleton::kRigBodyVertices)) {}
+                                             skeleton::kRigBodyVertices)) {
+    if (reference) reference_ = *reference;
+  }
 
   void check_posture(const std::string& posture) const override { pose::find_posture(posture); }
 
-  std::vector<measure::PosedMesh> pose(const MatrixX3d& V, const std::vector<std::string>& postures) const override {
+  std::vector<measure::PosedMesh> pose(const MatrixX3d& V, const std::vector<std::string>& postures,
+                                       bool derivatives) const override {
     const pose::BodySkeleton rest = poser_.skeleton(V);
     std::vector<measure::PosedMesh> out;
     out.reserve(postures.size());
     for (const auto& name : postures) {
-      pose::PosedBody b = poser_.pose(V, rest, pose::find_posture(name));
-      out.push_back({std::move(b.V), b.seat_height});
+      pose::PosedBody b = reference_.rows() == 0
+                              ? poser_.pose(V, rest, pose::find_posture(name))
+                              : poser_.pose_with_rotations_of(V, poser_.pose(reference_, pose::find_posture(name)));
+      measure::PosedMesh m;
+      m.seat_height = b.seat_height;
+      m.seat_vertices = b.seat_vertices;
+      if (derivatives) {
+        m.V = b.V;
+        m.gradient = std::make_shared<const Gradient>(poser_, std::move(b));
+      } else {
+        m.V = std::move(b.V);
+      }
+      out.push_back(std::move(m));
     }
     return out;
   }
 
  private:
   pose::Poser poser_;
+  MatrixX3d reference_;  // empty: each body's own rotations
 };
 
 }  // namespace
@@ -52,12 +87,18 @@ std::shared_ptr<const measure::MeshPoser> protocol_poser(const skeleton::BodyRig
   return std::make_shared<const RigPoser>(rig);
 }
 
-measure::Tape protocol_tape(const Template& t, const skeleton::BodyRig& rig, measure::DensityModel density) {
+std::shared_ptr<const measure::MeshPoser> protocol_poser_with_rotations_of(const skeleton::BodyRig& rig,
+                                                                           const MatrixX3d& reference) {
+  return std::make_shared<const RigPoser>(rig, &reference);
+}
+
+measure::Tape protocol_tape(const Template& t, const skeleton::BodyRig& rig, measure::DensityModel density,
+                            std::shared_ptr<const measure::MeshPoser> poser) {
   if (static_cast<Eigen::Index>(rig.parts.vertex_part.size()) != t.mesh.V.rows())
     throw InvalidInputError("the rig labels " + std::to_string(rig.parts.vertex_part.size()) +
                             " vertices, the template has " + std::to_string(t.mesh.V.rows()));
   return measure::Tape(t.mesh.F, t.mesh.V.rows(), protocol_landmarks(t), measure::protocol_items(), density,
-                       part_labels(rig.parts), protocol_poser(rig));
+                       part_labels(rig.parts), poser ? std::move(poser) : protocol_poser(rig));
 }
 
 }  // namespace mnk::body

@@ -18,7 +18,15 @@ measure::PartLabels part_labels(const skeleton::BodyPartMap& parts);
 // tape's MeshPoser: each item is measured on the body posed into its protocol posture.
 std::shared_ptr<const measure::MeshPoser> protocol_poser(const skeleton::BodyRig& rig);
 
-// InvalidInputError when the rig's vertex count is not the template's.
-measure::Tape protocol_tape(const Template& t, const skeleton::BodyRig& rig, measure::DensityModel density = {});
+// The same, except that every body is posed with the bone rotations each posture gives on
+// `reference` (pose::Poser::pose_with_rotations_of): the map whose derivative the posed items'
+// gradients are exactly (pose/pose_derivative.h), for checking them against differences.
+std::shared_ptr<const measure::MeshPoser> protocol_poser_with_rotations_of(const skeleton::BodyRig& rig,
+                                                                           const MatrixX3d& reference);
+
+// InvalidInputError when the rig's vertex count is not the template's. poser: protocol_poser(rig)
+// when null.
+measure::Tape protocol_tape(const Template& t, const skeleton::BodyRig& rig, measure::DensityModel density = {},
+                            std::shared_ptr<const measure::MeshPoser> poser = nullptr);
 
 }  // namespace mnk::body

@@ -6,18 +6,33 @@
 // taken on.
 #pragma once
 
+#include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "measure/gradient.h"
 #include "mesh/tri_mesh.h"
 
 namespace mnk::measure {
+
+// The posing's derivative in the rest body (for the adjustment's Gauss-Newton): a gradient in
+// the posed vertices becomes one in the rest vertices. A poser says what it holds fixed.
+class PoseGradient {
+ public:
+  virtual ~PoseGradient() = default;
+  // Replaces g (d value / d posed vertices) by d value / d rest vertices (uncompressed).
+  virtual void pull_back(VertexGradient& g) const = 0;
+};
 
 struct PosedMesh {
   MatrixX3d V;  // the posed body, same topology and frame as the rest body
   // A seated posture's seat plane (the lowest point of the trunk and thighs); NaN otherwise.
   double seat_height = std::numeric_limits<double>::quiet_NaN();
+  std::vector<int32_t> seat_vertices;  // the vertices at the seat plane (ties within 1e-6)
+  // Set when pose() was asked for derivatives; valid while the poser lives.
+  std::shared_ptr<const PoseGradient> gradient;
 };
 
 class MeshPoser {
@@ -28,7 +43,10 @@ class MeshPoser {
   // The rest body V (template topology, the tape's frame) in each of `postures`, in order.
   // Throws an mnk::Error naming why when the body cannot be posed (e.g. a bone of zero length).
   // Must be safe to call from several threads at once.
-  virtual std::vector<PosedMesh> pose(const MatrixX3d& V, const std::vector<std::string>& postures) const = 0;
+  // With `derivatives`, each PosedMesh carries its PoseGradient (or none when the poser has no
+  // derivative for that posture: its items then have none either).
+  virtual std::vector<PosedMesh> pose(const MatrixX3d& V, const std::vector<std::string>& postures,
+                                      bool derivatives) const = 0;
 };
 
 }  // namespace mnk::measure

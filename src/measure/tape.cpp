@@ -258,6 +258,7 @@ struct Body {
   MatrixX3d L;  // landmark positions
   double floor = 0;
   double seat = NAN;  // the seat plane of a seated mesh posture
+  std::vector<int32_t> seat_vertices;  // the vertices at it (its derivative)
   std::vector<std::vector<int32_t>> buckets;  // horizontal-slice index, built on first use
   double bucket_y0 = 0, bucket_h = kBucket;
   SliceScratch scratch;
@@ -265,7 +266,8 @@ struct Body {
   // cervicale -> acromion -> olecranon -> wrist), and each is searched once per body.
   std::map<std::pair<int, int>, PathResult> paths;
 
-  Body(const MatrixX3d& V_, const detail::TapeImpl& t_, double seat_ = NAN) : V(V_), t(t_), seat(seat_) {
+  Body(const MatrixX3d& V_, const detail::TapeImpl& t_, double seat_ = NAN, std::vector<int32_t> seat_vertices_ = {})
+      : V(V_), t(t_), seat(seat_), seat_vertices(std::move(seat_vertices_)) {
     L.resize(static_cast<Eigen::Index>(t.landmarks.size()), 3);
     for (std::size_t i = 0; i < t.landmarks.size(); ++i) L.row(i) = landmark_position(t.landmarks[i], V).transpose();
     floor = V.col(1).minCoeff();
@@ -907,7 +909,13 @@ ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r, It
       if (std::isnan(b.seat))
         return fail(ItemStatus::PoseFailed, item.id + " is taken from the seat, and its posture '" + item.posture +
                                                 "' has no seat on this body");
-      if (grad) grad->available = false, grad->why = "taken from the seat, which the poser places";
+      if (g) {
+        if (b.seat_vertices.empty()) {
+          grad->available = false, grad->why = "taken from a seat whose vertices the poser did not give";
+        } else {
+          add_mean(b.seat_vertices, 1, -1.0, *g);
+        }
+      }
       return ok(y - b.seat);
     }
     case Kind::Distance: {
@@ -1087,7 +1095,7 @@ MeasureResult measure_items(const detail::TapeImpl& t, const MatrixX3d& V, const
       pose_error = "this tape has no poser";
     } else {
       try {
-        posed = t.poser->pose(V, names);
+        posed = t.poser->pose(V, names, gradients != nullptr);
         if (posed.size() != names.size()) throw InternalError("the poser returned the wrong number of meshes");
         for (const auto& m : posed)
           if (m.V.rows() != V.rows() || m.V.cols() != 3 || !m.V.allFinite())
@@ -1101,7 +1109,7 @@ MeasureResult measure_items(const detail::TapeImpl& t, const MatrixX3d& V, const
   std::vector<Body> bodies;
   bodies.reserve(posed.size() + 1);
   bodies.emplace_back(V, t);
-  for (const auto& m : posed) bodies.emplace_back(m.V, t, m.seat_height);
+  for (const auto& m : posed) bodies.emplace_back(m.V, t, m.seat_height, m.seat_vertices);
   for (std::size_t k = 0; k < items.size(); ++k) {
     const auto i = static_cast<std::size_t>(items[k]);
     const int p = t.item_posture[i];
@@ -1110,14 +1118,16 @@ MeasureResult measure_items(const detail::TapeImpl& t, const MatrixX3d& V, const
                                                         "' for " + t.items[i].id + ": " + pose_error);
       continue;
     }
-    Body& body = bodies[p < 0 ? 0 : static_cast<std::size_t>(slot[static_cast<std::size_t>(p)]) + 1];
-    // A posed item's derivative would go back through the posing, whose joints move with the
-    // body: not taken here (the caller differences the item).
-    ItemGradient* g = gradients && p < 0 ? &(*gradients)[k] : nullptr;
-    out.results[k] = evaluate(body, t.items[i], t.resolved[i], g);
-    if (gradients && p >= 0)
+    const std::size_t b = p < 0 ? 0 : static_cast<std::size_t>(slot[static_cast<std::size_t>(p)]) + 1;
+    // A posed item's derivative is taken on the posed body, then carried back to the rest body
+    // through the posing (mesh_poser.h PoseGradient).
+    const PoseGradient* pose_gradient = b == 0 ? nullptr : posed[b - 1].gradient.get();
+    ItemGradient* g = gradients && (b == 0 || pose_gradient) ? &(*gradients)[k] : nullptr;
+    out.results[k] = evaluate(bodies[b], t.items[i], t.resolved[i], g);
+    if (gradients && b > 0 && !pose_gradient)
       (*gradients)[k].why = "measured on the body posed into '" + t.mesh_postures[static_cast<std::size_t>(p)] +
-                            "': the derivative through the posing is not taken";
+                            "', whose poser gives no derivative";
+    if (g && g->available && pose_gradient) pose_gradient->pull_back(g->d);
   }
   return out;
 }

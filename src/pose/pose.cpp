@@ -104,13 +104,10 @@ std::vector<Eigen::Isometry3d> Poser::bone_motions(const BodySkeleton& s, const 
   }
 
   std::vector<Eigen::Matrix3d> D(n);
-  std::vector<Eigen::Vector3d> posed_head(n);
-  std::vector<Eigen::Isometry3d> motion(n);
   for (std::size_t b = 0; b < n; ++b) {
     const int p = rig.bones[b].parent;
     const Eigen::Vector3d h = s.head(rig, static_cast<int>(b));
     const Eigen::Matrix3d Dp = p < 0 ? Eigen::Matrix3d::Identity() : D[p];
-    posed_head[b] = p < 0 ? h : Eigen::Vector3d(D[p] * (h - s.head(rig, p)) + posed_head[p]);
     Eigen::Matrix3d Db = Dp;
     if (const PostureRule* r = rule[b]) {
       switch (r->kind) {
@@ -125,6 +122,19 @@ std::vector<Eigen::Isometry3d> Poser::bone_motions(const BodySkeleton& s, const 
       }
     }
     D[b] = Db * extra[b];
+  }
+  return place_bones(rig, s, D);
+}
+
+std::vector<Eigen::Isometry3d> place_bones(const skeleton::Rig& rig, const BodySkeleton& s,
+                                           const std::vector<Eigen::Matrix3d>& D) {
+  const std::size_t n = rig.bones.size();
+  std::vector<Eigen::Vector3d> posed_head(n);
+  std::vector<Eigen::Isometry3d> motion(n);
+  for (std::size_t b = 0; b < n; ++b) {
+    const int p = rig.bones[b].parent;
+    const Eigen::Vector3d h = s.head(rig, static_cast<int>(b));
+    posed_head[b] = p < 0 ? h : Eigen::Vector3d(D[p] * (h - s.head(rig, p)) + posed_head[p]);
     motion[b].linear() = D[b];
     motion[b].translation() = posed_head[b] - D[b] * h;
   }
@@ -150,6 +160,46 @@ PosedBody Poser::pose(const MatrixX3d& rest_V, const BodySkeleton& rest, const P
   out.posture = posture.name;
   out.rest = rest;
   out.bone_motions = bone_motions(out.rest, seated_posture(out.rest, posture, options.seat), rotations);
+  finish_pose(rest_V, posture.seat, options, out);
+  return out;
+}
+
+PosedBody Poser::pose_with_rotations_of(const MatrixX3d& rest_V, const PosedBody& like, const PoseOptions& options) const {
+  if (rest_V.rows() != regressor_.vertex_count())
+    throw InvalidInputError("pose: the body has " + std::to_string(rest_V.rows()) + " vertices, expected " +
+                            std::to_string(regressor_.vertex_count()) + " (template topology)");
+  if (!rest_V.allFinite()) throw InvalidInputError("pose: the body has a non-finite coordinate");
+  if (like.bone_motions.size() != rig_.rig.bones.size())
+    throw InvalidInputError("pose: the reference pose has " + std::to_string(like.bone_motions.size()) +
+                            " bone motions, the rig " + std::to_string(rig_.rig.bones.size()) + " bones");
+  PosedBody out;
+  out.posture = like.posture;
+  out.rest = skeleton(rest_V);
+  std::vector<Eigen::Matrix3d> D;
+  D.reserve(like.bone_motions.size());
+  for (const auto& T : like.bone_motions) D.push_back(T.linear());
+  out.bone_motions = place_bones(rig_.rig, out.rest, D);
+  finish_pose(rest_V, !std::isnan(like.seat_height), options, out);
+  return out;
+}
+
+namespace {
+
+// The vertices within 1e-6 of the lowest value of column 1 among those `take` accepts.
+template <class Take>
+std::vector<int32_t> lowest_vertices(const MatrixX3d& V, Take take, double& lowest) {
+  lowest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index v = 0; v < V.rows(); ++v)
+    if (take(v)) lowest = std::min(lowest, V(v, 1));
+  std::vector<int32_t> out;
+  for (Eigen::Index v = 0; v < V.rows(); ++v)
+    if (take(v) && V(v, 1) <= lowest + 1e-6) out.push_back(static_cast<int32_t>(v));
+  return out;
+}
+
+}  // namespace
+
+void Poser::finish_pose(const MatrixX3d& rest_V, bool seated, const PoseOptions& options, PosedBody& out) const {
   out.vertex_transforms = blend_transforms(rig_.weights, out.bone_motions, options.skinning);
   out.V = apply_transforms(out.vertex_transforms, rest_V);
   // Posed joints: a bone's tail moves with the bone, its head with the bone too (the same point
@@ -168,22 +218,24 @@ PosedBody Poser::pose(const MatrixX3d& rest_V, const BodySkeleton& rest, const P
     if (!options.h_point->allFinite()) throw InvalidInputError("pose: the H-point placement is not finite");
     out.shift = *options.h_point - pose::h_point(rig, out.joints);
   } else if (options.keep_floor) {
-    out.shift.y() = rest_V.col(1).minCoeff() - out.V.col(1).minCoeff();
+    const auto every = [](Eigen::Index) { return true; };
+    double rest_floor = 0, posed_floor = 0;
+    out.floor_rest_vertices = lowest_vertices(rest_V, every, rest_floor);
+    out.floor_posed_vertices = lowest_vertices(out.V, every, posed_floor);
+    out.floor_kept = true;
+    out.shift.y() = rest_floor - posed_floor;
   }
   out.V.rowwise() += out.shift.transpose();
   out.joints.rowwise() += out.shift.transpose();
   for (auto& M : out.vertex_transforms) M.col(3) += out.shift;
   for (auto& T : out.bone_motions) T.pretranslate(out.shift);
-  if (posture.seat) {
-    double seat = std::numeric_limits<double>::infinity();
-    for (Eigen::Index v = 0; v < out.V.rows(); ++v) {
+  if (seated) {
+    const auto trunk_or_thigh = [&](Eigen::Index v) {
       const auto part = rig_.parts.vertex_part[static_cast<std::size_t>(v)];
-      if (part == skeleton::BodyPart::Torso || part == skeleton::BodyPart::ThighL || part == skeleton::BodyPart::ThighR)
-        seat = std::min(seat, out.V(v, 1));
-    }
-    out.seat_height = seat;
+      return part == skeleton::BodyPart::Torso || part == skeleton::BodyPart::ThighL || part == skeleton::BodyPart::ThighR;
+    };
+    out.seat_vertices = lowest_vertices(out.V, trunk_or_thigh, out.seat_height);
   }
-  return out;
 }
 
 PosedBody Poser::pose(const MatrixX3d& rest_V, std::string_view posture, const std::vector<JointRotation>& rotations,

@@ -60,6 +60,11 @@ struct PosedBody {
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // the move of keep_floor or h_point placement
   // Seated postures: the seat plane height, the lowest posed point of the trunk and thighs.
   double seat_height = std::numeric_limits<double>::quiet_NaN();
+  // The vertices that set the placement and the seat (several when tied within 1e-6, as mirror
+  // pairs are), for the posing's derivative (pose_derivative.h): keep_floor's lowest rest and
+  // lowest posed vertex (before the shift), and the seat's lowest vertex.
+  std::vector<int32_t> floor_rest_vertices, floor_posed_vertices, seat_vertices;
+  bool floor_kept = false;  // keep_floor placed the body (not h_point, not unplaced)
 };
 
 class Poser {
@@ -85,6 +90,11 @@ class Poser {
   std::vector<Eigen::Isometry3d> bone_motions(const BodySkeleton& s, const Posture& posture,
                                               const std::vector<JointRotation>& rotations) const;
 
+  // The same bone rotations on another rest body: each bone keeps `like`'s rotation and follows
+  // this body's joints (the map whose derivative pose_derivative.h takes), then skinning and
+  // the placement of `options`. InvalidInputError as pose().
+  PosedBody pose_with_rotations_of(const MatrixX3d& rest_V, const PosedBody& like, const PoseOptions& options = {}) const;
+
   // Poses a rest body. InvalidInputError when V is not #13,380 by 3 or not finite;
   // NotFoundError for an unknown posture, bone or joint.
   PosedBody pose(const MatrixX3d& rest_V, const Posture& posture, const std::vector<JointRotation>& rotations = {},
@@ -97,9 +107,17 @@ class Poser {
                  const std::vector<JointRotation>& rotations = {}, const PoseOptions& options = {}) const;
 
  private:
+  // Skinning, posed joints, placement and seat of a body whose bone motions are set.
+  void finish_pose(const MatrixX3d& rest_V, bool seated, const PoseOptions& options, PosedBody& out) const;
+
   skeleton::BodyRig rig_;
   skeleton::JointRegressor regressor_;
 };
+
+// Each bone's rest -> posed rigid motion from its rotation D[b] (world frame): a bone's head
+// stays on its parent as the parent carries it, the root's head stays in place.
+std::vector<Eigen::Isometry3d> place_bones(const skeleton::Rig& rig, const BodySkeleton& s,
+                                           const std::vector<Eigen::Matrix3d>& D);
 
 // The rest body back from a posed one (the inverse of each vertex's transform).
 MatrixX3d unpose(const PosedBody& posed);

@@ -59,6 +59,38 @@ std::vector<Affine34> blend_transforms(const skeleton::SkinWeights& weights, con
   return M;
 }
 
+TranslationBlend::TranslationBlend(const skeleton::SkinWeights& weights, const std::vector<Eigen::Isometry3d>& bones,
+                                   Skinning method)
+    : weights_(weights), method_(method) {
+  if (method == Skinning::DualQuaternion) {
+    rotations_.reserve(bones.size());
+    for (const auto& T : bones) rotations_.push_back(to_dual(T).real);
+  }
+}
+
+void TranslationBlend::add_transposed(std::size_t v, const Eigen::Vector3d& g, std::vector<Eigen::Vector3d>& out) const {
+  if (method_ == Skinning::LinearBlend) {
+    for (const auto* i = weights_.begin(v); i != weights_.end(v); ++i) out[static_cast<std::size_t>(i->bone)] += i->weight * g;
+    return;
+  }
+  // The blend's signed weights and real part, exactly as blend_transforms forms them.
+  const Eigen::Quaterniond& pivot = rotations_[static_cast<std::size_t>(weights_.begin(v)->bone)];
+  Eigen::Vector4d real = Eigen::Vector4d::Zero();
+  for (const auto* i = weights_.begin(v); i != weights_.end(v); ++i) {
+    const Eigen::Quaterniond& r = rotations_[static_cast<std::size_t>(i->bone)];
+    real += (r.coeffs().dot(pivot.coeffs()) < 0 ? -i->weight : i->weight) * r.coeffs();
+  }
+  const Eigen::Quaterniond conj_real(real(3), -real(0), -real(1), -real(2));
+  const double norm2 = real.squaredNorm();
+  for (const auto* i = weights_.begin(v); i != weights_.end(v); ++i) {
+    const Eigen::Quaterniond& r = rotations_[static_cast<std::size_t>(i->bone)];
+    const double s = (r.coeffs().dot(pivot.coeffs()) < 0 ? -i->weight : i->weight) / norm2;
+    const Eigen::Quaterniond q = r * conj_real;
+    // T^T g = s (w g + u x g): the transpose of (w I - [u]x).
+    out[static_cast<std::size_t>(i->bone)] += s * (q.w() * g + q.vec().cross(g));
+  }
+}
+
 MatrixX3d apply_transforms(const std::vector<Affine34>& M, const MatrixX3d& V) {
   if (static_cast<Eigen::Index>(M.size()) != V.rows())
     throw InvalidInputError("skinning: " + std::to_string(M.size()) + " transforms for " + std::to_string(V.rows()) +

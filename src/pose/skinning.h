@@ -22,6 +22,24 @@ using Affine34 = Eigen::Matrix<double, 3, 4>;
 std::vector<Affine34> blend_transforms(const skeleton::SkinWeights& weights, const std::vector<Eigen::Isometry3d>& bones,
                                        Skinning method);
 
+// For fixed bone rotations, a vertex's blended translation (the last column of its M_v) is
+// linear in the bones' translations: t_v = sum_b T_vb t_b. The posing's derivative
+// (pose_derivative.h) needs the transposed map. LBS: T_vb = w_vb I. DQS: with r the blend's
+// real part before normalising and q_b = r_b conj(r) = (w, u), T_vb = s_b (w I - [u]x) / |r|^2,
+// s_b the signed weight the blend gives bone b (q and -q are one rotation). Either way the T_vb
+// of a vertex sum to I, so a translation of every bone moves every vertex alike.
+class TranslationBlend {
+ public:
+  TranslationBlend(const skeleton::SkinWeights& weights, const std::vector<Eigen::Isometry3d>& bones, Skinning method);
+  // out[b] += T_vb^T g for every bone b weighing vertex v (out has one entry per bone).
+  void add_transposed(std::size_t v, const Eigen::Vector3d& g, std::vector<Eigen::Vector3d>& out) const;
+
+ private:
+  const skeleton::SkinWeights& weights_;
+  Skinning method_;
+  std::vector<Eigen::Quaterniond> rotations_;  // per bone, as the DQS blend takes them
+};
+
 // M_v [V_v; 1] for every vertex; InvalidInputError when the counts differ.
 MatrixX3d apply_transforms(const std::vector<Affine34>& M, const MatrixX3d& V);
 // The inverse map: V_v = M_v^-1 (P_v - t_v). InvalidInputError when the counts differ;

@@ -269,7 +269,7 @@ TEST_F(Template, ThesisIdsAreAliasesOfTheSameMeasurement) {
   // An alias whose definition the protocol keeps is the thesis item's value exactly, the thesis
   // item taken on the body posed as the protocol item is (standing, arms hanging).
   const Tape thesis(t().mesh.F, t().mesh.V.rows(), t().landmarks);
-  const auto standing = mnk::body::protocol_poser(rig())->pose(t().mesh.V, {"standing"});
+  const auto standing = mnk::body::protocol_poser(rig())->pose(t().mesh.V, {"standing"}, false);
   const auto a = tape().measure(t().mesh.V, {tape().find_item("chest_circumference")});
   const auto b = thesis.measure(standing[0].V, {thesis.find_item("chest_circumference")});
   EXPECT_EQ(a.results[0].value, b.results[0].value);

@@ -1,0 +1,138 @@
+// The posing's derivative (pose/pose_derivative.h) against central differences of the map it
+// differentiates: the rest body posed with the reference pose's bone rotations held
+// (Poser::pose_with_rotations_of), for every built-in posture and both skinnings, along smooth
+// displacement fields, for a random sparse linear functional of the posed vertices and for a
+// seated posture's seat height.
+#include "pose/pose_derivative.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "body/template.h"
+#include "core/error.h"
+#include "support/test_data.h"
+
+namespace mnk::pose {
+namespace {
+
+struct Fixture {
+  body::Template t = body::load_template_geometry(test::shared_dir());
+  Poser poser{test::shared_dir()};
+};
+const Fixture& fx() {
+  static const Fixture f;
+  return f;
+}
+
+// Per axis a sum of plane waves of 250-700 mm wavelength: the kind of change the adjustment makes.
+MatrixX3d smooth_field(const MatrixX3d& V, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1), len(250, 700), ph(0, 2 * M_PI);
+  MatrixX3d D = MatrixX3d::Zero(V.rows(), 3);
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d w(u(rng), u(rng), u(rng));
+      w *= 2 * M_PI / (len(rng) * w.norm());
+      const double amp = u(rng), phase = ph(rng);
+      for (Eigen::Index v = 0; v < V.rows(); ++v) D(v, a) += amp * std::sin(w.dot(V.row(v).transpose()) + phase);
+    }
+  return D;
+}
+
+struct Functional {
+  std::vector<int32_t> vertex;
+  std::vector<Eigen::Vector3d> d;
+  double of(const MatrixX3d& P) const {
+    double s = 0;
+    for (std::size_t i = 0; i < vertex.size(); ++i) s += d[i].dot(P.row(vertex[i]).transpose());
+    return s;
+  }
+};
+
+Functional random_functional(Eigen::Index n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int32_t> pick(0, static_cast<int32_t>(n - 1));
+  std::uniform_real_distribution<double> u(-1, 1);
+  Functional f;
+  for (int i = 0; i < 300; ++i) f.vertex.push_back(pick(rng)), f.d.emplace_back(u(rng), u(rng), u(rng));
+  return f;
+}
+
+double directional(const std::vector<int32_t>& vertex, const std::vector<Eigen::Vector3d>& d, const MatrixX3d& D) {
+  double s = 0;
+  for (std::size_t i = 0; i < vertex.size(); ++i) s += d[i].dot(D.row(vertex[i]).transpose());
+  return s;
+}
+
+TEST(PoseDerivative, MatchesCentralDifferencesWithTheRotationsHeld) {
+  const MatrixX3d& V = fx().t.mesh.V;
+  const double h = 0.01;  // mm: the map is affine between changes of the lowest vertex
+  int checked = 0;
+  for (const auto& posture : builtin_postures())
+    for (Skinning s : {Skinning::LinearBlend, Skinning::DualQuaternion}) {
+      PoseOptions o;
+      o.skinning = s;
+      const PosedBody ref = fx().poser.pose(V, posture, {}, o);
+      const PoseDerivative derivative(fx().poser, ref, s);
+      const Functional f = random_functional(V.rows(), 5u + static_cast<unsigned>(checked));
+      std::vector<int32_t> rv;
+      std::vector<Eigen::Vector3d> rd;
+      derivative.pull_back(f.vertex, f.d, rv, rd);
+      for (unsigned field = 0; field < 2; ++field) {
+        const MatrixX3d D = smooth_field(V, 31u + field);
+        const PosedBody plus = fx().poser.pose_with_rotations_of(V + h * D, ref, o);
+        const PosedBody minus = fx().poser.pose_with_rotations_of(V - h * D, ref, o);
+        const double numeric = (f.of(plus.V) - f.of(minus.V)) / (2 * h);
+        const double analytic = directional(rv, rd, D);
+        EXPECT_NEAR(analytic, numeric, 1e-6 * (1 + std::abs(numeric))) << posture.name << " skinning " << int(s);
+        if (posture.seat) {
+          std::vector<int32_t> sv;
+          std::vector<Eigen::Vector3d> sd;
+          std::vector<Eigen::Vector3d> up(ref.seat_vertices.size(),
+                                          Eigen::Vector3d(0, 1.0 / static_cast<double>(ref.seat_vertices.size()), 0));
+          derivative.pull_back(ref.seat_vertices, up, sv, sd);
+          EXPECT_NEAR(directional(sv, sd, D), (plus.seat_height - minus.seat_height) / (2 * h), 1e-6)
+              << posture.name << " seat height";
+        }
+        ++checked;
+      }
+      // With no displacement the held rotations give the pose itself.
+      EXPECT_LE((fx().poser.pose_with_rotations_of(V, ref, o).V - ref.V).cwiseAbs().maxCoeff(), 1e-9) << posture.name;
+    }
+  EXPECT_GE(checked, 20);
+}
+
+TEST(PoseDerivative, TranslatingTheBodyTranslatesEveryPosedVertex) {
+  // A rigid horizontal shift of the rest body moves every posed vertex by the same shift (the
+  // blend's translation terms sum to the identity, the joints follow the body): the derivative of
+  // any posed vertex's x along a unit x shift is 1.
+  const MatrixX3d& V = fx().t.mesh.V;
+  const PosedBody ref = fx().poser.pose(V, "seated");
+  const PoseDerivative derivative(fx().poser, ref, Skinning::DualQuaternion);
+  for (int32_t v : {0, 4000, 9000, 13000}) {
+    std::vector<int32_t> rv;
+    std::vector<Eigen::Vector3d> rd;
+    derivative.pull_back({v}, {Eigen::Vector3d::UnitX()}, rv, rd);
+    MatrixX3d shift = MatrixX3d::Zero(V.rows(), 3);
+    shift.col(0).setOnes();
+    EXPECT_NEAR(directional(rv, rd, shift), 1.0, 1e-9) << v;
+  }
+}
+
+TEST(PoseDerivative, RefusesAPoseItCannotDifferentiate) {
+  const MatrixX3d& V = fx().t.mesh.V;
+  PoseOptions at_h_point;
+  at_h_point.h_point = Eigen::Vector3d(0, 500, 100);
+  EXPECT_THROW(PoseDerivative(fx().poser, fx().poser.pose(V, "seated", {}, at_h_point), Skinning::DualQuaternion),
+               InvalidInputError);
+  PosedBody truncated = fx().poser.pose(V, "standing");
+  truncated.bone_motions.pop_back();
+  EXPECT_THROW(PoseDerivative(fx().poser, truncated, Skinning::DualQuaternion), InvalidInputError);
+  EXPECT_THROW(fx().poser.pose_with_rotations_of(V, truncated), InvalidInputError);
+  EXPECT_THROW(fx().poser.pose_with_rotations_of(V.topRows(10), fx().poser.pose(V, "standing")), InvalidInputError);
+}
+
+}  // namespace
+}  // namespace mnk::pose
