@@ -23,6 +23,13 @@ constexpr double kHardSigma = 1e-2;
 constexpr double kConflictCorrelation = 0.9;
 constexpr int kLineSearchHalvings = 4;
 constexpr int kMaxRefreshes = 2;
+// When a step fails its line search and no row can be refreshed (the rows are analytic, but a
+// posed item's is exact only for the bone rotations held, a path's only for its route held),
+// the constraints are softened (Levenberg-Marquardt, mu x tolerance^2 on the dual diagonal) by
+// these factors in turn, a shorter step along a direction the approximate Jacobian gets right;
+// a step that succeeds lowers the damping again.
+constexpr double kFirstDamping = 0.1, kDampingGrowth = 10.0;
+constexpr int kMaxDampingLevels = 4;
 
 std::string fmt(double v) { return io::format_double(std::round(v * 100) / 100); }
 
@@ -250,6 +257,8 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
   bool soft = false;
   for (const Active& ac : active) soft = soft || !ac.hard;
   double last_gain = 1.0;  // relative merit decrease of the last step
+  double damping = 0;      // mu of the current step (0: the exact linearized constraints)
+  int damping_level = 0;
   for (int it = 0; it < request.max_iterations && na > 0; ++it) {
     // Hard constraints within tolerance; soft ones pulled until a step gains little.
     if (done(m) && (!soft || (it > 0 && last_gain < 1e-3))) break;
@@ -262,7 +271,7 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
       A.diagonal() += sigma2 + mu * scale.cwiseProduct(scale);
       return Eigen::VectorXd(A.ldlt().solve(rhs));
     };
-    Eigen::VectorXd y = solve(0.0);
+    Eigen::VectorXd y = solve(damping);
     Eigen::VectorXd c_new = JW.transpose() * y;
     // Bound the change: when the exact step needs more energy than allowed, soften every
     // constraint alike (mu x its tolerance^2) until the step fits, so that the misses are the
@@ -304,7 +313,13 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
       // describes this body: take it afresh here, once per kMaxRefreshes, and try again. With
       // analytic gradients only the differenced rows can be stale.
       const bool stale = std::find(exact.begin(), exact.end(), 0) != exact.end();
-      if (refreshes >= kMaxRefreshes || !stale) break;
+      if (refreshes >= kMaxRefreshes || !stale) {
+        if (damping_level == kMaxDampingLevels) break;
+        ++damping_level;
+        damping = damping > 0 ? damping * kDampingGrowth : kFirstDamping;
+        --it;
+        continue;
+      }
       ++refreshes;
       std::vector<int> rest;
       std::vector<ItemValue> m0;
@@ -317,6 +332,7 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
       continue;
     }
     last_gain = (f0 - merit(m_try)) / std::max(f0, 1e-300);
+    if (damping > 0) damping = damping_level = 0;  // back to the exact constraints once a step succeeds
     const Eigen::VectorXd dc = t * step;
     // Broyden's update: the Jacobian along the step becomes what the tape just saw; the rows
     // with an analytic gradient on the new body take it instead.

@@ -792,7 +792,7 @@ ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r, Ite
                   ": the shortest section sits on a jump of the length in the plane's angle";
     if (grad) path_gradient(b, ia, ib, pr, grad->d);
   }
-  if (grad) grad->available = grad->why.empty();
+  if (grad) grad->available = true, grad->approximate = !grad->why.empty();
   return ok(total);
 }
 

@@ -56,8 +56,13 @@ struct ItemResult {
 // highest-separate girth whose level no single vertex sets. Callers difference those.
 struct ItemGradient {
   bool available = false;
+  // The value has no derivative here, and d is that of the value with the tape's discrete
+  // choice held (a section path whose shortest plane sits on a jump of its length: the length
+  // of the route found, in its plane). Good enough for a Gauss-Newton step, which measures
+  // again; `why` says which choice.
+  bool approximate = false;
   VertexGradient d;  // compressed (sorted by vertex, repeated vertices summed)
-  std::string why;
+  std::string why;   // why none, or why approximate
 };
 
 struct MeasureResult {

@@ -20,7 +20,7 @@ using namespace mnk::adjust;
 using mnk::test::adjust_fixture;
 
 // docs/adjustment.md, "Each item alone": reached on this machine's build of the tape and basis.
-constexpr int kRecordedReached = 37;
+constexpr int kRecordedReached = 38;  // 37 before the approximate path gradients and the damping
 
 bool shares_segment(const std::string& a, const std::string& b) {
   static const std::map<std::string, std::set<int>> segments = {

@@ -78,7 +78,7 @@ std::vector<Check> check_all(const Tape& tape, const MatrixX3d& V, int fields, d
       // The values are those of measure().
       EXPECT_EQ(r0.results[k].value, plain.results[k].value) << id;
       if (r0.results[k].status != ItemStatus::Ok) continue;
-      if (!g[k].available) {
+      if (!g[k].available || g[k].approximate) {
         if (none && f == 0) none->push_back(id + " (" + g[k].why + ")");
         continue;
       }
