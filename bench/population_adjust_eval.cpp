@@ -5,7 +5,7 @@
 // people within the item's ISO 20685 limit (1 kg for weight) and the mean absolute error,
 // before and after the adjustment; per person the adjustment's time, steps and outcome.
 //
-// usage: population_adjust_eval [N [THREADS [OUT.md [EIGENFUNCTIONS [STEPS [MAX_ENERGY [TOLERANCE]]]]]]]
+// usage: population_adjust_eval [N [THREADS [OUT.md [EIGENFUNCTIONS [STEPS [MAX_ENERGY [TOLERANCE [CONTACT_MM]]]]]]]]
 // (default 20 people, 2 threads, ProtocolAdjustmentOptions' defaults for the rest)
 #include <algorithm>
 #include <atomic>
@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
   if (argc > 5) options.max_iterations = std::atoi(argv[5]);
   if (argc > 6) options.adjuster.max_energy = std::atof(argv[6]);
   if (argc > 7) options.tolerance_fraction = std::atof(argv[7]);
+  if (argc > 8) options.basis.contact_radius = std::atof(argv[8]);
   const population::ProtocolAdjustment adjustment(shared, options);
   const double setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 
@@ -118,6 +119,7 @@ int main(int argc, char** argv) {
           r.after.push_back(rep.after);
         }
         if (!a.result.problems.empty()) r.problem = a.result.problems.front();
+        if (r.crossings) r.problem += " | " + a.result.problems.back();
         r.done = true;
       } catch (const Error& e) {
         r.problem = e.what();
@@ -133,19 +135,19 @@ int main(int argc, char** argv) {
   for (int t = 0; t < threads; ++t) pool.emplace_back(work);
   for (auto& t : pool) t.join();
 
-  std::size_t done = 0, reached = 0;
+  std::size_t done = 0, reached = 0, crossed = 0;
   std::vector<double> seconds;
   for (const auto& r : results)
-    if (r.done) ++done, reached += r.reached, seconds.push_back(r.seconds);
+    if (r.done) ++done, reached += r.reached, crossed += r.crossings > 0, seconds.push_back(r.seconds);
   std::sort(seconds.begin(), seconds.end());
   std::FILE* out = std::fopen(out_path.c_str(), "w");
   if (!out) return std::perror(out_path.c_str()), 1;
   std::fprintf(out, "# Protocol adjustment of population bodies (%zu train people)\n\n", people.size());
-  std::fprintf(out, "`build/bench/population_adjust_eval %zu %d %s %d %d %g %g`: adjusted %zu, reached (every item within 0.25 ISO, "
-                    "no crossing) %zu; adjustment wall time per body median %.2f s, max %.2f s (%d threads); setup %.1f s; "
+  std::fprintf(out, "`build/bench/population_adjust_eval %zu %d %s %d %d %g %g %g`: adjusted %zu, reached (every item within 0.25 ISO, "
+                    "no crossing) %zu, crossed itself (the population keeps the fitted body) %zu; adjustment wall time per body median %.2f s, max %.2f s (%d threads); setup %.1f s; "
                     "total %.0f s.\n\n",
                n_people, threads, out_path.c_str(), options.basis.eigenfunctions, options.max_iterations,
-               options.adjuster.max_energy, options.tolerance_fraction, done, reached, seconds.empty() ? NAN : seconds[seconds.size() / 2],
+               options.adjuster.max_energy, options.tolerance_fraction, options.basis.contact_radius, done, reached, crossed, seconds.empty() ? NAN : seconds[seconds.size() / 2],
                seconds.empty() ? NAN : seconds.back(), threads, setup_seconds,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   std::fprintf(out, "| item | ISO limit | within ISO before | after | MAE before | after |\n|---|---:|---:|---:|---:|---:|\n");
@@ -168,7 +170,7 @@ int main(int argc, char** argv) {
   std::fprintf(out, "\nItems within ISO for >= 95%% of the people: %zu of %zu before, %zu after.\n", items_95_before,
                ids.size(), items_95_after);
   std::fclose(out);
-  std::printf("adjusted %zu of %zu, reached %zu; items >= 95%% within ISO: before %zu, after %zu of %zu; table in %s\n",
-              done, people.size(), reached, items_95_before, items_95_after, ids.size(), out_path.c_str());
+  std::printf("adjusted %zu of %zu, reached %zu, crossed %zu; items >= 95%% within ISO: before %zu, after %zu of %zu; table in %s\n",
+              done, people.size(), reached, crossed, items_95_before, items_95_after, ids.size(), out_path.c_str());
   return 0;
 }

@@ -23,7 +23,7 @@ extern "C" {
 #define MNK_SPLIT_TRAIN 1
 #define MNK_SPLIT_TEST  2
 
-#define MNK_POPULATION_OPTIONS_VERSION 1
+#define MNK_POPULATION_OPTIONS_VERSION 2
 typedef struct mnk_population_options {
   uint32_t version;              /* MNK_POPULATION_OPTIONS_VERSION */
   int split;                     /* MNK_SPLIT_*; default MNK_SPLIT_ALL */
@@ -35,8 +35,14 @@ typedef struct mnk_population_options {
   mnk_progress_cb progress;      /* optional; called on the calling thread after each subject
                                     (stage "population"); non-zero return stops the build */
   void *payload;                 /* passed to progress */
+  /* version >= 2: */
+  int adjust;                    /* non-zero: after its fit, each body is adjusted onto every ANSUR II
+                                    value of its person that the protocol tape takes (each item in
+                                    its ANSUR II posture; docs/population.md); a body the change would
+                                    make cross itself stays as fitted. Default 0. A file is resumed
+                                    only by a build with the same setting. */
 } mnk_population_options;
-#define MNK_POPULATION_OPTIONS_INIT { MNK_POPULATION_OPTIONS_VERSION, MNK_SPLIT_ALL, 0, 2, 1, 0.0, NULL, NULL }
+#define MNK_POPULATION_OPTIONS_INIT { MNK_POPULATION_OPTIONS_VERSION, MNK_SPLIT_ALL, 0, 2, 1, 0.0, NULL, NULL, 0 }
 MNK_API int mnk_population_options_init(mnk_population_options *opts, uint32_t version);
 
 /* The body density (kg per litre) the build uses for women (male = 0) or men (male != 0) when

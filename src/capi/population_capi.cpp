@@ -1,7 +1,9 @@
 // C API of the population build (include/manikin/population.h).
 #include "manikin/population.h"
 
+#include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "capi/guard.h"
@@ -18,7 +20,15 @@
 using mnk::capi::guard;
 using mnk::capi::require;
 
-MNK_CAPI_DEFINE_INIT(mnk_population_options, MNK_POPULATION_OPTIONS, opts)
+namespace {
+// The size of version 1 of mnk_population_options (before `adjust`).
+constexpr std::size_t kOptionsV1Size = offsetof(mnk_population_options, adjust);
+}  // namespace
+
+int mnk_population_options_init(mnk_population_options* opts, uint32_t version) {
+  return mnk::capi::init_struct(__func__, opts, "opts", version, MNK_POPULATION_OPTIONS_VERSION, "mnk_population_options",
+                                mnk_population_options MNK_POPULATION_OPTIONS_INIT, {kOptionsV1Size});
+}
 
 double mnk_population_default_density(int male) {
   return male ? mnk::population::kDefaultDensityMale : mnk::population::kDefaultDensityFemale;
@@ -29,8 +39,9 @@ int mnk_population_build(mnk_population_summary* out, const char* shared_dir, co
   return guard(__func__, [&] {
     require(shared_dir, "shared_dir");
     require(output_path, "output_path");
-    const mnk_population_options o = mnk::capi::options_or_defaults(options, MNK_POPULATION_OPTIONS_VERSION,
-                                                             "mnk_population_options", mnk_population_options MNK_POPULATION_OPTIONS_INIT);
+    const mnk_population_options o = mnk::capi::options_or_defaults(
+        options, MNK_POPULATION_OPTIONS_VERSION, "mnk_population_options", mnk_population_options MNK_POPULATION_OPTIONS_INIT,
+        {kOptionsV1Size});
     if (o.split != MNK_SPLIT_ALL && o.split != MNK_SPLIT_TRAIN && o.split != MNK_SPLIT_TEST)
       throw mnk::InvalidInputError("split " + std::to_string(o.split) + " is not an MNK_SPLIT_* value");
     if (o.threads < 1 || o.threads > 64)
@@ -60,6 +71,10 @@ int mnk_population_build(mnk_population_summary* out, const char* shared_dir, co
       b.progress = [&](std::size_t done, std::size_t total) { return o.progress("population", done, total, o.payload) == 0; };
     const mnk::population::TapeMeasure tape_female(b.shared_dir, density_female), tape_male(b.shared_dir, density_male);
     const mnk::makehuman::BodyModel model(b.shared_dir + "/data/makehuman-hm08", mnk::makehuman::fitting_modifiers());
+    if (o.adjust) {
+      b.adjustment = std::make_shared<const mnk::population::ProtocolAdjustment>(b.shared_dir);
+      b.description += "; then adjusted onto every protocol item of the person (population/protocol_adjustment.h)";
+    }
     const auto s = mnk::population::build_population(b, model, tape_female, tape_male);
     if (out) *out = mnk_population_summary{s.total, s.skipped, s.fitted, s.seconds};
     // Subjects left out (total - skipped - fitted) are listed beside the output.
@@ -97,11 +112,10 @@ int mnk_population_from_scans(mnk_population_summary* out, const char* shared_di
     require(scans_dir, "scans_dir");
     require(people_csv, "people_csv");
     require(output_path, "output_path");
-    mnk_population_options o = MNK_POPULATION_OPTIONS_INIT;
-    if (options) {
-      mnk::capi::check_struct_version(options->version, MNK_POPULATION_OPTIONS_VERSION, "mnk_population_options");
-      o = *options;
-    }
+    const mnk_population_options o = mnk::capi::options_or_defaults(
+        options, MNK_POPULATION_OPTIONS_VERSION, "mnk_population_options", mnk_population_options MNK_POPULATION_OPTIONS_INIT,
+        {kOptionsV1Size});
+    if (o.adjust) throw mnk::InvalidInputError("adjust: scans are fitted to their own surface, not adjusted to a survey");
     if (o.threads < 1 || o.threads > 64)
       throw mnk::InvalidInputError("threads " + std::to_string(o.threads) + " is not in 1..64");
     if (!std::filesystem::is_directory(scans_dir))

@@ -1,4 +1,4 @@
-// manikin population --shared DIR -o FILE [--split train|test|all] [--limit N] [--threads N]
+// manikin population --shared DIR -o FILE [--split train|test|all] [--limit N] [--threads N] [--adjust]
 //                    [--restart] [--density KG_PER_L] [--report PREFIX]
 // manikin population --scans DIR --people people.csv -o FILE [--shared DIR] [--threads N]
 #include <cstdio>
@@ -31,6 +31,9 @@ int population_command(const Args& args) {
   add_count(app, "--threads", o.threads, "worker threads", 1);
   add_number(app, "--density", o.density_kg_per_litre, "body density for the weight, kg per litre");
   app.add_flag_callback("--restart", [&] { o.resume = 0; }, "start over instead of resuming FILE");
+  app.add_flag_callback("--adjust", [&] { o.adjust = 1; },
+                        "after its fit, adjust each body onto every ANSUR II value of its person that the protocol\n"
+                        "tape takes (each item in its posture)");
   app.add_option("--report", report, "also write PREFIX.csv and PREFIX.md, the fit report of the file")->type_name("PREFIX");
   if (const auto exit = parse_options(app, args)) return *exit;
   if (!scans.empty()) {

@@ -86,7 +86,9 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
     if (options.limit && chosen.size() == options.limit) break;
   }
 
-  PopulationWriter writer(options.output, make_header(model, table, options.description), options.resume);
+  const std::string description =
+      options.adjustment ? std::string(kProtocolAdjustedMark) + options.description : options.description;
+  PopulationWriter writer(options.output, make_header(model, table, description), options.resume);
   BuildSummary summary;
   summary.total = chosen.size();
   std::vector<Job> todo;
@@ -114,7 +116,17 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
         const Eigen::VectorXd target = Eigen::Map<const Eigen::VectorXd>(target_values.data(),
                                                                           static_cast<Eigen::Index>(target_values.size()));
         fit::SubjectFacts facts{s.male, s.age_years, s.dod_race};
-        const fit::FitResult r = (s.male ? fitter_male : fitter_female).fit(facts, target);
+        fit::FitResult r = (s.male ? fitter_male : fitter_female).fit(facts, target);
+        bool reached = false, refused = false;
+        if (options.adjustment) {
+          ProtocolAdjusted a = options.adjustment->adjust(r.V, s.male, options.adjustment->targets(table, s));
+          reached = a.result.reached;
+          refused = a.result.intersections_introduced > 0;
+          if (!refused) {
+            r.V = std::move(a.V_dm);
+            r.measured = (s.male ? measure_male : measure_female)(r.V);
+          }
+        }
         PopulationRecord rec;
         rec.subject_id = s.id;
         rec.split = todo[k].split;
@@ -130,6 +142,8 @@ BuildSummary build_population(const BuildOptions& options, const makehuman::Body
         rec.vertices.resize(static_cast<std::size_t>(r.V.size()));
         for (Eigen::Index i = 0; i < r.V.size(); ++i) rec.vertices[static_cast<std::size_t>(i)] = static_cast<float>(r.V.data()[i]);
         std::lock_guard<std::mutex> lock(mutex);
+        summary.adjusted_reached += reached;
+        summary.adjustment_refused += refused;
         done.push_back(std::move(rec));
       } catch (const Error& e) {
         // One subject whose body cannot be measured or fitted must not cost the whole build:

@@ -6,10 +6,12 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "fit/body_fitter.h"
+#include "population/protocol_adjustment.h"
 
 namespace mnk::population {
 
@@ -29,6 +31,11 @@ struct BuildOptions {
   bool resume = true;      // continue an existing file (false: replace it)
   fit::FitOptions fit = default_fit_options();
   std::string description; // stored in the file header (e.g. the measurement settings)
+  // The second stage (issue 15): each fitted body adjusted onto every ANSUR II value of its
+  // person that the protocol tape takes (protocol_adjustment.h). Null: the fitted bodies as
+  // they are. A body the adjustment would make cross itself stays as fitted (counted). The
+  // header's description then begins with kProtocolAdjustedMark.
+  std::shared_ptr<const ProtocolAdjustment> adjustment;
   // Called on the calling thread after each record (done of total subjects, counting the
   // skipped ones as done); return false to stop (the file stays resumable).
   std::function<bool(std::size_t done, std::size_t total)> progress;
@@ -47,6 +54,9 @@ struct BuildSummary {
   std::size_t fitted = 0;   // fitted and appended by this run
   std::vector<FitFailure> failures;  // left out by this run, in subject order
   bool cancelled = false;
+  // With the adjustment: bodies that reached every target within its tolerance, and bodies
+  // kept as fitted because the adjusted one crossed itself.
+  std::size_t adjusted_reached = 0, adjustment_refused = 0;
   double seconds = 0;       // wall time of the fitting and writing
 };
 

@@ -250,8 +250,11 @@ Scan scan(std::string_view bytes, const std::string& path) {
 
 bool PopulationHeader::compatible_with(const PopulationHeader& o) const {
   return version == o.version && vertex_count == o.vertex_count && reference == o.reference && faces == o.faces &&
-         ansur_columns == o.ansur_columns && items == o.items && coefficients == o.coefficients;
+         ansur_columns == o.ansur_columns && items == o.items && coefficients == o.coefficients &&
+         protocol_adjusted() == o.protocol_adjusted();
 }
+
+bool PopulationHeader::protocol_adjusted() const { return description.rfind(kProtocolAdjustedMark, 0) == 0; }
 
 PopulationWriter::PopulationWriter(const std::string& path, const PopulationHeader& header, bool resume)
     : path_(path), header_(header) {
@@ -262,8 +265,9 @@ PopulationWriter::PopulationWriter(const std::string& path, const PopulationHead
     const std::string bytes = io::read_file_bytes(path);
     const Scan s = scan(bytes, path);
     if (!s.header.compatible_with(header_))
-      throw InvalidInputError(path + " was made with other items, coefficients or reference body; "
-                              "start a new file instead of resuming");
+      throw InvalidInputError(path + " was made with other items, coefficients or reference body, or " +
+                              (header_.protocol_adjusted() ? "without" : "with") +
+                              " the protocol adjustment; start a new file instead of resuming");
     for (std::size_t k = 0; k < s.records.size(); ++k) {
       const auto& e = s.records[k];
       // Verify the last record fully (it is the one a crash could have damaged).

@@ -29,6 +29,7 @@
 namespace mnk::population {
 
 inline constexpr uint32_t kPopulationVersion = 1;
+inline constexpr std::string_view kProtocolAdjustedMark = "protocol-adjusted; ";
 
 struct PopulationHeader {
   uint32_t version = kPopulationVersion;
@@ -40,8 +41,12 @@ struct PopulationHeader {
   std::vector<std::string> coefficients; // names of the fitted coefficients
   std::string description;
 
-  // True when two headers describe the same kind of file (all but the description).
+  // True when two headers describe the same kind of file: all but the description, except
+  // that both or neither must be protocol-adjusted.
   bool compatible_with(const PopulationHeader& other) const;
+  // The description of a file whose fitted bodies were then adjusted onto their people's
+  // protocol items (protocol_adjustment.h) begins with kProtocolAdjustedMark.
+  bool protocol_adjusted() const;
 };
 
 struct PopulationRecord {

@@ -46,6 +46,8 @@ std::vector<double> ProtocolAdjustment::targets(const io::AnsurTable& table, con
   return out;
 }
 
+MatrixX3d ProtocolAdjustment::to_body_frame(const MatrixX3d& V_dm) const { return body::to_body_frame(V_dm, *template_); }
+
 ProtocolAdjusted ProtocolAdjustment::adjust(const MatrixX3d& V_dm, bool male, const std::vector<double>& targets) const {
   if (targets.size() != ids_.size())
     throw InvalidInputError("protocol adjustment: " + std::to_string(targets.size()) + " targets for " +

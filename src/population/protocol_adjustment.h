@@ -21,10 +21,18 @@ struct Template;
 
 namespace mnk::population {
 
+// The defaults are the measured choice (docs/population.md, "The protocol adjustment"): 93
+// near-hard targets need a richer space and more steps than a typical request (400
+// eigenfunctions, ~600 modes; 25 steps; an energy bound 10x the adjuster's default, since a fitted
+// body may be far from its person).
 struct ProtocolAdjustmentOptions {
+  ProtocolAdjustmentOptions() {
+    basis.eigenfunctions = 400;
+    adjuster.max_energy = 1e6;
+  }
   // Targets within this fraction of their ISO 20685 limit (adjust::AdjustRequest's knob).
   double tolerance_fraction = 0.25;
-  int max_iterations = 10;
+  int max_iterations = 25;
   bool check_intersections = true;
   adjust::BasisOptions basis;
   adjust::AdjusterOptions adjuster;
@@ -50,6 +58,9 @@ class ProtocolAdjustment {
   // V_dm: a body in template topology, decimetres. Errors: those of adjust::Adjuster::adjust.
   // A request the space cannot meet is not an error: result.reached is false and says why.
   ProtocolAdjusted adjust(const MatrixX3d& V_dm, bool male, const std::vector<double>& targets) const;
+
+  // A body in decimetres (MakeHuman frame) in the tapes' body frame (mm).
+  MatrixX3d to_body_frame(const MatrixX3d& V_dm) const;
 
   const adjust::Adjuster& female_adjuster() const { return *female_; }
   const adjust::Adjuster& male_adjuster() const { return *male_; }

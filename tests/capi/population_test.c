@@ -25,7 +25,17 @@ static void options_init_and_bad_arguments(void **state) {
   assert_int_equal(o.split, MNK_SPLIT_ALL);
   assert_int_equal(o.threads, 2);
   assert_int_equal(o.resume, 1);
+  assert_int_equal(o.adjust, 0);
   assert_int_equal(mnk_population_options_init(&o, 99), MNK_EVERSION);
+  {
+    /* A caller of version 1 has no `adjust`: init writes nothing past the fields it has. */
+    mnk_population_options v1;
+    memset(&v1, 0x5a, sizeof v1);
+    assert_int_equal(mnk_population_options_init(&v1, 1), MNK_OK);
+    assert_int_equal(v1.version, 1);
+    assert_int_equal(v1.threads, 2);
+    assert_int_equal(v1.adjust, 0x5a5a5a5a);
+  }
   assert_int_equal(mnk_population_options_init(NULL, 1), MNK_EINVAL);
   assert_true(mnk_population_default_density(0) > 0.9 && mnk_population_default_density(0) < 1.3);
   assert_true(mnk_population_default_density(1) > mnk_population_default_density(0));

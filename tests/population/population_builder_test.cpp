@@ -15,6 +15,9 @@
 #include "io/ansur_table.h"
 #include "population/ansur_items.h"
 #include "population/population_file.h"
+#include "population/density.h"
+#include "population/protocol_adjustment.h"
+#include "population/tape_measure.h"
 #include "support/test_data.h"
 
 namespace mnk::population {
@@ -37,7 +40,13 @@ Eigen::VectorXd standin(const MatrixX3d& V) {
 }
 
 struct TempFile {
-  std::string path = (std::filesystem::temp_directory_path() / ("mnk_build_" + std::to_string(::getpid()) + ".mnkp")).string();
+  static int next() {
+    static int n = 0;
+    return n++;
+  }
+  std::string path = (std::filesystem::temp_directory_path() /
+                      ("mnk_build_" + std::to_string(::getpid()) + "_" + std::to_string(next()) + ".mnkp"))
+                         .string();
   ~TempFile() { std::filesystem::remove(path); }
 };
 
@@ -94,6 +103,65 @@ TEST(PopulationBuilder, BuildsResumesAndStops) {
   std::sort(got.begin(), got.end());
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(got, expected);
+}
+
+// The second stage on two test people with the real tape: the adjusted bodies measure nearer
+// their people's protocol items than the fitted ones, the file says it is adjusted, and a file of
+// the other kind is not resumed.
+TEST(PopulationBuilder, TheProtocolAdjustmentBringsTheBodiesNearerTheirPeople) {
+  TempFile plain, adjusted;
+  const TapeMeasure female(test::shared_dir(), kDefaultDensityFemale), male(test::shared_dir(), kDefaultDensityMale);
+  BuildOptions o;
+  o.shared_dir = test::shared_dir();
+  o.split = SplitChoice::Test;
+  o.limit = 2;
+  o.threads = 2;
+  o.fit.max_iterations = 5;
+  o.output = plain.path;
+  ASSERT_EQ(build_population(o, model(), std::cref(female), std::cref(male)).fitted, 2u);
+  const auto adjustment = std::make_shared<const ProtocolAdjustment>(test::shared_dir());
+  o.adjustment = adjustment;
+  EXPECT_THROW(build_population(o, model(), std::cref(female), std::cref(male)), InvalidInputError);  // not adjusted
+  o.output = adjusted.path;
+  const BuildSummary s = build_population(o, model(), std::cref(female), std::cref(male));
+  ASSERT_EQ(s.fitted, 2u);
+  EXPECT_EQ(s.adjustment_refused, 0u);
+  const PopulationFile a = read_population(adjusted.path), p = read_population(plain.path);
+  EXPECT_TRUE(a.header.protocol_adjusted());
+  EXPECT_FALSE(p.header.protocol_adjusted());
+  const auto table = io::read_ansur(test::shared_dir() + "/data/ansur2");
+  const auto& measurer = adjustment->female_adjuster().measurer();
+  std::vector<int> items;
+  for (const auto& id : adjustment->item_ids()) items.push_back(measurer.find(id));
+  for (std::size_t k = 0; k < 2; ++k) {
+    // Records are in the order the workers finished.
+    const std::size_t pk = a.records[k].subject_id == p.records[0].subject_id ? 0 : 1;
+    ASSERT_EQ(a.records[k].subject_id, p.records[pk].subject_id);
+    const auto targets = adjustment->targets(table, table.subject(a.records[k].subject_id));
+    // The mean error in ISO limits over the protocol items, on each body (body frame, mm).
+    auto error = [&](const PopulationRecord& r) {
+      MatrixX3d V(static_cast<Eigen::Index>(r.vertices.size() / 3), 3);
+      for (std::size_t i = 0; i < r.vertices.size(); ++i) V.data()[i] = r.vertices[i];
+      const MatrixX3d B = adjustment->to_body_frame(V);
+      const auto values = (r.male ? adjustment->male_adjuster() : adjustment->female_adjuster()).measurer().measure(B, items);
+      double sum = 0;
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        const double iso = measurer.items()[static_cast<std::size_t>(items[i])].iso_limit;
+        sum += std::abs(values[i].value - targets[i]) / (iso > 0 ? iso : 1.0);
+      }
+      return sum / static_cast<double>(items.size());
+    };
+    const double before = error(p.records[pk]), after = error(a.records[k]);
+    std::printf("subject %lld: mean error %.2f ISO limits fitted, %.2f adjusted\n",
+                static_cast<long long>(a.records[k].subject_id), before, after);
+    EXPECT_LT(after, 0.6 * before);
+    // The record's standard-tape values are those of the adjusted body.
+    MatrixX3d V(static_cast<Eigen::Index>(a.records[k].vertices.size() / 3), 3);
+    for (std::size_t i = 0; i < a.records[k].vertices.size(); ++i) V.data()[i] = a.records[k].vertices[i];
+    const Eigen::VectorXd m = (a.records[k].male ? male : female)(V);
+    for (std::size_t i = 0; i < a.records[k].measured.size(); ++i)
+      EXPECT_NEAR(m[static_cast<Eigen::Index>(i)], a.records[k].measured[i], 1e-2);
+  }
 }
 
 TEST(PopulationBuilder, AnUnfittableSubjectIsLeftOutAndListedAndTheBuildGoesOn) {
