@@ -17,6 +17,32 @@ inline Bound B(std::string a, double offset = 0) {
   return Bound{P(std::move(a)), offset};
 }
 
+// A region built axis by axis, so that a row reads as its bounds, e.g. the hips:
+// Box().y(B("crotch"), B("trochanterion_l", 40)).x(B("trochanterion_r", -60), B("trochanterion_l", 60)).
+// A side given as {} stays open; an axis not named is unbounded.
+struct Box : Region {
+  Box x(Bound from, Bound to) const { return along(0, std::move(from), std::move(to)); }
+  Box y(Bound from, Bound to) const { return along(1, std::move(from), std::move(to)); }
+  Box z(Bound from, Bound to) const { return along(2, std::move(from), std::move(to)); }
+
+ private:
+  Box along(int axis, Bound lo_bound, Bound hi_bound) const {
+    Box b = *this;
+    b.lo[axis] = std::move(lo_bound);
+    b.hi[axis] = std::move(hi_bound);
+    return b;
+  }
+};
+
+// The extent along `axis` of the vertices inside `region`.
+inline Definition breadth(Axis axis, Region region) {
+  Definition d;
+  d.kind = Kind::Breadth;
+  d.axis = axis;
+  d.region = std::move(region);
+  return d;
+}
+
 inline Definition height(std::string p) {
   Definition d;
   d.kind = Kind::Height;
@@ -79,6 +105,5 @@ inline Definition kind_only(Kind k) {
   d.kind = k;
   return d;
 }
-
 
 }  // namespace mnk::measure::item_builders

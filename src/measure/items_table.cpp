@@ -87,16 +87,9 @@ const std::vector<ItemDef>& standard_items() {
     add("armscye_circumference", "armscye circumference", "mm", "", I::SmallGirth,
         path({"acromion_l", "axilla_front_l", "axilla_l", "axilla_back_l"}, true),
         "closed surface path acromion -> anterior axilla -> armpit apex -> posterior axilla -> acromion");
-    {
-      Definition d;
-      d.kind = Kind::Breadth;
-      d.axis = Axis::X;
-      d.region.lo[1] = B("tragion_l", -15);
-      d.region.hi[1] = B("tragion_l", 15);
-      d.region.lo[2] = B("tragion_l", 10);
-      add("bizygomatic_breadth", "bizygomatic breadth", "mm", "bizygomaticbreadth", I::Head, d,
-          "maximum x extent of the face within 15 mm of tragion height, in front of the ears");
-    }
+    add("bizygomatic_breadth", "bizygomatic breadth", "mm", "bizygomaticbreadth", I::Head,
+        breadth(Axis::X, Box().y(B("tragion_l", -15), B("tragion_l", 15)).z(B("tragion_l", 10), {})),
+        "maximum x extent of the face within 15 mm of tragion height, in front of the ears");
     add("chest_circumference", "chest circumference", "mm", "chestcircumference", I::LargeGirth,
         without_arms(horizontal_girth("bust_point_l")), "horizontal hull girth of the torso at bust point height");
     {
@@ -112,14 +105,8 @@ const std::vector<ItemDef>& standard_items() {
         "straight distance menton - sellion");
     add("foot_length", "foot length", "mm", "footlength", I::Foot,
         distance("heel_l", "toe_tip_l", Projection::Horizontal), "heel to toe tip, projected on the floor");
-    {
-      Definition d;
-      d.kind = Kind::Breadth;
-      d.axis = Axis::X;
-      d.region.lo[1] = B("tragion_l", 35);
-      add("head_breadth", "head breadth", "mm", "headbreadth", I::Head, d,
-          "maximum x extent of the head more than 35 mm above tragion (above the ears)");
-    }
+    add("head_breadth", "head breadth", "mm", "headbreadth", I::Head, breadth(Axis::X, Box().y(B("tragion_l", 35), {})),
+        "maximum x extent of the head more than 35 mm above tragion (above the ears)");
     {
       Definition d;
       d.kind = Kind::Girth;
@@ -139,15 +126,9 @@ const std::vector<ItemDef>& standard_items() {
     add("neck_base_circumference", "neck base circumference", "mm", "neckcircumferencebase", I::SmallGirth,
         path({"cervicale", "neck_lateral_l", "suprasternale", "neck_lateral_r"}, true),
         "closed surface path cervicale -> lateral neck point -> suprasternale -> lateral neck point");
-    {
-      Definition d;
-      d.kind = Kind::Breadth;
-      d.axis = Axis::X;
-      d.region.lo[1] = B("acromion_l", -60);
-      d.region.hi[1] = B("acromion_l");
-      add("shoulder_breadth", "shoulder breadth", "mm", "bideltoidbreadth", I::Breadth, d,
-          "maximum x extent from acromion height to 60 mm below it (across the deltoids)");
-    }
+    add("shoulder_breadth", "shoulder breadth", "mm", "bideltoidbreadth", I::Breadth,
+        breadth(Axis::X, Box().y(B("acromion_l", -60), B("acromion_l"))),
+        "maximum x extent from acromion height to 60 mm below it (across the deltoids)");
     add("stature", "stature", "mm", "stature", I::Height, height("top_of_head"), "floor to the top of the head");
     add("thigh_circumference", "thigh circumference", "mm", "thighcircumference", I::LargeGirth,
         left_half(searched_girth("trochanterion_l", Search::Max, B("crotch", -60), B("crotch", -10))),
@@ -157,10 +138,7 @@ const std::vector<ItemDef>& standard_items() {
       Definition d;
       d.kind = Kind::Reach;
       d.points = {P("joint_l_shoulder"), P("joint_l_elbow"), P("joint_l_hand"), P("thumb_tip_l")};
-      d.region.lo[1] = B("axilla_back_l");
-      d.region.hi[1] = B("acromion_l");
-      d.region.lo[0] = B("acromion_r");
-      d.region.hi[0] = B("acromion_l");
+      d.region = Box().y(B("axilla_back_l"), B("acromion_l")).x(B("acromion_r"), B("acromion_l"));
       add("thumb_tip_reach", "thumb tip reach", "mm", "thumbtipreach", I::SegmentLength, d,
           "back wall (most posterior upper-back point) to shoulder joint depth + straightened arm "
           "shoulder -> elbow -> wrist joint centres -> thumb tip");

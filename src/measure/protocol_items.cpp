@@ -42,22 +42,9 @@ Definition with(Definition d, std::vector<Segment> s) {
   return d;
 }
 
-// Vertices of a box: per axis a lower and an upper bound (default: unbounded).
-struct Box {
-  Bound lo[3], hi[3];
-};
-
-Definition breadth(Axis axis, Box box) {
-  Definition d;
-  d.kind = Kind::Breadth;
-  d.axis = axis;
-  for (int a = 0; a < 3; ++a) d.region.lo[a] = box.lo[a], d.region.hi[a] = box.hi[a];
-  return d;
-}
-
 // The highest (+1) or lowest (-1) vertex of `parts` inside `box`: its height above the floor,
 // or above the seat (from_seat).
-Definition extreme_height(int side, std::vector<std::string> parts, Box box = {}, bool from_seat = false) {
+Definition extreme_height(int side, std::vector<std::string> parts, Region box = {}, bool from_seat = false) {
   Definition d = breadth(Axis::Y, std::move(box));
   d.kind = Kind::Height;
   d.extreme = side;
@@ -78,7 +65,7 @@ Definition with_parts(Definition d, std::vector<std::string> parts) {
 
 // A breadth from a point: along `axis`, from the point to the region's largest (side +1) or
 // smallest (-1) coordinate.
-Definition breadth_from(std::string point, Axis axis, int side, Box box, std::vector<std::string> parts) {
+Definition breadth_from(std::string point, Axis axis, int side, Region box, std::vector<std::string> parts) {
   Definition d = breadth(axis, std::move(box));
   d.points = {P(std::move(point))};
   d.extent_side = side;
@@ -88,13 +75,10 @@ Definition breadth_from(std::string point, Axis axis, int side, Box box, std::ve
 
 // The seated body's left buttock and thigh, from 150 mm below to 60 mm above the hip joint
 // centre: the buttock plate's and knee's band (the foot and the back stay out).
-Box seated_thigh_band() {
-  Box b;
-  b.lo[1] = B("joint_l_upper_leg", -150);
-  b.hi[1] = B("joint_l_upper_leg", 60);
-  b.lo[0] = B("joint_l_upper_leg", -120);
-  b.hi[0] = B("joint_l_upper_leg", 120);
-  return b;
+Region seated_thigh_band() {
+  return Box()
+      .y(B("joint_l_upper_leg", -150), B("joint_l_upper_leg", 60))
+      .x(B("joint_l_upper_leg", -120), B("joint_l_upper_leg", 120));
 }
 
 // A girth perpendicular to the limb axis a -> b, through `anchor`, shifted `offset` mm along it.
@@ -125,25 +109,25 @@ Definition without_trunk(Definition d) {
 
 // The ear: lateral of tragion, within 35 mm of its height, from 45 mm behind it to 2 mm
 // in front.
-Box ear_box() {
-  Box b;
-  b.lo[0] = B("tragion_l");
-  b.lo[1] = B("tragion_l", -35);
-  b.hi[1] = B("tragion_l", 35);
-  b.lo[2] = B("tragion_l", -45);
-  b.hi[2] = B("tragion_l", 2);
-  return b;
+Region ear_box() {
+  return Box()
+      .x(B("tragion_l"), {})
+      .y(B("tragion_l", -35), B("tragion_l", 35))
+      .z(B("tragion_l", -45), B("tragion_l", 2));
 }
 
 // A horizontal band of the trunk at `level` (+-20 mm: a few rows of the mesh, so that the
 // extreme front and back vertices near the level are in it), between the x bounds given.
-Box trunk_band(const std::string& level, Bound x_lo, Bound x_hi) {
-  Box b;
-  b.lo[1] = B(level, -20);
-  b.hi[1] = B(level, 20);
-  b.lo[0] = std::move(x_lo);
-  b.hi[0] = std::move(x_hi);
-  return b;
+Region trunk_band(const std::string& level, Bound x_lo, Bound x_hi) {
+  return Box().y(B(level, -20), B(level, 20)).x(std::move(x_lo), std::move(x_hi));
+}
+
+// The hips and thighs from `bottom` to 40 mm above the trochanters, 60 mm beyond each
+// trochanter to the side (hip breadth, standing and seated).
+Region hip_band(Bound bottom) {
+  return Box()
+      .y(std::move(bottom), B("trochanterion_l", 40))
+      .x(B("trochanterion_r", -60), B("trochanterion_l", 60));
 }
 
 // Body-part sets of the girths and breadths (Definition::parts).
@@ -226,14 +210,7 @@ const std::vector<ItemDef>& protocol_items() {
     const std::string anthro = "anthropometer", tape = "tape", caliper = "caliper";
 
     add("abdominalextensiondepthsitting", "abdominal extension depth, sitting", I::Depth, seated, caliper, "-",
-        breadth(Axis::Z, [] {
-          Box b;
-          b.lo[1] = B("omphalion", -60);
-          b.hi[1] = B("omphalion", 40);
-          b.lo[0] = B("iliocristale_r");
-          b.hi[0] = B("iliocristale_l");
-          return b;
-        }()),
+        breadth(Axis::Z, Box().y(B("omphalion", -60), B("omphalion", 40)).x(B("iliocristale_r"), B("iliocristale_l"))),
         "seated: largest front-to-back extent of the trunk from 60 mm below to 40 mm above omphalion");
     add("acromialheight", "acromial height", I::Height, standing, anthro, "P", height("acromion_l"),
         "floor to acromion");
@@ -354,13 +331,7 @@ const std::vector<ItemDef>& protocol_items() {
         "elbow at 90 degrees: largest hull girth of the forearm perpendicular to its axis, 50 mm below the elbow "
         "joint (clear of the upper arm's faces) to 120 mm above the wrist joint");
     add("forearmforearmbreadth", "forearm-forearm breadth", I::Breadth, "seated_elbow_flexed", caliper, "S",
-        with_parts(breadth(Axis::X,
-                           [] {
-                             Box b;
-                             b.lo[1] = B("joint_l_elbow", -60);
-                             b.hi[1] = B("joint_l_elbow", 60);
-                             return b;
-                           }()),
+        with_parts(breadth(Axis::X, Box().y(B("joint_l_elbow", -60), B("joint_l_elbow", 60))),
                    {"upper_arm_l", "upper_arm_r", "forearm_l", "forearm_r"}),
         "seated, upper arms hanging, forearms forward: left-right extent of both arms within 60 mm of elbow "
         "height (across the elbows and forearms)");
@@ -395,36 +366,13 @@ const std::vector<ItemDef>& protocol_items() {
     }
     add("heelbreadth", "heel breadth", I::Foot, standing, caliper, "-",
         breadth(Axis::X,
-                [] {
-                  Box b;
-                  b.hi[1] = B("heel_l", 30);
-                  b.hi[2] = B("heel_l", 40);
-                  b.lo[0] = B("joint_l_ankle", -60);
-                  b.hi[0] = B("joint_l_ankle", 60);
-                  return b;
-                }()),
+                Box().y({}, B("heel_l", 30)).z({}, B("heel_l", 40)).x(B("joint_l_ankle", -60), B("joint_l_ankle", 60))),
         "left-right extent of the heel: within 40 mm of pternion (z), below it + 30 mm");
     add("hipbreadth", "hip breadth", I::Breadth, standing, caliper, "-",
-        breadth(Axis::X,
-                [] {
-                  Box b;
-                  b.lo[1] = B("crotch");
-                  b.hi[1] = B("trochanterion_l", 40);
-                  b.lo[0] = B("trochanterion_r", -60);
-                  b.hi[0] = B("trochanterion_l", 60);
-                  return b;
-                }()),
+        breadth(Axis::X, hip_band(B("crotch"))),
         "largest left-right extent of the hips from crotch height to 40 mm above the trochanters");
     add("hipbreadthsitting", "hip breadth, sitting", I::Breadth, seated, caliper, "S",
-        breadth(Axis::X,
-                [] {
-                  Box b;
-                  b.lo[1] = B("crotch", -80);
-                  b.hi[1] = B("trochanterion_l", 40);
-                  b.lo[0] = B("trochanterion_r", -60);
-                  b.hi[0] = B("trochanterion_l", 60);
-                  return b;
-                }()),
+        breadth(Axis::X, hip_band(B("crotch", -80))),
         "seated: largest left-right extent of hips and thighs from 80 mm below the crotch to 40 mm above the "
         "trochanters (the seat's spread of the flesh is not modelled)");
     add("iliocristaleheight", "iliocristale height", I::Height, standing, anthro, "P1", height("iliocristale_l"),
@@ -441,13 +389,7 @@ const std::vector<ItemDef>& protocol_items() {
     alias("kneeheightmidpatella", "knee_height", standing, anthro, "P");
     add("kneeheightsitting", "knee height, sitting", I::Height, seated, anthro, "S",
         extreme_height(1, {"thigh_l", "shank_l"},
-                       [] {
-                         Box b;
-                         b.lo[0] = B("joint_l_knee", -70);
-                         b.hi[0] = B("joint_l_knee", 70);
-                         b.lo[2] = B("joint_l_knee", -60);
-                         return b;
-                       }()),
+                       Box().x(B("joint_l_knee", -70), B("joint_l_knee", 70)).z(B("joint_l_knee", -60), {})),
         "seated: the highest point over the left knee above the floor (footrest)");
     add("lateralfemoralepicondyleheight", "lateral femoral epicondyle height", I::Height, standing, anthro, "-",
         height("joint_l_knee"),
@@ -472,14 +414,9 @@ const std::vector<ItemDef>& protocol_items() {
         distance("wrist_radial_l", "joint_l_finger_3_1"), "straight distance stylion - middle finger knuckle joint");
     add("poplitealheight", "popliteal height", I::Height, seated, anthro, "S",
         extreme_height(-1, {"thigh_l"},
-                       [] {
-                         Box b;
-                         b.lo[0] = B("joint_l_knee", -70);
-                         b.hi[0] = B("joint_l_knee", 70);
-                         b.lo[2] = B("joint_l_knee", -70);
-                         b.hi[2] = B("joint_l_knee");
-                         return b;
-                       }()),
+                       Box()
+                           .x(B("joint_l_knee", -70), B("joint_l_knee", 70))
+                           .z(B("joint_l_knee", -70), B("joint_l_knee"))),
         "seated: the underside of the left thigh just behind the knee (lowest thigh point within 70 mm behind the "
         "knee joint) above the floor");
     add("radialestylionlength", "radiale-stylion length", I::SegmentLength, standing, caliper, "-",
@@ -517,14 +454,7 @@ const std::vector<ItemDef>& protocol_items() {
         extreme_height(1, {"thigh_l"}, {}, true), "seated: the top of the left thigh (its highest point) above the seat");
     alias("thumbtipreach", "thumb_tip_reach", "arm_forward", "wall chart", "S");
     v.back().def = breadth_from("thumb_tip_l", Axis::Z, -1,
-                                [] {
-                                  Box b;
-                                  b.lo[1] = B("axilla_back_l");
-                                  b.hi[1] = B("acromion_l");
-                                  b.lo[0] = B("acromion_r");
-                                  b.hi[0] = B("acromion_l");
-                                  return b;
-                                }(),
+                                Box().y(B("axilla_back_l"), B("acromion_l")).x(B("acromion_r"), B("acromion_l")),
                                 kTrunk);
     v.back().how = "arms straight forward: the back wall (the upper back's rearmost point, between axilla and "
                    "acromion heights) to the thumb tip, in z";
