@@ -17,11 +17,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -32,6 +32,7 @@
 #include "eval/linear_fit.h"
 #include "fit/body_fitter.h"
 #include "io/ansur_table.h"
+#include "io/atomic_file.h"
 #include "makehuman/body_model.h"
 #include "measure/tape.h"
 #include "population/density.h"
@@ -248,7 +249,15 @@ int main(int argc, char** argv) {
       for (const auto& w : r.failures) ++why[w];
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::ofstream f(out_path);
+    // The table is rewritten as people finish: whole each time (a kill leaves the last one).
+    std::ostringstream f;
+    auto save = [&] {
+      try {
+        io::write_file_atomically(out_path, f.str());
+      } catch (const Error& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+      }
+    };
     if (in_fit_only) {
       f << "In-fit residuals of the protocol tape: `build/bench/tape_validation_eval " << n_people << " " << threads
         << " OUT in-fit` (" << (final_table ? "complete" : "partial") << ": " << n_done << " train people, " << n_f
@@ -275,6 +284,7 @@ int main(int argc, char** argv) {
       }
       f << "\nIn-fit bias within the ISO limit: " << within << " of " << with_limit << "; above 3x: " << above3 << ".\n";
       for (const auto& [w, c] : why) f << "- " << c << " x " << w << "\n";
+      save();
       std::printf("%zu people done (%.0f s): in-fit within ISO %d of %d, above 3x %d\n", n_done, secs, within,
                   with_limit, above3);
       std::fflush(stdout);
@@ -316,6 +326,7 @@ int main(int argc, char** argv) {
       f << "\nFits that failed (the tape could not take an item on a trial body):\n\n";
       for (const auto& [w, c] : why) f << "- " << c << " x " << w << "\n";
     }
+    save();
     std::printf("%zu people done (%.0f s): within ISO %d of %d, above 3x %d\n", n_done, secs, within, with_limit,
                 above3);
     std::fflush(stdout);

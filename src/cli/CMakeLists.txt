@@ -1,5 +1,7 @@
-# The `manikin` command-line tool. It uses the public C API only (no src/ includes), and links
-# the shared library as a CAD host would. Options are parsed by CLI11 and JSON is written with
+# The `manikin` command-line tool. It uses the public C API only, and links the shared library
+# as a CAD host would; the one exception is the library's atomic file writer
+# (src/io/atomic_file.cpp), compiled into the tool for its reports (report_file.cpp), the only
+# two sources that see src/. Options are parsed by CLI11 and JSON is written with
 # nlohmann/json (both header-only Debian packages).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -24,12 +26,16 @@ add_executable(manikin_cli
   population_command.cpp
   pose_command.cpp
   render_command.cpp
+  report_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/atomic_file.cpp
   sample_command.cpp
   spectrum_command.cpp
   template_command.cpp
   tetra_command.cpp
 )
 set_target_properties(manikin_cli PROPERTIES OUTPUT_NAME manikin)
+set_source_files_properties(report_file.cpp ${PROJECT_SOURCE_DIR}/src/io/atomic_file.cpp
+                            PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(manikin_cli PRIVATE manikin manikin_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(manikin_cli PRIVATE MANIKIN_DEFAULT_SHARED_DIR="${MANIKIN_SHARED_DIR}"
                            MANIKIN_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.mnk")

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,6 +21,7 @@
 #include "generate_support.h"
 #include "shared_dir.h"
 #include "manikin/manikin.h"
+#include "report_file.h"
 
 namespace cli {
 
@@ -153,7 +153,7 @@ int family_command(const Args& args) {
     mnk_model_item_info info = MNK_MODEL_ITEM_INFO_INIT;
     if (mnk_model_item_describe(model, k, &info) == MNK_OK) iso[k] = info.iso_limit_mm;
   }
-  std::ofstream summary(dir / "summary.csv");
+  std::ostringstream summary;
   summary << "manikin,gender,file";
   for (std::size_t k = 1; k < ids.size(); ++k)
     summary << "," << ids[k] << "_target," << ids[k] << "_achieved," << ids[k] << "_within_iso";
@@ -191,7 +191,7 @@ int family_command(const Args& args) {
     failed += !b.error.empty();
     meshes.push_back(b.mesh);
   }
-  summary.close();
+  const bool summary_ok = write_report((dir / "summary.csv").string(), summary.str());
   const std::string sheet = (dir / "contact-sheet.png").string();
   const bool sheet_ok = write_contact_sheet(meshes, sheet, 150, view);
   for (mnk_mesh* m : meshes) mnk_mesh_free(m);
@@ -199,7 +199,7 @@ int family_command(const Args& args) {
   std::printf("%zu of %zu manikins written to %s; %zu of %zu item values within their ISO limit of the target; "
               "summary.csv, contact-sheet.png\n",
               jobs.size() - failed, jobs.size(), batch.out_dir.c_str(), checked - outside, checked);
-  return failed || !sheet_ok ? kFailure : kOk;
+  return failed || !summary_ok || !sheet_ok ? kFailure : kOk;
 }
 
 }  // namespace cli

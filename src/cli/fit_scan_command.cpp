@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "cli_common.h"
 #include "manikin/manikin.h"
+#include "report_file.h"
 #include "shared_dir.h"
 
 namespace cli {
@@ -148,9 +148,7 @@ int fit_scan_command(const Args& args) {
     j["fit"] = {{"ok", false}, {"failure", message}};
   }
   if (!report.empty()) {
-    std::ofstream f(report);
-    f << j.dump(1) << "\n";
-    if (!f) exit = report_failure("cannot write " + report);
+    if (!write_report(report, j.dump(1) + "\n")) exit = kFailure;
   }
   mnk_scan_fit_free(fit);
   mnk_scan_fitter_free(fitter);

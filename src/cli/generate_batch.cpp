@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +16,7 @@
 #include "cli_common.h"
 #include "generate_support.h"
 #include "manikin/manikin.h"
+#include "report_file.h"
 
 namespace cli {
 
@@ -172,8 +172,7 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
   end_progress(bar);
   mnk_synth_free(synth);
   const std::string summary_path = (std::filesystem::path(dir) / "summary.csv").string();
-  std::ofstream out(summary_path, std::ios::binary);
-  if (!(out << summary) || !out.flush()) return fail("cannot write " + summary_path);
+  if (!write_report(summary_path, summary)) return kFailure;
   std::printf("%zu of %zu bodies written to %s; achieved values in %s\n", rows - failed, rows, dir.c_str(),
               summary_path.c_str());
   if (failed)

@@ -4,7 +4,6 @@
 //   posed mesh (.glb/.gltf: with its posed skeleton); --skeleton writes its posed joints, bones,
 //   parents and seat report as JSON.
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include "cli_common.h"
 #include "pose_options.h"
 #include "manikin/manikin.h"
+#include "report_file.h"
 #include "shared_dir.h"
 
 namespace cli {
@@ -80,10 +80,10 @@ int pose_command(const Args& args) {
   }
   if (exit == kOk && !skeleton_out.empty()) {
     const mnk_template* tmpl = writer.tmpl();
-    std::ofstream f(skeleton_out);
-    f << skeleton_json(poser, posed, posture, tmpl).dump(2) << "\n";
-    if (!tmpl || !f) {
+    if (!tmpl) {
       std::fprintf(stderr, "manikin pose: cannot write %s\n", skeleton_out.c_str());
+      exit = kFailure;
+    } else if (!write_report(skeleton_out, skeleton_json(poser, posed, posture, tmpl).dump(2) + "\n")) {
       exit = kFailure;
     }
   }

@@ -20,6 +20,7 @@
 #include "shared_dir.h"
 #include "generate_support.h"
 #include "manikin/manikin.h"
+#include "report_file.h"
 
 namespace cli {
 
@@ -146,7 +147,7 @@ int sample_command(const Args& args) {
   }
   const auto dir = std::filesystem::path(batch.out_dir);
   {
-    std::ofstream people(dir / "people.csv");
+    std::ostringstream people;
     people << "person,gender";
     for (const auto& id : ids) people << "," << id;
     people << "\n";
@@ -154,6 +155,10 @@ int sample_command(const Args& args) {
       people << i + 1 << "," << gender_string(gender);
       for (std::size_t k = 0; k < p; ++k) people << "," << csv_number(X[i * p + k]);
       people << "\n";
+    }
+    if (!write_report((dir / "people.csv").string(), people.str())) {
+      mnk_model_free(model);
+      return kFailure;
     }
   }
   // How well the draw follows the population (or the targets): the largest differences.
@@ -201,7 +206,7 @@ int sample_command(const Args& args) {
   std::vector<ThreadTiming> times;
   const std::vector<BodyOutcome> bodies = make_bodies(model, jobs, batch.threads, false, "sample", writer, nullptr, nullptr, &times);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::ofstream summary(dir / "summary.csv");
+  std::ostringstream summary;
   summary << "person,file";
   for (std::size_t k = 1; k < p; ++k) summary << "," << ids[k];
   summary << ",error\n";
@@ -217,6 +222,7 @@ int sample_command(const Args& args) {
     failed += !b.error.empty();
   }
   mnk_model_free(model);
+  if (!write_report((dir / "summary.csv").string(), summary.str())) return kFailure;
   std::printf("%zu of %zu bodies written to %s in %.1f s (%.2f bodies/s); achieved items in %s\n", n - failed, n,
               batch.out_dir.c_str(), seconds, static_cast<double>(n) / seconds, (dir / "summary.csv").string().c_str());
   if (timing) {

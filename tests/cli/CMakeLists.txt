@@ -26,7 +26,7 @@ add_test(NAME cli_pose
 set_tests_properties(cli_pose PROPERTIES ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
 # Full disk and unwritable output of `manikin build` and `generate --batch`
 # (tests/cli/crash_safety_test.cmake).
-foreach(case build_unwritable build_disk_full batch_disk_full)
+foreach(case build_unwritable build_disk_full batch_disk_full batch_summary_disk_full)
   add_test(NAME cli_${case}
     COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DMODEL=${MANIKIN_TEST_SHAPE_MODEL}
             -DPOPULATION=${MANIKIN_TEST_SHAPE_POPULATION}

@@ -7,6 +7,9 @@
 #   build_disk_full   the build runs, its model cannot be written: the old file is untouched
 #   batch_disk_full   every body fails to be written: each row fails naming its file, no body
 #                     file exists, the exit code is 1
+#   batch_summary_disk_full  a summary.csv larger than the disk's room: the old summary stays
+#                     byte for byte, no temporary file is left; with room, the whole new one
+#                     replaces it
 # Inputs: -DCASE= -DMANIKIN=<tool> -DMODEL=<small shape model> -DPOPULATION=<its population>
 #         -DWORK=<scratch folder>
 cmake_minimum_required(VERSION 3.25)
@@ -83,6 +86,34 @@ elseif(CASE STREQUAL "batch_disk_full")
   endif()
   file(READ "${WORK}/out/summary.csv" summary)
   expect_match("${summary}" "1\\.ply': File too large" "the summary lists the failure")
+elseif(CASE STREQUAL "batch_summary_disk_full")
+  # 40 rows that fail before any synthesis (text in a number): a summary of ~2.5 KB, over a
+  # 1 KiB limit; ofstream would have left its first KiB at the path.
+  set(rows "gender,stature\n")
+  foreach(i RANGE 1 40)
+    string(APPEND rows "female,tall${i}\n")
+  endforeach()
+  file(WRITE "${WORK}/people.csv" "${rows}")
+  file(MAKE_DIRECTORY "${WORK}/out")
+  file(WRITE "${WORK}/out/summary.csv" "the summary of an earlier run\n")
+  set(batch generate --model "${MODEL}" --batch "${WORK}/people.csv" --out-dir "${WORK}/out" --format ply)
+  run(1 1 ${batch})
+  expect_match("${err}" "cannot write '[^']*out/summary.csv': File too large" "the summary's path and the reason")
+  file(READ "${WORK}/out/summary.csv" summary)
+  if(NOT summary STREQUAL "the summary of an earlier run\n")
+    message(FATAL_ERROR "a summary that could not be written changed the old one:\n${summary}")
+  endif()
+  file(GLOB left RELATIVE "${WORK}/out" "${WORK}/out/*")
+  if(NOT left STREQUAL "summary.csv")
+    message(FATAL_ERROR "after a full disk, out/ holds: ${left} (expected only summary.csv)")
+  endif()
+  run(1 none ${batch})
+  file(STRINGS "${WORK}/out/summary.csv" lines)
+  list(LENGTH lines n)
+  list(GET lines 40 last)
+  if(NOT n EQUAL 41 OR NOT last MATCHES "^40,41,female,.*'tall40' is not a number")
+    message(FATAL_ERROR "the new summary is not whole (${n} lines, last '${last}')")
+  endif()
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
 endif()
