@@ -102,7 +102,9 @@ MNK_API int mnk_reparam_sweep(const mnk_reparam *reparam, mnk_reparam_sweep_row 
                               size_t *needed);
 
 /* The same as CSV (UTF-8 path): kernel,sigma,mean_loocv,median_loocv,median_condition,
- * max_condition,ill_conditioned,spaces,chosen. MNK_ENOTFOUND when there was no sweep. */
+ * max_condition,ill_conditioned,spaces,chosen. MNK_ENOTFOUND when there was no sweep. The file
+ * is written whole: on MNK_EIO (the message names the path and the reason) `path` keeps what
+ * it held before, and no partial file is left. */
 MNK_API int mnk_reparam_write_sweep_csv(const mnk_reparam *reparam, const char *path);
 
 #ifdef __cplusplus

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <numeric>
+#include <sstream>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 
 namespace mnk::reparam {
 
@@ -24,12 +25,6 @@ std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
-}
-
-std::ofstream open_csv(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw IoError("cannot write " + path);
-  return out;
 }
 
 }  // namespace
@@ -102,7 +97,7 @@ SweepResult sweep_kernels(const RbfProblem& problem, const SweepOptions& o, cons
 }
 
 void write_sweep_csv(const SweepResult& r, const std::string& path) {
-  std::ofstream out = open_csv(path);
+  std::ostringstream out;
   out << "kernel,sigma,mean_loocv,median_loocv,median_condition,max_condition,ill_conditioned,spaces,chosen\n";
   for (std::size_t a = 0; a < r.rows.size(); ++a) {
     const SweepRow& row = r.rows[a];
@@ -110,18 +105,18 @@ void write_sweep_csv(const SweepResult& r, const std::string& path) {
         << number(row.median_loocv) << ',' << number(row.median_condition) << ',' << number(row.max_condition) << ','
         << row.ill_conditioned << ',' << row.spaces << ',' << (static_cast<int>(a) == r.best ? 1 : 0) << '\n';
   }
-  if (!out) throw IoError("writing " + path + " failed");
+  io::write_file_atomically(path, out.str());
 }
 
 void write_sweep_per_space_csv(const SweepResult& r, const std::string& path) {
   if (r.loocv.size() != r.rows.size()) throw InvalidInputError("the sweep did not keep per-space numbers (keep_per_space)");
-  std::ofstream out = open_csv(path);
+  std::ostringstream out;
   out << "kernel,sigma,space,loocv,condition\n";
   for (std::size_t a = 0; a < r.rows.size(); ++a)
     for (std::size_t b = 0; b < r.spaces.size(); ++b)
       out << kernel_name(r.rows[a].kernel) << ',' << number(r.rows[a].sigma) << ',' << r.spaces[b] << ','
           << number(r.loocv[a][b]) << ',' << number(r.condition[a][b]) << '\n';
-  if (!out) throw IoError("writing " + path + " failed");
+  io::write_file_atomically(path, out.str());
 }
 
 }  // namespace mnk::reparam

@@ -49,6 +49,7 @@ std::vector<double> sigma_grid(double sigma_min, double sigma_max, int per_decad
 SweepResult sweep_kernels(const RbfProblem& problem, const SweepOptions& options,
                           const std::vector<int>& spaces = {});
 
+// The two CSVs are written whole (io/atomic_file.h): IoError naming `path` leaves what it held.
 // CSV: kernel,sigma,mean_loocv,median_loocv,median_condition,max_condition,ill_conditioned,spaces,chosen
 void write_sweep_csv(const SweepResult& result, const std::string& path);
 // CSV of the kept per-space numbers: kernel,sigma,space,loocv,condition (InvalidInputError if

@@ -25,6 +25,7 @@
 #include "population/ansur_items.h"
 #include "population/population_builder.h"
 #include "population/population_file.h"
+#include "support/child_process.h"
 #include "support/test_data.h"
 
 namespace mnk::population {
@@ -80,28 +81,7 @@ BuildOptions small_build(const std::string& output) {
   return o;
 }
 
-// Runs `body` in a forked child and returns its wait status. The child leaves with _exit, so
-// that nothing of the parent (GoogleTest's state, static destructors) runs twice.
-template <class Body>
-int in_child(Body body, const std::function<void(pid_t)>& while_running = {}) {
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) ADD_FAILURE() << "fork failed";
-  if (pid == 0) {
-    int code = 99;
-    try {
-      code = body();
-    } catch (...) {
-      code = 98;
-    }
-    std::fflush(nullptr);
-    ::_exit(code);
-  }
-  if (while_running) while_running(pid);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return status;
-}
+using test::in_child;  // support/child_process.h
 
 // The child's side of a size-limited build: IoError naming the output is exit 0.
 int build_expecting_io_error(const BuildOptions& o, rlim_t file_size_limit) {

@@ -1,10 +1,17 @@
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/resource.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 
 #include "manikin/manikin.h"
+#include "support/child_process.h"
 #include "support/synthetic_manifolds.h"
 
 namespace {
@@ -60,6 +67,31 @@ TEST(ReparamCapi, FitsAutomaticallyAndEvaluates) {
   int lines = 0;
   while (std::getline(in, line)) ++lines;
   EXPECT_EQ(lines, 1 + 6 * 22);
+  in.close();
+
+  // The CSV is written whole: a disk that is full halfway (a file size limit below the CSV's
+  // size, in a child) gives MNK_EIO naming the path and leaves the old file as it was, with no
+  // temporary file beside it.
+  std::ofstream(path, std::ios::trunc) << "an earlier sweep\n";
+  const int status = mnk::test::in_child([&] {
+    ::signal(SIGXFSZ, SIG_IGN);  // the write then fails with EFBIG instead of killing the child
+    const rlimit lim{1024, 1024};
+    if (::setrlimit(RLIMIT_FSIZE, &lim) != 0) return 97;
+    const int rc = mnk_reparam_write_sweep_csv(r, path.c_str());
+    const std::string why = mnk_error_last()->message;
+    std::fprintf(stderr, "child: %s\n", why.c_str());
+    const bool named = why.find(path) != std::string::npos && why.find("File too large") != std::string::npos;
+    return rc == MNK_EIO && named ? 0 : 1;
+  });
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  std::ifstream old(path);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(old), {}), "an earlier sweep\n");
+  for (const auto& e : std::filesystem::directory_iterator(::testing::TempDir()))
+    EXPECT_EQ(e.path().filename().string().rfind("manikin_capi_sweep.csv.partial-", 0), std::string::npos) << e.path();
+  // A folder that is a plain file: MNK_EIO naming the path.
+  const std::string inside = path + "/sweep.csv";
+  EXPECT_EQ(mnk_reparam_write_sweep_csv(r, inside.c_str()), MNK_EIO);
+  EXPECT_NE(std::string(mnk_error_last()->message).find(inside), std::string::npos) << mnk_error_last()->message;
   std::remove(path.c_str());
   mnk_reparam_free(r);
 
