@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <memory>
+#include <string>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 
 namespace mnk::render {
 
@@ -95,9 +96,26 @@ Image render(const MatrixX3d& V, const MatrixX3i& F, const std::vector<Eigen::Ve
   return img;
 }
 
+namespace {
+
+// libpng's output: the bytes of the file, kept in memory until they are complete.
+void append_png_bytes(png_structp png, png_bytep data, png_size_t size) {
+  try {
+    static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), size);
+  } catch (...) {
+    png_error(png, "out of memory");  // longjmps: no exception may cross libpng's C frames
+  }
+}
+
+void flush_nothing(png_structp) {}
+
+}  // namespace
+
+// Encoded in memory, then written whole (io/atomic_file.h): a kill or a full disk leaves the
+// old image or none at `path`, never a truncated one.
 void write_png(const Image& image, const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> fp(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!fp) throw IoError("cannot open " + path + " for writing");
+  // On the heap: the pointer is not changed after setjmp, so it is still valid after a longjmp.
+  const auto bytes = std::make_unique<std::string>();
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
@@ -108,7 +126,7 @@ void write_png(const Image& image, const std::string& path) {
     png_destroy_write_struct(&png, &info);
     throw IoError("libpng failed writing " + path);
   }
-  png_init_io(png, fp.get());
+  png_set_write_fn(png, bytes.get(), &append_png_bytes, &flush_nothing);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 9);
@@ -117,7 +135,7 @@ void write_png(const Image& image, const std::string& path) {
     png_write_row(png, const_cast<png_bytep>(&image.rgb[static_cast<std::size_t>(y) * image.width * 3]));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(fp.get()) != 0) throw IoError("cannot finish writing " + path);
+  io::write_file_atomically(path, *bytes);
 }
 
 }  // namespace mnk::render

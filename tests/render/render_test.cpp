@@ -1,11 +1,18 @@
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "io/mesh_io.h"
 #include "render/raster.h"
+#include "support/child_process.h"
 #include "support/test_data.h"
 
 namespace {
@@ -67,6 +74,38 @@ TEST(Render, WritesAPng) {
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
   std::remove(path.c_str());
   EXPECT_THROW(write_png(render(m.V, m.F, {}, {}), "/nonexistent-dir/x.png"), mnk::IoError);
+}
+
+// The image is written whole: a disk that is full halfway (a file size limit below the PNG's
+// size, in a child) is an IoError naming the path and leaves the old file as it was.
+TEST(Render, AFullDiskLeavesTheOldImage) {
+  const auto m = mnk::test::icosphere(4, 100);
+  const Image img = render(m.V, m.F, {}, RenderOptions{View::Front, 400});
+  const std::string dir = testing::TempDir() + "/manikin_render_full_disk";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/image.png";
+  mnk::io::write_file_bytes(path, "an earlier image");
+  write_png(img, dir + "/whole.png");
+  ASSERT_GT(std::filesystem::file_size(dir + "/whole.png"), 2048u);  // over the limit below
+  std::filesystem::remove(dir + "/whole.png");
+  const int status = mnk::test::in_child([&] {
+    ::signal(SIGXFSZ, SIG_IGN);  // the write then fails with EFBIG instead of killing the child
+    const rlimit lim{1024, 1024};
+    if (::setrlimit(RLIMIT_FSIZE, &lim) != 0) return 97;
+    try {
+      write_png(img, path);
+    } catch (const mnk::IoError& e) {
+      const std::string why = e.what();
+      return why.find(path) != std::string::npos && why.find("File too large") != std::string::npos ? 0 : 2;
+    }
+    return 1;
+  });
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_EQ(mnk::io::read_file_bytes(path), "an earlier image");
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"image.png"});
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Render, BadInputIsRejected) {
