@@ -39,6 +39,7 @@ struct Person {
   bool done = false, reached = false;
   double seconds = 0;  // the adjustment's wall time
   int iterations = 0, crossings = 0;
+  double repair_radius = 0;
   std::vector<double> target, before, after;
   std::string problem;
 };
@@ -112,6 +113,7 @@ int main(int argc, char** argv) {
         r.reached = a.result.reached;
         r.iterations = a.result.iterations;
         r.crossings = a.result.intersections_introduced;
+        r.repair_radius = a.result.repair_radius;
         const auto& measurer = adjustment.female_adjuster().measurer();
         for (const auto& id : ids) {
           const auto& rep = a.result.items[static_cast<std::size_t>(measurer.find(id))];
@@ -135,19 +137,19 @@ int main(int argc, char** argv) {
   for (int t = 0; t < threads; ++t) pool.emplace_back(work);
   for (auto& t : pool) t.join();
 
-  std::size_t done = 0, reached = 0, crossed = 0;
+  std::size_t done = 0, reached = 0, crossed = 0, repaired = 0;
   std::vector<double> seconds;
   for (const auto& r : results)
-    if (r.done) ++done, reached += r.reached, crossed += r.crossings > 0, seconds.push_back(r.seconds);
+    if (r.done) ++done, reached += r.reached, crossed += r.crossings > 0, repaired += r.repair_radius > 0, seconds.push_back(r.seconds);
   std::sort(seconds.begin(), seconds.end());
   std::FILE* out = std::fopen(out_path.c_str(), "w");
   if (!out) return std::perror(out_path.c_str()), 1;
   std::fprintf(out, "# Protocol adjustment of population bodies (%zu train people)\n\n", people.size());
   std::fprintf(out, "`build/bench/population_adjust_eval %zu %d %s %d %d %g %g %g`: adjusted %zu, reached (every item within 0.25 ISO, "
-                    "no crossing) %zu, crossed itself (the population keeps the fitted body) %zu; adjustment wall time per body median %.2f s, max %.2f s (%d threads); setup %.1f s; "
+                    "no crossing) %zu, repaired a crossing %zu, crossed itself (the population keeps the fitted body) %zu; adjustment wall time per body median %.2f s, max %.2f s (%d threads); setup %.1f s; "
                     "total %.0f s.\n\n",
                n_people, threads, out_path.c_str(), options.basis.eigenfunctions, options.max_iterations,
-               options.adjuster.max_energy, options.tolerance_fraction, options.basis.contact_radius, done, reached, crossed, seconds.empty() ? NAN : seconds[seconds.size() / 2],
+               options.adjuster.max_energy, options.tolerance_fraction, options.basis.contact_radius, done, reached, repaired, crossed, seconds.empty() ? NAN : seconds[seconds.size() / 2],
                seconds.empty() ? NAN : seconds.back(), threads, setup_seconds,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   std::fprintf(out, "| item | ISO limit | within ISO before | after | MAE before | after |\n|---|---:|---:|---:|---:|---:|\n");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "adjust/crossing_repair.h"
 #include "core/error.h"
 #include "io/text_scan.h"
 #include "mesh/self_intersection.h"
@@ -348,6 +349,15 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     out.iterations = it + 1;
   }
   out.jacobian_refreshes = refreshes;
+  if (request.check_intersections && request.repair_intersections && na > 0) {
+    const CrossingRepair repair = repair_introduced_crossings(V0, V, faces_, self_intersections(V0, faces_));
+    if (repair.radius > 0) {
+      out.repair_radius = repair.radius;
+      out.repair_share = repair.share;
+      V = repair.V;
+      measure_active(V, m, nullptr, nullptr);
+    }
+  }
 
   out.V = std::move(V);
   out.energy = basis_->energy(c);
@@ -442,6 +452,7 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     const auto introduced =
         after_pairs.empty() ? after_pairs : introduced_intersections(self_intersections(V0, faces_), after_pairs);
     out.intersections_introduced = static_cast<int>(introduced.size());
+
     if (!introduced.empty()) {
       out.reached = false;
       out.problems.push_back("the change makes the body cross itself (" + std::to_string(introduced.size()) +

@@ -61,6 +61,11 @@ struct AdjustRequest {
   double keep_tolerance_fraction = 1.0;
   int max_iterations = 10;             // Gauss-Newton steps, [1, kMaxIterations]
   bool check_intersections = true;     // refuse a result that crosses itself where the input did not
+  // With check_intersections: a result that crosses itself where the input did not is first
+  // repaired locally (crossing_repair.h: the change made uniform in space around the crossing),
+  // then measured and reported as usual; only crossings the repair cannot remove refuse it. For
+  // many targets at once (a population build), where the solve often folds a thin feature.
+  bool repair_intersections = false;
   // Take the Jacobian by finite differences on this body (one measurement of the active items
   // per mode, ~0.5 s) instead of starting from the reference's: for bodies far from the
   // reference when accuracy matters more than time (a population build).
@@ -91,7 +96,10 @@ struct AdjustResult {
   bool energy_bounded = false;     // the change hit max_energy (the targets need more)
   double max_displacement = 0;     // mm, largest vertex move
   double rms_displacement = 0;     // mm
-  int intersections_introduced = 0;
+  int intersections_introduced = 0;  // after the repair, when asked for
+  double repair_radius = 0;          // mm (crossing_repair.h): the radius that repaired the
+                                     // crossings the solve made; 0 when it made none
+  double repair_share = 1;           // share of the repaired change kept (< 1: a partial change)
   std::vector<std::string> problems;  // one line per unreached item or refused result, in words
 };
 

@@ -57,6 +57,7 @@ ProtocolAdjusted ProtocolAdjustment::adjust(const MatrixX3d& V_dm, bool male, co
   request.tolerance_fraction = options_.tolerance_fraction;
   request.max_iterations = options_.max_iterations;
   request.check_intersections = options_.check_intersections;
+  request.repair_intersections = true;  // 93 targets: a thin feature may fold; repair it locally
   for (std::size_t k = 0; k < ids_.size(); ++k) request.items.push_back({ids_[k], adjust::ItemMode::Target, targets[k]});
   ProtocolAdjusted out;
   out.result = (male ? male_ : female_)->adjust(body::to_body_frame(V_dm, *template_), request);
