@@ -56,7 +56,8 @@ class ProtocolAdjustment {
   std::vector<double> targets(const io::AnsurTable& table, const io::AnsurSubject& s) const;
 
   // V_dm: a body in template topology, decimetres. Errors: those of adjust::Adjuster::adjust.
-  // A request the space cannot meet is not an error: result.reached is false and says why.
+  // A request the space cannot meet is not an error: result.reached is false and says why. An
+  // item the tape cannot take on V_dm is left free (its report: mode Free).
   ProtocolAdjusted adjust(const MatrixX3d& V_dm, bool male, const std::vector<double>& targets) const;
 
   // A body in decimetres (MakeHuman frame) in the tapes' body frame (mm).
