@@ -67,7 +67,7 @@ namespace Manikin.Interop {
     internal const uint MNK_MODEL_OPTIONS_VERSION = 1;
     internal const uint MNK_MODEL_SECTION_INFO_VERSION = 1;
     internal const int MNK_OK = 0;
-    internal const uint MNK_POPULATION_OPTIONS_VERSION = 1;
+    internal const uint MNK_POPULATION_OPTIONS_VERSION = 2;
     internal const uint MNK_READ_OPTIONS_VERSION = 1;
     internal const uint MNK_RENDER_OPTIONS_VERSION = 1;
     internal const uint MNK_REPARAM_OPTIONS_VERSION = 1;
@@ -728,6 +728,7 @@ namespace Manikin.Interop {
     public double density_kg_per_litre;
     public IntPtr progress;
     public IntPtr payload;
+    public int adjust;
   }
   [StructLayout(LayoutKind.Sequential)]
   internal struct mnk_population_summary {

@@ -130,7 +130,7 @@ c_constants! {
     MNK_MODEL_OPTIONS_VERSION: u32 = 1;
     MNK_MODEL_SECTION_INFO_VERSION: u32 = 1;
     MNK_OK: c_int = 0;
-    MNK_POPULATION_OPTIONS_VERSION: u32 = 1;
+    MNK_POPULATION_OPTIONS_VERSION: u32 = 2;
     MNK_READ_OPTIONS_VERSION: u32 = 1;
     MNK_RENDER_OPTIONS_VERSION: u32 = 1;
     MNK_REPARAM_OPTIONS_VERSION: u32 = 1;
@@ -368,6 +368,7 @@ c_structs! {
         pub density_kg_per_litre: f64,
         pub progress: mnk_progress_cb,
         pub payload: *mut c_void,
+        pub adjust: c_int,
     }
     pub struct mnk_population_summary {
         pub total: u64,

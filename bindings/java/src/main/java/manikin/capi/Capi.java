@@ -105,7 +105,7 @@ public final class Capi {
   public static final int MNK_MODEL_OPTIONS_VERSION = 1;
   public static final int MNK_MODEL_SECTION_INFO_VERSION = 1;
   public static final int MNK_OK = 0;
-  public static final int MNK_POPULATION_OPTIONS_VERSION = 1;
+  public static final int MNK_POPULATION_OPTIONS_VERSION = 2;
   public static final int MNK_READ_OPTIONS_VERSION = 1;
   public static final int MNK_RENDER_OPTIONS_VERSION = 1;
   public static final int MNK_REPARAM_OPTIONS_VERSION = 1;
@@ -355,7 +355,7 @@ public final class Capi {
     public double length_error;
     public long flat_triangles;
   }
-  @Structure.FieldOrder({"version", "split", "limit", "threads", "resume", "density_kg_per_litre", "progress", "payload"})
+  @Structure.FieldOrder({"version", "split", "limit", "threads", "resume", "density_kg_per_litre", "progress", "payload", "adjust"})
   public static class mnk_population_options extends CStruct {
     public int version;
     public int split;
@@ -365,6 +365,7 @@ public final class Capi {
     public double density_kg_per_litre;
     public mnk_progress_cb progress;
     public Pointer payload;
+    public int adjust;
   }
   @Structure.FieldOrder({"total", "skipped", "fitted", "seconds"})
   public static class mnk_population_summary extends CStruct {
