@@ -20,15 +20,6 @@ measure::PartLabels part_labels(const skeleton::BodyPartMap& parts) {
 
 namespace {
 
-// ANSUR II seats its subjects on a flat, hard surface: the buttocks flatten and the seat surface
-// lies above the lowest point of the uncompressed posed flesh. The tape's seat plane is that
-// lowest point raised by this much (mm). Calibrated on ANSUR II train people: the held-out biases
-// of the four items taken from the seat in docs/tape-validation.md (sitting height +60.7, eye
-// height sitting +55.6, thigh clearance +58.7, elbow rest height +51.5 mm on 100 people, seat at
-// the lowest point) average +56.6 mm; the floor-based seated items (knee height sitting +1.4,
-// popliteal height +3.3) show that the posture itself is not what is off. A constant: whether it
-// should grow with the flesh under the pelvis is the next question (docs/measurements.md).
-constexpr double kAnsurSeatCompression = 56.6;
 
 // pose/pose_derivative.h as the tape's PoseGradient: exact for the bone rotations held fixed.
 class Gradient final : public measure::PoseGradient {

@@ -11,11 +11,22 @@
 
 namespace mnk::body {
 
+// ANSUR II seats its subjects on a flat, hard surface: the buttocks flatten and the seat surface
+// lies above the lowest point of the uncompressed posed flesh. The tape's seat plane is that
+// lowest point raised by this much (mm). Calibrated on ANSUR II train people: the held-out biases
+// of the four items taken from the seat in docs/tape-validation.md (sitting height +60.7, eye
+// height sitting +55.6, thigh clearance +58.7, elbow rest height +51.5 mm on 100 people, seat at
+// the lowest point) average +56.6 mm; the floor-based seated items (knee height sitting +1.4,
+// popliteal height +3.3) show that the posture itself is not what is off. A constant: whether it
+// should grow with the flesh under the pelvis is the next question (docs/measurements.md).
+inline constexpr double kAnsurSeatCompression = 56.6;
+
 // The rig's vertex parts as the tape's part labels (names as skeleton::body_part_name).
 measure::PartLabels part_labels(const skeleton::BodyPartMap& parts);
 
 // The rig's poser (pose::Poser, dual-quaternion skinning, feet kept on the floor) as the
-// tape's MeshPoser: each item is measured on the body posed into its protocol posture.
+// tape's MeshPoser: each item is measured on the body posed into its protocol posture; a seated
+// posture's seat plane is the posed body's raised by kAnsurSeatCompression.
 std::shared_ptr<const measure::MeshPoser> protocol_poser(const skeleton::BodyRig& rig);
 
 // The same, except that every body is posed with the bone rotations each posture gives on

@@ -371,10 +371,11 @@ TEST_F(Template, ItemsAreTakenOnTheBodyPosedIntoTheirPosture) {
   EXPECT_EQ(tape().item_mesh_postures()[static_cast<std::size_t>(tape().find_item("weightkg"))], "");
   const int head = tape().landmarks().index("top_of_head");
   const int wrist = tape().landmarks().index("wrist_radial_l");
-  // Sitting height: the top of the head above the seated body's seat plane.
+  // Sitting height: the top of the head above the seated body's seat plane, which the ANSUR
+  // hard seat raises above the posed flesh's lowest point.
   const auto seated = poser.pose(V, "seated");
   const double head_y = landmark_position(tape().landmarks()[static_cast<std::size_t>(head)], seated.V).y();
-  EXPECT_NEAR(value("sittingheight"), head_y - seated.seat_height, 1e-9);
+  EXPECT_NEAR(value("sittingheight"), head_y - (seated.seat_height + mnk::body::kAnsurSeatCompression), 1e-9);
   EXPECT_LT(value("sittingheight"), 0.6 * value("stature"));
   // Wrist height: the stylion of the hanging arm above the floor, lower than on the A-pose.
   const auto standing = poser.pose(V, "standing");
