@@ -17,6 +17,7 @@
 #include "measure/shapes.h"
 #include "measure/tape.h"
 #include "skeleton/body_rig.h"
+#include "support/smooth_field.h"
 #include "support/test_data.h"
 
 namespace {
@@ -24,29 +25,7 @@ namespace {
 using namespace mnk::measure;
 using mnk::MatrixX3d;
 
-// A smooth field over the body: per axis a sum of three plane waves of 250-700 mm wavelength,
-// 1 mm RMS-ish amplitude (the kind of change the adjustment makes). With a mirror map, made
-// left/right symmetric as the adjustment's changes are (the template's mirror pairs tie at
-// the floor and at the back, where only symmetric changes have a derivative).
-MatrixX3d smooth_field(const MatrixX3d& V, unsigned seed, const std::vector<int32_t>* mirror = nullptr) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1), len(250, 700), ph(0, 2 * M_PI);
-  MatrixX3d D = MatrixX3d::Zero(V.rows(), 3);
-  for (int a = 0; a < 3; ++a)
-    for (int k = 0; k < 3; ++k) {
-      Eigen::Vector3d w(u(rng), u(rng), u(rng));
-      w *= 2 * M_PI / (len(rng) * w.norm());
-      const double amp = u(rng), phase = ph(rng);
-      for (Eigen::Index v = 0; v < V.rows(); ++v) D(v, a) += amp * std::sin(w.dot(V.row(v).transpose()) + phase);
-    }
-  if (!mirror) return D;
-  MatrixX3d S(D.rows(), 3);
-  for (Eigen::Index v = 0; v < D.rows(); ++v) {
-    const auto m = (*mirror)[static_cast<std::size_t>(v)];
-    S.row(v) << 0.5 * (D(v, 0) - D(m, 0)), 0.5 * (D(v, 1) + D(m, 1)), 0.5 * (D(v, 2) + D(m, 2));
-  }
-  return S;
-}
+using mnk::test::smooth_field;
 
 double directional(const VertexGradient& g, const MatrixX3d& D) {
   double s = 0;

@@ -10,36 +10,15 @@
 #include <cmath>
 #include <random>
 
-#include "body/template.h"
 #include "core/error.h"
-#include "support/test_data.h"
+#include "pose_fixture.h"
+#include "support/smooth_field.h"
 
 namespace mnk::pose {
 namespace {
 
-struct Fixture {
-  body::Template t = body::load_template_geometry(test::shared_dir());
-  Poser poser{test::shared_dir()};
-};
-const Fixture& fx() {
-  static const Fixture f;
-  return f;
-}
-
-// Per axis a sum of plane waves of 250-700 mm wavelength: the kind of change the adjustment makes.
-MatrixX3d smooth_field(const MatrixX3d& V, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1), len(250, 700), ph(0, 2 * M_PI);
-  MatrixX3d D = MatrixX3d::Zero(V.rows(), 3);
-  for (int a = 0; a < 3; ++a)
-    for (int k = 0; k < 3; ++k) {
-      Eigen::Vector3d w(u(rng), u(rng), u(rng));
-      w *= 2 * M_PI / (len(rng) * w.norm());
-      const double amp = u(rng), phase = ph(rng);
-      for (Eigen::Index v = 0; v < V.rows(); ++v) D(v, a) += amp * std::sin(w.dot(V.row(v).transpose()) + phase);
-    }
-  return D;
-}
+using test_fixture::fx;
+using mnk::test::smooth_field;
 
 struct Functional {
   std::vector<int32_t> vertex;

@@ -8,19 +8,13 @@
 #include "core/error.h"
 #include "measure/volume.h"
 #include "mesh/validate.h"
+#include "pose_fixture.h"
 #include "support/test_data.h"
 
 namespace mnk::pose {
 namespace {
 
-struct Fixture {
-  body::Template t = body::load_template_geometry(test::shared_dir());
-  Poser poser{test::shared_dir()};
-};
-const Fixture& fx() {
-  static const Fixture f;
-  return f;
-}
+using test_fixture::fx;
 
 Eigen::Vector3d joint(const PosedBody& p, const char* name) {
   return p.joints.row(fx().poser.rig().joint(name)).transpose();
