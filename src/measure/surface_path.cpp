@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "measure/golden_section.h"
+
 namespace mnk::measure {
 
 namespace {
@@ -186,24 +188,7 @@ PathResult shortest_plane_path(const MatrixX3d& V, const Topology& topo, const S
   }
   if (!std::isfinite(best_len)) return r;
   const double step = 2 * span / (kScan - 1);
-  double lo = best_phi - step, hi = best_phi + step;
-  const double g = (std::sqrt(5.0) - 1) / 2;
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-  PathResult r1, r2;
-  double f1 = eval(x1, r1), f2 = eval(x2, r2);
-  for (int it = 0; it < 12; ++it) {  // bracket 24 deg -> 0.08 deg
-    if (f1 < f2) {
-      hi = x2, x2 = x1, f2 = f1, r2 = r1;
-      x1 = hi - g * (hi - lo);
-      f1 = eval(x1, r1);
-    } else {
-      lo = x1, x1 = x2, f1 = f2, r1 = r2;
-      x2 = lo + g * (hi - lo);
-      f2 = eval(x2, r2);
-    }
-  }
-  if (f1 < best_len) best_len = f1, best_res = r1, best_phi = x1;
-  if (f2 < best_len) best_len = f2, best_res = r2, best_phi = x2;
+  refine_golden_section(eval, best_phi - step, best_phi + step, 12, 1.0, best_phi, best_len, best_res);  // 24 deg -> 0.08 deg
   if (!record) return best_res;
   // The same section again, recording its crossings, and whether the length is stationary in
   // the plane's angle there (a smooth minimum) or the minimum sits on a jump of the length (the

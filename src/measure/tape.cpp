@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "core/error.h"
+#include "measure/golden_section.h"
 #include "measure/hull.h"
 #include "measure/slice.h"
 #include "measure/surface_path.h"
@@ -637,24 +638,8 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGradie
   }
   if (!std::isfinite(best)) return first_fail;
   const double step = (hi - lo) / (kScan - 1);
-  double a = std::max(lo, best_y - step), c = std::min(hi, best_y + step);
-  const double g = (std::sqrt(5.0) - 1) / 2;
-  double x1 = c - g * (c - a), x2 = a + g * (c - a);
-  ItemResult r1, r2;
-  double f1 = eval(x1, r1), f2 = eval(x2, r2);
-  for (int it = 0; it < 12; ++it) {
-    if (f1 > f2) {
-      c = x2, x2 = x1, f2 = f1, r2 = r1;
-      x1 = c - g * (c - a);
-      f1 = eval(x1, r1);
-    } else {
-      a = x1, x1 = x2, f1 = f2, r1 = r2;
-      x2 = a + g * (c - a);
-      f2 = eval(x2, r2);
-    }
-  }
-  if (f1 > best) best = f1, best_r = r1, best_y = x1;
-  if (f2 > best) best = f2, best_r = r2, best_y = x2;
+  const double last_bracket =
+      refine_golden_section(eval, std::max(lo, best_y - step), std::min(hi, best_y + step), 12, -1.0, best_y, best, best_r);
   // An optimum inside the range does not move with the range (its derivative in the level is
   // zero); one at an end of the range (within the refinement's last bracket) moves with it.
   Plane q = p;
@@ -671,7 +656,7 @@ ItemResult girth(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGradie
   slice_girth(b, q, moved_anchor(best_y), horizontal, gs, &pg);
   constexpr double kStationary = 0.005;  // mm of girth per mm of level
   if (std::abs(pg.gc) > kStationary) {
-    const double bracket = std::max(c - a, 1e-9);
+    const double bracket = std::max(last_bracket, 1e-9);
     int32_t kink = -1;
     double nearest = INFINITY;
     for (int32_t v : pg.d.vertices()) {
