@@ -179,14 +179,20 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
   std::vector<int> measured_index(items.size(), -1);  // item -> its position in `measured`
   for (std::size_t k = 0; k < measured.size(); ++k) measured_index[static_cast<std::size_t>(measured[k])] = static_cast<int>(k);
   std::vector<double> before_value(items.size(), kNaN);
+  std::vector<std::string> unmeasurable_note(items.size());  // free_unmeasurable: why an item was freed
   std::vector<Active> active;
   for (std::size_t k = 0; k < measured.size(); ++k) {
     const auto i = static_cast<std::size_t>(measured[k]);
     before_value[i] = before[k].value;
     if (mode[i] == ItemMode::Free) continue;
-    if (!std::isfinite(before[k].value))
-      throw MeshError("the tape cannot take " + items[i].id + " on the input body (" + before[k].why +
-                      "): it can only be left free");
+    if (!std::isfinite(before[k].value)) {
+      if (!request.free_unmeasurable)
+        throw MeshError("the tape cannot take " + items[i].id + " on the input body (" + before[k].why +
+                        "): it can only be left free");
+      mode[i] = ItemMode::Free;
+      unmeasurable_note[i] = "the tape cannot take it on the input body (" + before[k].why + "): left free";
+      continue;
+    }
     const ItemRequest* r = asked[i];
     const double limit = items[i].iso_limit > 0 ? items[i].iso_limit : 1.0;
     const double fraction = mode[i] == ItemMode::Keep ? request.keep_tolerance_fraction : request.tolerance_fraction;
@@ -349,13 +355,22 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     out.iterations = it + 1;
   }
   out.jacobian_refreshes = refreshes;
-  if (request.check_intersections && request.repair_intersections && na > 0) {
-    const CrossingRepair repair = repair_introduced_crossings(V0, V, faces_, self_intersections(V0, faces_));
-    if (repair.radius > 0) {
-      out.repair_radius = repair.radius;
-      out.repair_share = repair.share;
-      V = repair.V;
-      measure_active(V, m, nullptr, nullptr);
+  // The crossings the change introduced (the input's own taken only when the result has any),
+  // repaired when asked for: once here, and the report below tells them.
+  std::vector<std::pair<int32_t, int32_t>> introduced;
+  if (request.check_intersections) {
+    const auto after_pairs = self_intersections(V, faces_);
+    if (!after_pairs.empty()) {
+      const auto input_pairs = self_intersections(V0, faces_);
+      introduced = introduced_intersections(input_pairs, after_pairs);
+      if (!introduced.empty() && request.repair_intersections) {
+        CrossingRepair repair = repair_introduced_crossings(V0, V, faces_, input_pairs, introduced);
+        out.repair_radius = repair.radius;
+        out.repair_share = repair.share;
+        V = std::move(repair.V);
+        introduced.clear();  // the repair leaves none (a share of the change when it must)
+        measure_active(V, m, nullptr, nullptr);
+      }
     }
   }
 
@@ -390,6 +405,8 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     ItemReport& r = out.items[static_cast<std::size_t>(measured[k])];
     r.after = after[k].value;
     if (!std::isfinite(r.after)) r.note = "the tape cannot take it on the result: " + after[k].why;
+    const auto& freed = unmeasurable_note[static_cast<std::size_t>(measured[k])];
+    if (!freed.empty()) r.note = freed;
   }
   out.reached = true;
   std::vector<std::pair<double, std::string>> kept_misses;  // (miss in tolerances, "id +miss")
@@ -447,12 +464,7 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     out.problems.push_back(line);
   }
   if (request.check_intersections) {
-    // Only a result that crosses itself needs the input's crossings (to tell the new ones).
-    const auto after_pairs = self_intersections(out.V, faces_);
-    const auto introduced =
-        after_pairs.empty() ? after_pairs : introduced_intersections(self_intersections(V0, faces_), after_pairs);
     out.intersections_introduced = static_cast<int>(introduced.size());
-
     if (!introduced.empty()) {
       out.reached = false;
       out.problems.push_back("the change makes the body cross itself (" + std::to_string(introduced.size()) +

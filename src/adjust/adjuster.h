@@ -66,6 +66,10 @@ struct AdjustRequest {
   // then measured and reported as usual; only crossings the repair cannot remove refuse it. For
   // many targets at once (a population build), where the solve often folds a thin feature.
   bool repair_intersections = false;
+  // A Target or Keep item the tape cannot take on the input body is an error (MeshError) unless
+  // this is set: it is then left free, and its report says why (many targets at once, where one
+  // unmeasurable item must not cost the rest).
+  bool free_unmeasurable = false;
   // Take the Jacobian by finite differences on this body (one measurement of the active items
   // per mode, ~0.5 s) instead of starting from the reference's: for bodies far from the
   // reference when accuracy matters more than time (a population build).

@@ -48,10 +48,10 @@ MatrixX3d uniform_near(const MatrixX3d& V0, const MatrixX3d& D, const MatrixX3i&
 }  // namespace
 
 CrossingRepair repair_introduced_crossings(const MatrixX3d& V0, const MatrixX3d& V, const MatrixX3i& F,
-                                           const std::vector<std::pair<int32_t, int32_t>>& input_pairs) {
+                                           const std::vector<std::pair<int32_t, int32_t>>& input_pairs,
+                                           std::vector<std::pair<int32_t, int32_t>> introduced) {
   CrossingRepair out;
   out.V = V;
-  auto introduced = introduced_intersections(input_pairs, self_intersections(V, F));
   if (introduced.empty()) return out;
   const MatrixX3d D = V - V0;
   const double floor = V.col(1).minCoeff();

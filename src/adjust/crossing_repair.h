@@ -26,8 +26,10 @@ struct CrossingRepair {
 };
 
 // V0: the input body, V: the changed one (same topology F), input_pairs: V0's own crossings
-// (self_intersections(V0, F)). The floor stays where V's is.
+// (self_intersections(V0, F)), introduced: the pairs V has and V0 has not (introduced_intersections;
+// the caller has them from its own check). The floor stays where V's is.
 CrossingRepair repair_introduced_crossings(const MatrixX3d& V0, const MatrixX3d& V, const MatrixX3i& F,
-                                           const std::vector<std::pair<int32_t, int32_t>>& input_pairs);
+                                           const std::vector<std::pair<int32_t, int32_t>>& input_pairs,
+                                           std::vector<std::pair<int32_t, int32_t>> introduced);
 
 }  // namespace mnk::adjust

@@ -1,7 +1,5 @@
 #include "population/protocol_adjustment.h"
 
-#include <cmath>
-
 #include "body/protocol_tape.h"
 #include "body/template.h"
 #include "core/error.h"
@@ -60,17 +58,12 @@ ProtocolAdjusted ProtocolAdjustment::adjust(const MatrixX3d& V_dm, bool male, co
   request.max_iterations = options_.max_iterations;
   request.check_intersections = options_.check_intersections;
   request.repair_intersections = true;  // 93 targets: a thin feature may fold; repair it locally
-  const adjust::Adjuster& adjuster = male ? *male_ : *female_;
-  const MatrixX3d V = body::to_body_frame(V_dm, *template_);
-  // An item the tape cannot take on the fitted body (a search range the fit left empty) cannot be
-  // a target: it is left free, and its report says so, rather than losing the person.
-  std::vector<int> items;
-  for (const auto& id : ids_) items.push_back(adjuster.measurer().find(id));
-  const auto before = adjuster.measurer().measure(V, items);
-  for (std::size_t k = 0; k < ids_.size(); ++k)
-    if (std::isfinite(before[k].value)) request.items.push_back({ids_[k], adjust::ItemMode::Target, targets[k]});
+  // An item the tape cannot take on the fitted body (a search range the fit left empty) is left
+  // free, and its report says so, rather than losing the person.
+  request.free_unmeasurable = true;
+  for (std::size_t k = 0; k < ids_.size(); ++k) request.items.push_back({ids_[k], adjust::ItemMode::Target, targets[k]});
   ProtocolAdjusted out;
-  out.result = adjuster.adjust(V, request);
+  out.result = (male ? *male_ : *female_).adjust(body::to_body_frame(V_dm, *template_), request);
   out.V_dm = out.result.V;
   out.V_dm.col(1).array() -= template_->y_shift;
   out.V_dm /= template_->scale;

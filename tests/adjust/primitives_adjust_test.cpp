@@ -69,6 +69,25 @@ TEST(CylinderAdjust, GirthGoesOntoItsValueAndTheHeightStays) {
   }
 }
 
+// A target the tape cannot take on the input body (its landmark's face collapsed to a point) is
+// an error, unless the request leaves such items free: then the other targets are still met and
+// the freed item's report says why.
+TEST(CylinderAdjust, AnUnmeasurableTargetIsAnErrorOrLeftFree) {
+  const auto& c = cylinder();
+  mnk::MatrixX3d V = c.mesh.V;
+  const int32_t f = mnk::test::landmark_near(c.mesh, "mid", {100, 150, 0}).face;
+  for (int k = 1; k < 3; ++k) V.row(c.mesh.F(f, k)) = V.row(c.mesh.F(f, 0));
+  AdjustRequest req;
+  req.items = {{"girth", ItemMode::Target, 2 * M_PI * 110}, {"height", ItemMode::Target, 310}};
+  EXPECT_THROW(c.adjuster->adjust(V, req), mnk::MeshError);
+  req.free_unmeasurable = true;
+  const AdjustResult res = c.adjuster->adjust(V, req);
+  EXPECT_EQ(res.items[0].mode, ItemMode::Free);
+  EXPECT_NE(res.items[0].note.find("cannot take it on the input body"), std::string::npos) << res.items[0].note;
+  EXPECT_TRUE(res.items[1].reached) << (res.problems.empty() ? "" : res.problems[0]);
+  EXPECT_NEAR(res.items[1].after, 310, 0.25 * 4);
+}
+
 TEST(CylinderAdjust, FreeHeightMayMoveAndSoftTargetsPullPartway) {
   const auto& c = cylinder();
   AdjustRequest req;

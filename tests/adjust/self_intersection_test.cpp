@@ -55,7 +55,8 @@ TEST(CrossingRepair, ALocalFoldIsRepairedLocallyAndADeepOneByAShare) {
   for (Eigen::Index v = 0; v < V.rows(); ++v)
     if (V(v, 1) < 700) V(v, 1) -= 3 * (700 - V(v, 1)) / 700;
   ASSERT_GT(mnk::introduced_intersections(base, mnk::self_intersections(V, t.mesh.F)).size(), 0u);
-  const auto r = mnk::adjust::repair_introduced_crossings(t.mesh.V, V, t.mesh.F, base);
+  const auto r = mnk::adjust::repair_introduced_crossings(
+      t.mesh.V, V, t.mesh.F, base, mnk::introduced_intersections(base, mnk::self_intersections(V, t.mesh.F)));
   std::printf("nose: radius %.0f mm, %d vertices moved, share %.3f\n", r.radius, r.vertices_moved, r.share);
   EXPECT_TRUE(mnk::introduced_intersections(base, mnk::self_intersections(r.V, t.mesh.F)).empty());
   EXPECT_EQ(r.share, 1.0);
@@ -71,12 +72,13 @@ TEST(CrossingRepair, ALocalFoldIsRepairedLocallyAndADeepOneByAShare) {
   mnk::MatrixX3d arm = t.mesh.V;
   for (Eigen::Index v = 0; v < arm.rows(); ++v)
     if (arm(v, 0) > 250) arm(v, 0) -= 200;
-  const auto deep = mnk::adjust::repair_introduced_crossings(t.mesh.V, arm, t.mesh.F, base);
+  const auto deep = mnk::adjust::repair_introduced_crossings(
+      t.mesh.V, arm, t.mesh.F, base, mnk::introduced_intersections(base, mnk::self_intersections(arm, t.mesh.F)));
   EXPECT_TRUE(mnk::introduced_intersections(base, mnk::self_intersections(deep.V, t.mesh.F)).empty());
   EXPECT_LT(deep.share, 1.0);
   EXPECT_EQ(deep.left, 0);
   // Nothing to repair: the body as given.
-  const auto none = mnk::adjust::repair_introduced_crossings(t.mesh.V, t.mesh.V, t.mesh.F, base);
+  const auto none = mnk::adjust::repair_introduced_crossings(t.mesh.V, t.mesh.V, t.mesh.F, base, {});
   EXPECT_EQ(none.radius, 0.0);
   EXPECT_EQ((none.V - t.mesh.V).cwiseAbs().maxCoeff(), 0.0);
 }
