@@ -1,5 +1,6 @@
 #include "body/protocol_tape.h"
 
+#include <map>
 #include <string>
 
 #include "body/joint_points.h"
@@ -49,7 +50,8 @@ class RigPoser final : public measure::MeshPoser {
                                              skeleton::parse_regressor_table(skeleton::builtin_regressor_text(),
                                                                              "src/skeleton/joint_regressor.txt"),
                                              skeleton::kRigBodyVertices)) {
-    if (reference) reference_ = *reference;
+    if (reference)
+      for (const auto& posture : pose::builtin_postures()) reference_poses_.emplace(posture.name, poser_.pose(*reference, posture));
   }
 
   void check_posture(const std::string& posture) const override { pose::find_posture(posture); }
@@ -60,9 +62,8 @@ class RigPoser final : public measure::MeshPoser {
     std::vector<measure::PosedMesh> out;
     out.reserve(postures.size());
     for (const auto& name : postures) {
-      pose::PosedBody b = reference_.rows() == 0
-                              ? poser_.pose(V, rest, pose::find_posture(name))
-                              : poser_.pose_with_rotations_of(V, poser_.pose(reference_, pose::find_posture(name)));
+      pose::PosedBody b = reference_poses_.empty() ? poser_.pose(V, rest, pose::find_posture(name))
+                                                   : poser_.pose_with_rotations_of(V, reference_poses_.at(name));
       measure::PosedMesh m;
       m.seat_height = b.seat_height + kAnsurSeatCompression;
       m.seat_vertices = b.seat_vertices;
@@ -79,7 +80,9 @@ class RigPoser final : public measure::MeshPoser {
 
  private:
   pose::Poser poser_;
-  MatrixX3d reference_;  // empty: each body's own rotations
+  // Each posture posed on the reference body, whose rotations every body then takes; empty:
+  // each body's own rotations.
+  std::map<std::string, pose::PosedBody> reference_poses_;
 };
 
 }  // namespace

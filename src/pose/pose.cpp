@@ -50,6 +50,13 @@ Poser::Poser(skeleton::BodyRig rig, skeleton::JointRegressor regressor)
     throw InvalidInputError("Poser: the joint regressor does not match the rig");
 }
 
+void Poser::check_rest_body(const MatrixX3d& rest_V) const {
+  if (rest_V.rows() != regressor_.vertex_count())
+    throw InvalidInputError("pose: the body has " + std::to_string(rest_V.rows()) + " vertices, expected " +
+                            std::to_string(regressor_.vertex_count()) + " (template topology)");
+  if (!rest_V.allFinite()) throw InvalidInputError("pose: the body has a non-finite coordinate");
+}
+
 Posture Poser::seated_posture(const BodySkeleton& s, const Posture& posture, const SeatAngles& a) const {
   if (!a.any()) return posture;
   if (!posture.seat)
@@ -143,10 +150,7 @@ std::vector<Eigen::Isometry3d> place_bones(const skeleton::Rig& rig, const BodyS
 
 PosedBody Poser::pose(const MatrixX3d& rest_V, const Posture& posture, const std::vector<JointRotation>& rotations,
                       const PoseOptions& options) const {
-  if (rest_V.rows() != regressor_.vertex_count())
-    throw InvalidInputError("pose: the body has " + std::to_string(rest_V.rows()) + " vertices, expected " +
-                            std::to_string(regressor_.vertex_count()) + " (template topology)");
-  if (!rest_V.allFinite()) throw InvalidInputError("pose: the body has a non-finite coordinate");
+  check_rest_body(rest_V);
   return pose(rest_V, skeleton(rest_V), posture, rotations, options);
 }
 
@@ -165,10 +169,7 @@ PosedBody Poser::pose(const MatrixX3d& rest_V, const BodySkeleton& rest, const P
 }
 
 PosedBody Poser::pose_with_rotations_of(const MatrixX3d& rest_V, const PosedBody& like, const PoseOptions& options) const {
-  if (rest_V.rows() != regressor_.vertex_count())
-    throw InvalidInputError("pose: the body has " + std::to_string(rest_V.rows()) + " vertices, expected " +
-                            std::to_string(regressor_.vertex_count()) + " (template topology)");
-  if (!rest_V.allFinite()) throw InvalidInputError("pose: the body has a non-finite coordinate");
+  check_rest_body(rest_V);
   if (like.bone_motions.size() != rig_.rig.bones.size())
     throw InvalidInputError("pose: the reference pose has " + std::to_string(like.bone_motions.size()) +
                             " bone motions, the rig " + std::to_string(rig_.rig.bones.size()) + " bones");

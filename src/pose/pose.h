@@ -107,6 +107,8 @@ class Poser {
                  const std::vector<JointRotation>& rotations = {}, const PoseOptions& options = {}) const;
 
  private:
+  // InvalidInputError when rest_V is not #vertex_count() by 3 or not finite.
+  void check_rest_body(const MatrixX3d& rest_V) const;
   // Skinning, posed joints, placement and seat of a body whose bone motions are set.
   void finish_pose(const MatrixX3d& rest_V, bool seated, const PoseOptions& options, PosedBody& out) const;
 
