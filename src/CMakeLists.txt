@@ -5,11 +5,6 @@ target_include_directories(manikin_obj
   PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(manikin_obj PRIVATE MANIKIN_BUILDING_LIBRARY)
-# Debug info lets the ABI guard (abidw/abidiff) see the public types; it costs no run time.
-# The sanitizer builds keep their own (line tables): the ABI guard runs in the Release suite.
-if(NOT MANIKIN_SANITIZE AND NOT MANIKIN_SANITIZE_THREAD)
-  target_compile_options(manikin_obj PRIVATE -g)
-endif()
 target_link_libraries(manikin_obj
   PUBLIC  Eigen3::Eigen
   PRIVATE manikin_warnings PkgConfig::ARPACK PkgConfig::XXHASH nanoflann::nanoflann PNG::PNG ZLIB::ZLIB)
