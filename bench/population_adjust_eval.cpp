@@ -5,7 +5,7 @@
 // people within the item's ISO 20685 limit (1 kg for weight) and the mean absolute error,
 // before and after the adjustment; per person the adjustment's time, steps and outcome.
 //
-// usage: population_adjust_eval [N [THREADS [OUT.md [EIGENFUNCTIONS [STEPS [MAX_ENERGY [TOLERANCE [CONTACT_MM]]]]]]]]
+// usage: population_adjust_eval [N [THREADS [OUT.md [EIGENFUNCTIONS [STEPS [MAX_ENERGY [TOLERANCE [CONTACT_MM [WEIGHT]]]]]]]]]
 // (default 20 people, 2 threads, ProtocolAdjustmentOptions' defaults for the rest)
 #include <algorithm>
 #include <atomic>
@@ -39,6 +39,8 @@ struct Person {
   bool done = false, reached = false;
   double seconds = 0;  // the adjustment's wall time
   int iterations = 0, crossings = 0;
+  int differenced = 0, refreshes = 0;  // items without an analytic gradient; Jacobian refreshes
+  bool energy_bounded = false;         // the change hit the energy bound
   double repair_radius = 0;
   std::vector<double> target, before, after;
   std::string problem;
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   if (argc > 6) options.adjuster.max_energy = std::atof(argv[6]);
   if (argc > 7) options.tolerance_fraction = std::atof(argv[7]);
   if (argc > 8) options.basis.contact_radius = std::atof(argv[8]);
+  if (argc > 9) options.target_weight = std::atof(argv[9]);
   const population::ProtocolAdjustment adjustment(shared, options);
   const double setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 
@@ -112,6 +115,9 @@ int main(int argc, char** argv) {
         r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - a0).count();
         r.reached = a.result.reached;
         r.iterations = a.result.iterations;
+        r.differenced = a.result.differenced_items;
+        r.refreshes = a.result.jacobian_refreshes;
+        r.energy_bounded = a.result.energy_bounded;
         r.crossings = a.result.intersections_introduced;
         r.repair_radius = a.result.repair_radius;
         const auto& measurer = adjustment.female_adjuster().measurer();
@@ -127,9 +133,9 @@ int main(int argc, char** argv) {
         r.problem = e.what();
       }
       std::lock_guard<std::mutex> lock(mutex);
-      std::fprintf(stderr, "person %zu/%zu (%s): %s, %.2f s, %d steps%s%s\n", p + 1, people.size(),
-                   s.male ? "man" : "woman", r.done ? (r.reached ? "reached" : "not reached") : "failed", r.seconds,
-                   r.iterations, r.problem.empty() ? "" : ": ", r.problem.c_str());
+      std::fprintf(stderr, "person %zu/%zu (%s): %s, %.2f s, %d steps, %d differenced, %d refreshes%s%s%s\n", p + 1,
+                   people.size(), s.male ? "man" : "woman", r.done ? (r.reached ? "reached" : "not reached") : "failed",
+                   r.seconds, r.iterations, r.differenced, r.refreshes, r.energy_bounded ? ", energy bounded" : "", r.problem.empty() ? "" : ": ", r.problem.c_str());
       results[p] = std::move(r);
     }
   };
@@ -145,34 +151,42 @@ int main(int argc, char** argv) {
   std::FILE* out = std::fopen(out_path.c_str(), "w");
   if (!out) return std::perror(out_path.c_str()), 1;
   std::fprintf(out, "# Protocol adjustment of population bodies (%zu train people)\n\n", people.size());
-  std::fprintf(out, "`build/bench/population_adjust_eval %zu %d %s %d %d %g %g %g`: adjusted %zu, reached (every item within 0.25 ISO, "
+  std::fprintf(out, "`build/bench/population_adjust_eval %zu %d %s %d %d %g %g %g %g`: adjusted %zu, reached (every item within 0.25 ISO, "
                     "no crossing) %zu, repaired a crossing %zu, crossed itself (the population keeps the fitted body) %zu; adjustment wall time per body median %.2f s, max %.2f s (%d threads); setup %.1f s; "
                     "total %.0f s.\n\n",
                n_people, threads, out_path.c_str(), options.basis.eigenfunctions, options.max_iterations,
-               options.adjuster.max_energy, options.tolerance_fraction, options.basis.contact_radius, done, reached, repaired, crossed, seconds.empty() ? NAN : seconds[seconds.size() / 2],
+               options.adjuster.max_energy, options.tolerance_fraction, options.basis.contact_radius, options.target_weight, done, reached, repaired, crossed, seconds.empty() ? NAN : seconds[seconds.size() / 2],
                seconds.empty() ? NAN : seconds.back(), threads, setup_seconds,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  std::fprintf(out, "| item | ISO limit | within ISO before | after | MAE before | after |\n|---|---:|---:|---:|---:|---:|\n");
+  std::fprintf(out, "| item | ISO limit | within ISO before | after | MAE before | after | mean error after |\n|---|---:|---:|---:|---:|---:|---:|\n");
   std::size_t items_95_before = 0, items_95_after = 0;
+  double share_sum_before = 0, share_sum_after = 0;
+  std::size_t shares = 0;
   for (std::size_t k = 0; k < ids.size(); ++k) {
     std::size_t nb = 0, na = 0, cnt = 0;
-    double eb = 0, ea = 0;
+    double eb = 0, ea = 0, bias = 0;  // bias: the mean signed error after (a conflict between definitions shows as one)
     for (const auto& r : results) {
       if (!r.done) continue;
       ++cnt;
       const double db = std::abs(r.before[k] - r.target[k]), da = std::abs(r.after[k] - r.target[k]);
       nb += db <= limit[k], na += da <= limit[k];
       eb += std::isfinite(db) ? db : 0, ea += std::isfinite(da) ? da : 0;
+      bias += std::isfinite(da) ? r.after[k] - r.target[k] : 0;
     }
     if (!cnt) continue;
     const double sb = 100.0 * nb / cnt, sa = 100.0 * na / cnt;
     items_95_before += sb >= 95, items_95_after += sa >= 95;
-    std::fprintf(out, "| %s | %g | %.0f%% | %.0f%% | %.2f | %.2f |\n", ids[k].c_str(), limit[k], sb, sa, eb / cnt, ea / cnt);
+    share_sum_before += sb, share_sum_after += sa, ++shares;
+    std::fprintf(out, "| %s | %g | %.0f%% | %.0f%% | %.2f | %.2f | %+.2f |\n", ids[k].c_str(), limit[k], sb, sa, eb / cnt,
+                 ea / cnt, bias / cnt);
   }
-  std::fprintf(out, "\nItems within ISO for >= 95%% of the people: %zu of %zu before, %zu after.\n", items_95_before,
-               ids.size(), items_95_after);
+  const double mean_before = shares ? share_sum_before / shares : NAN, mean_after = shares ? share_sum_after / shares : NAN;
+  std::fprintf(out, "\nItems within ISO for >= 95%% of the people: %zu of %zu before, %zu after. Mean share within ISO over the items: %.1f%% before, %.1f%% after.\n",
+               items_95_before, ids.size(), items_95_after, mean_before, mean_after);
   std::fclose(out);
-  std::printf("adjusted %zu of %zu, reached %zu, crossed %zu; items >= 95%% within ISO: before %zu, after %zu of %zu; table in %s\n",
-              done, people.size(), reached, crossed, items_95_before, items_95_after, ids.size(), out_path.c_str());
+  std::printf("adjusted %zu of %zu, reached %zu, crossed %zu; items >= 95%% within ISO: before %zu, after %zu of %zu; "
+              "mean share within ISO %.1f%% -> %.1f%%; median %.2f s; table in %s\n",
+              done, people.size(), reached, crossed, items_95_before, items_95_after, ids.size(), mean_before, mean_after,
+              seconds.empty() ? NAN : seconds[seconds.size() / 2], out_path.c_str());
   return 0;
 }

@@ -278,9 +278,15 @@ measure::LandmarkSet place_landmarks(const Template& g) {
   auto knee_band = [&](const Vec& p) { return within(knee, 70)(p) && std::abs(p.y() - knee.y()) < 20; };
   P.put_pair("knee_crease", P.extreme("knee_crease", left(knee_band), [](const Vec& p) { return -p.z(); }),
              "most posterior vertex within 70 mm of the knee joint centre and 20 mm of its height");
+  // The rig's knee joint lies at the joint line (tibiale: the protocol tape's tibial height from
+  // it has a held-out bias of +5 mm, docs/tape-validation.md); the lateral femoral epicondyle
+  // lies above it (ANSUR II: 23 mm for men, 28 mm for women, sd 9), so its band is 10-40 mm up.
   P.put_pair("femoral_epicondyle_lat",
-             P.extreme("femoral_epicondyle_lat", left(knee_band), [](const Vec& p) { return p.x(); }),
-             "most lateral vertex within 70 mm of the knee joint centre and 20 mm of its height");
+             P.extreme("femoral_epicondyle_lat", left([&](const Vec& p) {
+                         return within(knee, 70)(p) && p.y() > knee.y() + 10 && p.y() < knee.y() + 40;
+                       }),
+                       [](const Vec& p) { return p.x(); }),
+             "most lateral vertex within 70 mm of the knee joint centre and 10-40 mm above its height");
   P.put_pair("femoral_epicondyle_med",
              P.extreme("femoral_epicondyle_med", left(knee_band), [](const Vec& p) { return -p.x(); }),
              "most medial vertex within 70 mm of the knee joint centre and 20 mm of its height");

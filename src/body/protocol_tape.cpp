@@ -22,11 +22,13 @@ measure::PartLabels part_labels(const skeleton::BodyPartMap& parts) {
 namespace {
 
 
-// pose/pose_derivative.h as the tape's PoseGradient: exact for the bone rotations held fixed.
+// pose/pose_derivative.h as the tape's PoseGradient: with the posture, the aims' rotations
+// included; without (the rotations held on a reference's), exact for the held map.
 class Gradient final : public measure::PoseGradient {
  public:
-  Gradient(const pose::Poser& poser, pose::PosedBody posed)
-      : derivative_(poser, std::move(posed), pose::PoseOptions{}.skinning) {}
+  Gradient(const pose::Poser& poser, pose::PosedBody posed, const pose::Posture* posture)
+      : derivative_(posture ? pose::PoseDerivative(poser, std::move(posed), pose::PoseOptions{}.skinning, *posture)
+                            : pose::PoseDerivative(poser, std::move(posed), pose::PoseOptions{}.skinning)) {}
   void pull_back(measure::VertexGradient& g) const override {
     measure::VertexGradient rest;
     std::vector<int32_t> vertex;
@@ -69,7 +71,8 @@ class RigPoser final : public measure::MeshPoser {
       m.seat_vertices = b.seat_vertices;
       if (derivatives) {
         m.V = b.V;
-        m.gradient = std::make_shared<const Gradient>(poser_, std::move(b));
+        m.gradient = std::make_shared<const Gradient>(
+            poser_, std::move(b), reference_poses_.empty() ? &pose::find_posture(name) : nullptr);
       } else {
         m.V = std::move(b.V);
       }

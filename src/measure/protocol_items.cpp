@@ -392,9 +392,9 @@ const std::vector<ItemDef>& protocol_items() {
                        Box().x(B("joint_l_knee", -70), B("joint_l_knee", 70)).z(B("joint_l_knee", -60), {})),
         "seated: the highest point over the left knee above the floor (footrest)");
     add("lateralfemoralepicondyleheight", "lateral femoral epicondyle height", I::Height, standing, anthro, "-",
-        height("joint_l_knee"),
-        "floor to the knee joint centre: the rig's knee joint lies on the flexion axis, which runs through the "
-        "femoral epicondyles");
+        height("femoral_epicondyle_lat_l"),
+        "floor to the lateral femoral epicondyle: the knee's most lateral point 10-40 mm above the knee joint "
+        "centre (the joint line, where tibiale lies)");
     add("lateralmalleolusheight", "lateral malleolus height", I::Height, standing, anthro, "-",
         height("malleolus_lat_l"), "floor to the lateral malleolus");
     add("lowerthighcircumference", "lower thigh circumference", I::SmallGirth, standing, tape, "-",
@@ -429,10 +429,12 @@ const std::vector<ItemDef>& protocol_items() {
           "horizontal hull round the trunk and both upper arms, 60 mm below the acromion (the deltoids)");
     }
     alias("shoulderelbowlength", "arm_length_shoulder_elbow", elbow, caliper, "P1");
-    v.back().def = extreme_height(-1, {"upper_arm_l", "forearm_l"});
-    v.back().def.points = {P("acromion_l")};
-    v.back().how = "upper arm hanging, elbow at 90 degrees: acromion down to the bottom of the elbow (the lowest point "
-                   "of the arm), vertical";
+    // The olecranon bottom landmark, not the arm's lowest point: at 90 degrees the skinned elbow's
+    // crease folds below the bone (the lowest point gave +16 mm against ANSUR II after the
+    // protocol adjustment, docs/population-adjustment.md).
+    v.back().def = distance("acromion_l", "olecranon_l", Projection::Vertical);
+    v.back().how = "upper arm hanging, elbow at 90 degrees: acromion down to the olecranon (the elbow's bottom "
+                   "landmark), vertical";
     add("shoulderlength", "shoulder length", I::SegmentLength, standing, tape, "-",
         path({"neck_lateral_l", "acromion_l"}), "surface path lateral neck point -> acromion");
     add("sittingheight", "sitting height", I::Height, seated, anthro, "P1", above_seat(height("top_of_head")),

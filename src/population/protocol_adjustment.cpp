@@ -61,7 +61,7 @@ ProtocolAdjusted ProtocolAdjustment::adjust(const MatrixX3d& V_dm, bool male, co
   // An item the tape cannot take on the fitted body (a search range the fit left empty) is left
   // free, and its report says so, rather than losing the person.
   request.free_unmeasurable = true;
-  for (std::size_t k = 0; k < ids_.size(); ++k) request.items.push_back({ids_[k], adjust::ItemMode::Target, targets[k]});
+  for (std::size_t k = 0; k < ids_.size(); ++k) request.items.push_back({ids_[k], adjust::ItemMode::Target, targets[k], options_.target_weight});
   ProtocolAdjusted out;
   out.result = (male ? *male_ : *female_).adjust(body::to_body_frame(V_dm, *template_), request);
   out.V_dm = out.result.V;

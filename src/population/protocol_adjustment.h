@@ -33,6 +33,9 @@ struct ProtocolAdjustmentOptions {
   // Targets within this fraction of their ISO 20685 limit (adjust::AdjustRequest's knob).
   double tolerance_fraction = 0.25;
   int max_iterations = 25;
+  // 0: every item a hard target (within tolerance_fraction of its ISO limit); > 0: soft targets
+  // of this weight (adjust::ItemRequest::weight), a least-squares compromise between them.
+  double target_weight = 0;
   bool check_intersections = true;
   adjust::BasisOptions basis;
   adjust::AdjusterOptions adjuster;

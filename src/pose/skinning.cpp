@@ -23,39 +23,55 @@ DualQuaternion to_dual(const Eigen::Isometry3d& T) {
 
 }  // namespace
 
+VertexBlend::VertexBlend(const skeleton::SkinWeights& weights, const std::vector<Eigen::Isometry3d>& bones,
+                         Skinning method)
+    : weights_(&weights), method_(method) {
+  if (method == Skinning::LinearBlend) {
+    matrices_.reserve(bones.size());
+    for (const auto& T : bones) matrices_.push_back(T.matrix().topRows<3>());
+    return;
+  }
+  real_.reserve(bones.size());
+  dual_.reserve(bones.size());
+  for (const auto& T : bones) {
+    const DualQuaternion d = to_dual(T);
+    real_.push_back(d.real.coeffs());
+    dual_.push_back(d.dual.coeffs());
+  }
+}
+
+Affine34 VertexBlend::at(std::size_t v) const {
+  const skeleton::SkinWeights& w = *weights_;
+  if (method_ == Skinning::LinearBlend) {
+    Affine34 m = Affine34::Zero();
+    for (const auto* i = w.begin(v); i != w.end(v); ++i) m += i->weight * matrices_[static_cast<std::size_t>(i->bone)];
+    return m;
+  }
+  const Eigen::Vector4d& pivot = real_[static_cast<std::size_t>(w.begin(v)->bone)];
+  Eigen::Vector4d real = Eigen::Vector4d::Zero(), dual = Eigen::Vector4d::Zero();
+  for (const auto* i = w.begin(v); i != w.end(v); ++i) {
+    const auto b = static_cast<std::size_t>(i->bone);
+    // q and -q are the same rotation: take the one on the pivot's side.
+    const double s = real_[b].dot(pivot) < 0 ? -i->weight : i->weight;
+    real += s * real_[b];
+    dual += s * dual_[b];
+  }
+  const double norm = real.norm();
+  Eigen::Quaterniond qr, qd;
+  qr.coeffs() = real / norm;
+  qd.coeffs() = dual / norm;
+  const Eigen::Quaterniond t = qd * qr.conjugate();
+  Affine34 m;
+  m.leftCols<3>() = qr.toRotationMatrix();
+  m.col(3) = 2.0 * t.vec();
+  return m;
+}
+
 std::vector<Affine34> blend_transforms(const skeleton::SkinWeights& weights, const std::vector<Eigen::Isometry3d>& bones,
                                        Skinning method) {
-  const std::size_t n = weights.vertex_count();
-  std::vector<Affine34> M(n);
-  if (method == Skinning::LinearBlend) {
-    for (std::size_t v = 0; v < n; ++v) {
-      Affine34 m = Affine34::Zero();
-      for (const auto* i = weights.begin(v); i != weights.end(v); ++i) m += i->weight * bones[i->bone].matrix().topRows<3>();
-      M[v] = m;
-    }
-    return M;
-  }
-  std::vector<DualQuaternion> dq;
-  dq.reserve(bones.size());
-  for (const auto& T : bones) dq.push_back(to_dual(T));
-  for (std::size_t v = 0; v < n; ++v) {
-    const Eigen::Quaterniond& pivot = dq[weights.begin(v)->bone].real;
-    Eigen::Vector4d real = Eigen::Vector4d::Zero(), dual = Eigen::Vector4d::Zero();
-    for (const auto* i = weights.begin(v); i != weights.end(v); ++i) {
-      const DualQuaternion& d = dq[i->bone];
-      // q and -q are the same rotation: take the one on the pivot's side.
-      const double s = d.real.coeffs().dot(pivot.coeffs()) < 0 ? -i->weight : i->weight;
-      real += s * d.real.coeffs();
-      dual += s * d.dual.coeffs();
-    }
-    const double norm = real.norm();
-    Eigen::Quaterniond qr, qd;
-    qr.coeffs() = real / norm;
-    qd.coeffs() = dual / norm;
-    const Eigen::Quaterniond t = qd * qr.conjugate();
-    M[v].leftCols<3>() = qr.toRotationMatrix();
-    M[v].col(3) = 2.0 * t.vec();
-  }
+  const VertexBlend blend(weights, bones, method);
+  std::vector<Affine34> M(weights.vertex_count());
+  for (std::size_t v = 0; v < M.size(); ++v) M[v] = blend.at(v);
   return M;
 }
 

@@ -22,6 +22,20 @@ using Affine34 = Eigen::Matrix<double, 3, 4>;
 std::vector<Affine34> blend_transforms(const skeleton::SkinWeights& weights, const std::vector<Eigen::Isometry3d>& bones,
                                        Skinning method);
 
+// The same blend one vertex at a time, for bone motions fixed at construction: the posing's
+// derivative (pose_derivative.h) re-blends only the vertices a gradient touches.
+class VertexBlend {
+ public:
+  VertexBlend(const skeleton::SkinWeights& weights, const std::vector<Eigen::Isometry3d>& bones, Skinning method);
+  Affine34 at(std::size_t v) const;
+
+ private:
+  const skeleton::SkinWeights* weights_;
+  Skinning method_;
+  std::vector<Affine34> matrices_;                  // LBS: each bone's 3x4 motion
+  std::vector<Eigen::Vector4d> real_, dual_;        // DQS: each bone's unit dual quaternion
+};
+
 // For fixed bone rotations, a vertex's blended translation (the last column of its M_v) is
 // linear in the bones' translations: t_v = sum_b T_vb t_b. The posing's derivative
 // (pose_derivative.h) needs the transposed map. LBS: T_vb = w_vb I. DQS: with r the blend's

@@ -116,17 +116,15 @@ TEST_F(TemplateGradients, ProtocolTapeMatchesCentralDifferencesWithTheRotationsH
 }
 
 // With the rig's own poser the rotations follow the body (an aim turns a bone onto a direction
-// from its joints), which the derivative leaves out: most items still agree within 10%, the
-// forearm and seated items whose bones the aims turn do not. The share is the floor recorded in
-// docs/adjustment.md.
-TEST_F(TemplateGradients, ProtocolTapeWithTheRigsPoserAgreesForMostItems) {
+// from its joints, and the bones below it turn and move with it): the derivative takes that part
+// too (pose_derivative.h), so every item agrees as closely as with the rotations held.
+TEST_F(TemplateGradients, ProtocolTapeWithTheRigsPoserAgreesWithCentralDifferences) {
   const auto rig = mnk::skeleton::load_body_rig(mnk::test::shared_dir());
   const Tape tape = mnk::body::protocol_tape(t(), rig);
   const auto checks = check_all(tape, t().mesh.V, 3, 0.02, nullptr, &t().mirror);
-  std::size_t close = 0;
-  for (const auto& c : checks) close += std::abs(c.analytic - c.numeric) <= 0.1 * std::max(std::abs(c.numeric), 0.2);
-  std::printf("within 10%% (or 0.02 mm/mm): %zu of %zu\n", close, checks.size());
-  EXPECT_GE(static_cast<double>(close), 0.80 * static_cast<double>(checks.size()));
+  for (const auto& c : checks) std::printf("%-32s %12.6f %12.6f\n", c.id.c_str(), c.analytic, c.numeric);
+  EXPECT_GE(checks.size(), 3u * 90u);
+  expect_close(checks, 0.02, 0.05);
 }
 
 }  // namespace

@@ -83,6 +83,43 @@ TEST(PoseDerivative, MatchesCentralDifferencesWithTheRotationsHeld) {
   EXPECT_GE(checked, 20);
 }
 
+TEST(PoseDerivative, WithThePostureMatchesCentralDifferencesOfThePoseItself) {
+  // The rotations' part included: the aims turn the bones as the joints move, so the map is the
+  // pose itself (Poser::pose), differenced along smooth fields.
+  const MatrixX3d& V = fx().t.mesh.V;
+  const double h = 0.002;  // mm: the aims make the map curved; 0.01 leaves 2e-4 of truncation
+  int checked = 0;
+  for (const auto& posture : builtin_postures())
+    for (Skinning s : {Skinning::LinearBlend, Skinning::DualQuaternion}) {
+      PoseOptions o;
+      o.skinning = s;
+      const PosedBody ref = fx().poser.pose(V, posture, {}, o);
+      const PoseDerivative derivative(fx().poser, ref, s, posture);
+      const Functional f = random_functional(V.rows(), 77u + static_cast<unsigned>(checked));
+      std::vector<int32_t> rv;
+      std::vector<Eigen::Vector3d> rd;
+      derivative.pull_back(f.vertex, f.d, rv, rd);
+      for (unsigned field = 0; field < 2; ++field) {
+        const MatrixX3d D = smooth_field(V, 41u + field);
+        const PosedBody plus = fx().poser.pose(V + h * D, posture, {}, o);
+        const PosedBody minus = fx().poser.pose(V - h * D, posture, {}, o);
+        const double numeric = (f.of(plus.V) - f.of(minus.V)) / (2 * h);
+        EXPECT_NEAR(directional(rv, rd, D), numeric, 1e-4 * (1 + std::abs(numeric))) << posture.name << " skinning " << int(s);
+        if (posture.seat) {
+          std::vector<int32_t> sv;
+          std::vector<Eigen::Vector3d> sd;
+          std::vector<Eigen::Vector3d> up(ref.seat_vertices.size(),
+                                          Eigen::Vector3d(0, 1.0 / static_cast<double>(ref.seat_vertices.size()), 0));
+          derivative.pull_back(ref.seat_vertices, up, sv, sd);
+          EXPECT_NEAR(directional(sv, sd, D), (plus.seat_height - minus.seat_height) / (2 * h), 1e-4)
+              << posture.name << " seat height";
+        }
+        ++checked;
+      }
+    }
+  EXPECT_GE(checked, 20);
+}
+
 TEST(PoseDerivative, TranslatingTheBodyTranslatesEveryPosedVertex) {
   // A rigid horizontal shift of the rest body moves every posed vertex by the same shift (the
   // blend's translation terms sum to the identity, the joints follow the body): the derivative of
