@@ -45,79 +45,60 @@ double directional(const std::vector<int32_t>& vertex, const std::vector<Eigen::
   return s;
 }
 
-TEST(PoseDerivative, MatchesCentralDifferencesWithTheRotationsHeld) {
+// The derivative against central differences of the map it differentiates, for every built-in
+// posture and both skinnings, along two smooth fields: a random sparse functional of the posed
+// vertices, and a seated posture's seat height. held: the rotations held at the reference pose's
+// (PoseDerivative without the posture, Poser::pose_with_rotations_of); otherwise the pose itself
+// with its aims (PoseDerivative with the posture, Poser::pose).
+void expect_matches_central_differences(bool held, double h, double tolerance, unsigned seed) {
   const MatrixX3d& V = fx().t.mesh.V;
-  const double h = 0.01;  // mm: the map is affine between changes of the lowest vertex
   int checked = 0;
   for (const auto& posture : builtin_postures())
     for (Skinning s : {Skinning::LinearBlend, Skinning::DualQuaternion}) {
       PoseOptions o;
       o.skinning = s;
       const PosedBody ref = fx().poser.pose(V, posture, {}, o);
-      const PoseDerivative derivative(fx().poser, ref, s);
-      const Functional f = random_functional(V.rows(), 5u + static_cast<unsigned>(checked));
+      const PoseDerivative derivative =
+          held ? PoseDerivative(fx().poser, ref, s) : PoseDerivative(fx().poser, ref, s, posture);
+      const auto pose = [&](const MatrixX3d& W) {
+        return held ? fx().poser.pose_with_rotations_of(W, ref, o) : fx().poser.pose(W, posture, {}, o);
+      };
+      const Functional f = random_functional(V.rows(), seed + static_cast<unsigned>(checked));
       std::vector<int32_t> rv;
       std::vector<Eigen::Vector3d> rd;
       derivative.pull_back(f.vertex, f.d, rv, rd);
       for (unsigned field = 0; field < 2; ++field) {
-        const MatrixX3d D = smooth_field(V, 31u + field);
-        const PosedBody plus = fx().poser.pose_with_rotations_of(V + h * D, ref, o);
-        const PosedBody minus = fx().poser.pose_with_rotations_of(V - h * D, ref, o);
+        const MatrixX3d D = smooth_field(V, seed + 26u + field);
+        const PosedBody plus = pose(V + h * D), minus = pose(V - h * D);
         const double numeric = (f.of(plus.V) - f.of(minus.V)) / (2 * h);
-        const double analytic = directional(rv, rd, D);
-        EXPECT_NEAR(analytic, numeric, 1e-6 * (1 + std::abs(numeric))) << posture.name << " skinning " << int(s);
+        EXPECT_NEAR(directional(rv, rd, D), numeric, tolerance * (1 + std::abs(numeric)))
+            << posture.name << " skinning " << int(s);
         if (posture.seat) {
           std::vector<int32_t> sv;
           std::vector<Eigen::Vector3d> sd;
           std::vector<Eigen::Vector3d> up(ref.seat_vertices.size(),
                                           Eigen::Vector3d(0, 1.0 / static_cast<double>(ref.seat_vertices.size()), 0));
           derivative.pull_back(ref.seat_vertices, up, sv, sd);
-          EXPECT_NEAR(directional(sv, sd, D), (plus.seat_height - minus.seat_height) / (2 * h), 1e-6)
+          EXPECT_NEAR(directional(sv, sd, D), (plus.seat_height - minus.seat_height) / (2 * h), tolerance)
               << posture.name << " seat height";
         }
         ++checked;
       }
       // With no displacement the held rotations give the pose itself.
-      EXPECT_LE((fx().poser.pose_with_rotations_of(V, ref, o).V - ref.V).cwiseAbs().maxCoeff(), 1e-9) << posture.name;
+      if (held) EXPECT_LE((pose(V).V - ref.V).cwiseAbs().maxCoeff(), 1e-9) << posture.name;
     }
   EXPECT_GE(checked, 20);
 }
 
+TEST(PoseDerivative, MatchesCentralDifferencesWithTheRotationsHeld) {
+  // h in mm: the held map is affine between changes of the lowest vertex.
+  expect_matches_central_differences(true, 0.01, 1e-6, 5u);
+}
+
 TEST(PoseDerivative, WithThePostureMatchesCentralDifferencesOfThePoseItself) {
-  // The rotations' part included: the aims turn the bones as the joints move, so the map is the
-  // pose itself (Poser::pose), differenced along smooth fields.
-  const MatrixX3d& V = fx().t.mesh.V;
-  const double h = 0.002;  // mm: the aims make the map curved; 0.01 leaves 2e-4 of truncation
-  int checked = 0;
-  for (const auto& posture : builtin_postures())
-    for (Skinning s : {Skinning::LinearBlend, Skinning::DualQuaternion}) {
-      PoseOptions o;
-      o.skinning = s;
-      const PosedBody ref = fx().poser.pose(V, posture, {}, o);
-      const PoseDerivative derivative(fx().poser, ref, s, posture);
-      const Functional f = random_functional(V.rows(), 77u + static_cast<unsigned>(checked));
-      std::vector<int32_t> rv;
-      std::vector<Eigen::Vector3d> rd;
-      derivative.pull_back(f.vertex, f.d, rv, rd);
-      for (unsigned field = 0; field < 2; ++field) {
-        const MatrixX3d D = smooth_field(V, 41u + field);
-        const PosedBody plus = fx().poser.pose(V + h * D, posture, {}, o);
-        const PosedBody minus = fx().poser.pose(V - h * D, posture, {}, o);
-        const double numeric = (f.of(plus.V) - f.of(minus.V)) / (2 * h);
-        EXPECT_NEAR(directional(rv, rd, D), numeric, 1e-4 * (1 + std::abs(numeric))) << posture.name << " skinning " << int(s);
-        if (posture.seat) {
-          std::vector<int32_t> sv;
-          std::vector<Eigen::Vector3d> sd;
-          std::vector<Eigen::Vector3d> up(ref.seat_vertices.size(),
-                                          Eigen::Vector3d(0, 1.0 / static_cast<double>(ref.seat_vertices.size()), 0));
-          derivative.pull_back(ref.seat_vertices, up, sv, sd);
-          EXPECT_NEAR(directional(sv, sd, D), (plus.seat_height - minus.seat_height) / (2 * h), 1e-4)
-              << posture.name << " seat height";
-        }
-        ++checked;
-      }
-    }
-  EXPECT_GE(checked, 20);
+  // The rotations' part included: the aims turn the bones as the joints move. The map is curved:
+  // h = 0.01 mm leaves 2e-4 of truncation in the differences, 0.002 mm less than 1e-4.
+  expect_matches_central_differences(false, 0.002, 1e-4, 77u);
 }
 
 TEST(PoseDerivative, TranslatingTheBodyTranslatesEveryPosedVertex) {
