@@ -6,18 +6,17 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <time.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <random>
 #include <string>
-#include <thread>
 
 #include "core/error.h"
 #include "io/mesh_io.h"
@@ -83,6 +82,28 @@ BuildOptions small_build(const std::string& output) {
 
 using test::in_child;  // support/child_process.h
 
+// CPU seconds this process has used (all its threads).
+double cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The kernel sends this process SIGKILL once it has used `seconds` more CPU time (a POSIX timer
+// on the process CPU clock; the child's own progress, whatever the load of the machine).
+void kill_after_cpu_seconds(double seconds) {
+  sigevent ev{};
+  ev.sigev_notify = SIGEV_SIGNAL;
+  ev.sigev_signo = SIGKILL;
+  timer_t timer;
+  if (::timer_create(CLOCK_PROCESS_CPUTIME_ID, &ev, &timer) != 0) ::_exit(96);
+  const auto ns = static_cast<long long>(std::max(seconds, 1e-6) * 1e9);
+  itimerspec when{};
+  when.it_value.tv_sec = static_cast<time_t>(ns / 1000000000);
+  when.it_value.tv_nsec = static_cast<long>(ns % 1000000000);
+  if (::timer_settime(timer, 0, &when, nullptr) != 0) ::_exit(96);
+}
+
 // The child's side of a size-limited build: IoError naming the output is exit 0.
 int build_expecting_io_error(const BuildOptions& o, rlim_t file_size_limit) {
   ::signal(SIGXFSZ, SIG_IGN);  // the write then fails with EFBIG instead of killing the process
@@ -103,54 +124,47 @@ TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterrup
   model();  // loaded once, before any fork
   const std::string reference = dir.file("reference.mnkp"), killed = dir.file("killed.mnkp");
 
-  // The uninterrupted build, timed: setup (reading ANSUR II, the fitters) until the first
-  // progress call, then the fits.
+  // The uninterrupted build, timed in CPU time of this process (a loaded machine stretches the
+  // wall time, not the CPU time): setup (reading ANSUR II, the fitters) until the first progress
+  // call, then the fits.
   BuildOptions o = small_build(reference);
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   double setup = -1;
   o.progress = [&](std::size_t, std::size_t) {
-    if (setup < 0) setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (setup < 0) setup = cpu_seconds() - start;
     return true;
   };
   const BuildSummary whole = build_population(o, model(), standin, standin);
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double total = cpu_seconds() - start;
   ASSERT_EQ(whole.total, 24u);
   ASSERT_EQ(whole.fitted, 24u);
   const std::string want = io::read_file_bytes(reference);
 
   // 20 kills: the first during setup (it may hit the file's creation), the others while the
-  // child fits and writes: it reports the end of its setup and each record through a pipe, and
-  // the kill comes after 0 or 1 more records plus a uniform random time of up to 1.5 records,
-  // so that together the kills cover about the whole build, at random points of a record.
+  // child fits and writes. Each kill is timed off the child's own progress, not off the clock:
+  // the child counts its progress calls (the end of its setup, then each record written) and
+  // after 0 or 1 records arms a timer on its own CPU clock for a uniform random time of up to
+  // 1.5 records, which sends it SIGKILL. So every kill lands at a random point of a record, and
+  // however loaded the machine is, a trial runs on for at most about 2.5 records: together the
+  // kills cover about the whole build, and each trial that waited a record adds one.
   std::mt19937_64 rng(20260417);
-  const double per_record = std::max(total - setup, 1e-3) / 24;
+  const double per_record = std::max(total - setup, 1e-4) / 24;
   std::size_t records_seen = 0, torn = 0, kills = 0, grew = 0;
   BuildOptions k = small_build(killed);
   for (int trial = 0; trial < 20; ++trial) {
     const double delay = trial == 0 ? std::uniform_real_distribution<double>(0, setup)(rng)
                                     : std::uniform_real_distribution<double>(0, 1.5 * per_record)(rng);
     const int records_first = trial == 0 ? -1 : static_cast<int>(rng() % 2);
-    int ready[2];
-    ASSERT_EQ(::pipe(ready), 0);
-    const int status = in_child(
-        [&] {
-          ::close(ready[0]);
-          k.progress = [&](std::size_t, std::size_t) {
-            (void)!::write(ready[1], "r", 1);  // after the setup, then after each record
-            return true;
-          };
-          build_population(k, model(), standin, standin);
-          return 0;
-        },
-        [&](pid_t pid) {
-          ::close(ready[1]);
-          char byte;
-          for (int n = 0; n <= records_first; ++n)  // the setup, then records_first records
-            if (::read(ready[0], &byte, 1) != 1) break;  // (or the child ended)
-          std::this_thread::sleep_for(std::chrono::duration<double>(delay));
-          ::kill(pid, SIGKILL);
-        });
-    ::close(ready[0]);
+    const int status = in_child([&] {
+      int calls = 0;
+      if (records_first < 0) kill_after_cpu_seconds(delay);
+      k.progress = [&](std::size_t, std::size_t) {
+        if (calls++ == records_first) kill_after_cpu_seconds(delay);  // the setup, then records_first records
+        return true;
+      };
+      build_population(k, model(), standin, standin);
+      return 0;
+    });
     if (WIFSIGNALED(status)) {
       EXPECT_EQ(WTERMSIG(status), SIGKILL);
       ++kills;
@@ -185,7 +199,7 @@ TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterrup
   EXPECT_TRUE(io::read_file_bytes(killed) == want) << "the resumed file differs from the uninterrupted one";
   EXPECT_TRUE(dir.others({"reference.mnkp", "killed.mnkp"}).empty());
   std::printf("kill-resume: 20 trials, %zu killed while running, %zu left a torn last record, %zu added records; "
-              "setup %.2f s, uninterrupted build %.2f s; %zu of 24 records before the last resume; final file "
+              "setup %.3f s, uninterrupted build %.3f s (CPU); %zu of 24 records before the last resume; final file "
               "identical: %s\n",
               kills, torn, grew, setup, total, records_seen, io::read_file_bytes(killed) == want ? "yes" : "no");
   EXPECT_GE(grew, 5u) << "too few kills landed after a record: the trials did not cover the build";
