@@ -22,6 +22,10 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(MANIKIN_BUILD_TESTS "Build the test suite" ON)
+# CI (scripts/test.sh) builds and runs the unit, C API and CLI tests once, in the ASan tree; its
+# Release tree then builds only what needs the Release library (tests/CMakeLists.txt lists it).
+option(MANIKIN_RELEASE_STAGE_TESTS
+       "Build only the tests that need the Release library: bindings, SDK examples, install, ABI guard, memory test, and the CHOLMOD backend's solver and end-to-end tests" OFF)
 option(MANIKIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(MANIKIN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang and MANIKIN_SANITIZE; the debug-asan preset)" OFF)
 option(MANIKIN_BUILD_BINDINGS "Build and test the C#, Java and Rust bindings (each when its toolchain is found)" ON)
@@ -39,6 +43,12 @@ include(ManikinWarnings)
 if(MANIKIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # The C API tests and the C examples link with the C driver, which leaves out the C++ part of
+  # the UBSan runtime (the vptr and function checks) that the C++ library calls, and the C++
+  # standard library that part needs.
+  if(CMAKE_C_COMPILER_ID MATCHES "Clang")
+    add_link_options("$<$<LINK_LANGUAGE:C>:-fsanitize-link-c++-runtime;-lstdc++>")
+  endif()
 endif()
 if(MANIKIN_SANITIZE_THREAD)
   if(MANIKIN_SANITIZE)

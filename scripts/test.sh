@@ -1,21 +1,26 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it (.ci/run):
-#   1. the Release build and every CTest test (unit, C API, header, install, ABI, CLI, bindings,
-#      SDK examples);
-#   2. the suite again under AddressSanitizer + UBSan with leak checking, in the clang
-#      debug-asan build (scripts/test-sanitizers.sh asan);
+#   1. the Release build and the tests that need it: bindings, SDK examples, install, ABI guard,
+#      the memory test, and the CHOLMOD backend's solvers and end-to-end tests
+#      (MANIKIN_RELEASE_STAGE_TESTS, tests/CMakeLists.txt);
+#   2. every other CTest test (unit, C API, header, CLI) once, under AddressSanitizer + UBSan with
+#      leak checking, in the clang debug-asan build, Eigen-only backend
+#      (scripts/test-sanitizers.sh asan);
 #   3. each libFuzzer target, synthesis request included, for MANIKIN_FUZZ_SECONDS (default 60)
 #      seconds, two at a time, on that same ASan build (fuzz/run-fuzzers.sh);
 #   4. the threaded tests under ThreadSanitizer (scripts/test-sanitizers.sh tsan).
-# MANIKIN_SANITIZERS=1 runs 2 and 4 too; the default, 0, leaves them out until their CI time is
-# known to fit (docs/testing.md).
+# MANIKIN_SANITIZERS=1 runs 2 and 4 (and so only the Release stage's tests in 1). The default, 0,
+# leaves them out and runs the whole suite in the Release tree, until their CI time is known to
+# fit (docs/testing.md).
 # docs/testing.md lists the stages, what each leaves out and why, and their times.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=${MANIKIN_BUILD_DIR:-$src/build}
 sanitizers=${MANIKIN_SANITIZERS:-0}
 SECONDS=0
-"$src/scripts/build.sh"
+release_stage_only=ON
+[ "$sanitizers" != 0 ] || release_stage_only=OFF  # no ASan stage: the Release tree runs every test
+"$src/scripts/build.sh" -DMANIKIN_RELEASE_STAGE_TESTS=$release_stage_only
 (cd "$build" && ctest --output-on-failure -j"$(nproc 2>/dev/null || echo 2)" --timeout 900)
 echo "release build and tests: $SECONDS s"
 [ "$sanitizers" = 0 ] || "$src/scripts/test-sanitizers.sh" asan

@@ -22,6 +22,22 @@ set(MANIKIN_TEST_SHAPE_POPULATION ${PROJECT_BINARY_DIR}/tests/small-shape-popula
 set(MANIKIN_TEST_SHAPE_POPULATION ${MANIKIN_TEST_SHAPE_POPULATION} PARENT_SCOPE)  # bindings/csharp's progress test
 set(MANIKIN_TEST_SHAPE_MODEL ${MANIKIN_TEST_SHAPE_MODEL} PARENT_SCOPE)  # bench/'s synth.resident_memory_stays_flat
 
+# MANIKIN_RELEASE_STAGE_TESTS: CI runs everything else in the ASan tree (docs/testing.md); here
+# only what needs the Release library or the CHOLMOD backend (the ASan tree is Eigen-only):
+# the sparse solvers, the model build and the synthesis end to end (tests/capi's fixtures and
+# synthesis test, a few CLI cases), the low-memory model open (it cannot run under a
+# sanitizer), install and the ABI guard; the bindings, SDK examples and the memory benchmark
+# come from the top-level CMakeLists.txt.
+if(MANIKIN_RELEASE_STAGE_TESTS)
+  add_subdirectory(linalg)
+  add_subdirectory(model)
+  add_subdirectory(capi)
+  add_subdirectory(cli)
+  add_subdirectory(install)
+  add_subdirectory(abi)
+  return()
+endif()
+
 add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)
@@ -52,4 +68,3 @@ add_subdirectory(abi)
 add_subdirectory(manifold)
 add_subdirectory(reparam)
 add_subdirectory(iic)
-#add_subdirectory(install)

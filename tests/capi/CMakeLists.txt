@@ -11,6 +11,22 @@ function(manikin_add_cmocka name)
 endfunction()
 find_package(Threads REQUIRED)
 
+# The small shape model for the synthesis tests (fixture "shape_model_file"), built through
+# mnk_model_build; then the synthesis C API on it.
+add_executable(shape_model_fixture shape_model_fixture.cpp)
+target_link_libraries(shape_model_fixture PRIVATE manikin_test_support manikin_warnings)
+add_test(NAME capi.shape_model_fixture COMMAND shape_model_fixture ${MANIKIN_TEST_SHAPE_MODEL} ${MANIKIN_TEST_SHAPE_POPULATION})
+set_tests_properties(capi.shape_model_fixture PROPERTIES FIXTURES_SETUP shape_model_file
+  ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
+manikin_add_cmocka(capi_synth_test synth_test.c)
+target_link_libraries(capi_synth_test PRIVATE m)
+set_tests_properties(capi.capi_synth_test PROPERTIES FIXTURES_REQUIRED "shape_model_file;model_file"
+  ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR};MANIKIN_TEST_SHAPE_MODEL=${MANIKIN_TEST_SHAPE_MODEL};MANIKIN_TEST_MODEL=${MANIKIN_TEST_MODEL}")
+
+if(MANIKIN_RELEASE_STAGE_TESTS)  # the synthesis end to end on the CHOLMOD backend; the rest in the ASan tree
+  return()
+endif()
+
 manikin_add_cmocka(capi_conventions_test conventions_test.c)
 manikin_add_cmocka(capi_mesh_test mesh_test.c)
 manikin_add_cmocka(capi_model_test model_test.c)
@@ -26,18 +42,6 @@ target_link_libraries(capi_scan_test PRIVATE m)
 target_link_libraries(capi_spectrum_test PRIVATE m)
 manikin_add_cmocka(capi_tetra_test tetra_test.c)
 target_link_libraries(capi_tetra_test PRIVATE m)
-
-# The small shape model for the synthesis tests (fixture "shape_model_file"), built through
-# mnk_model_build; then the synthesis C API on it.
-add_executable(shape_model_fixture shape_model_fixture.cpp)
-target_link_libraries(shape_model_fixture PRIVATE manikin_test_support manikin_warnings)
-add_test(NAME capi.shape_model_fixture COMMAND shape_model_fixture ${MANIKIN_TEST_SHAPE_MODEL} ${MANIKIN_TEST_SHAPE_POPULATION})
-set_tests_properties(capi.shape_model_fixture PROPERTIES FIXTURES_SETUP shape_model_file
-  ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
-manikin_add_cmocka(capi_synth_test synth_test.c)
-target_link_libraries(capi_synth_test PRIVATE m)
-set_tests_properties(capi.capi_synth_test PROPERTIES FIXTURES_REQUIRED "shape_model_file;model_file"
-  ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR};MANIKIN_TEST_SHAPE_MODEL=${MANIKIN_TEST_SHAPE_MODEL};MANIKIN_TEST_MODEL=${MANIKIN_TEST_MODEL}")
 
 # The C INIT macros give the core's defaults.
 add_executable(capi_build_options_defaults_test build_options_defaults_test.cpp)

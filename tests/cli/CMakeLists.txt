@@ -1,5 +1,18 @@
+# MANIKIN_RELEASE_STAGE_TESTS: a model build and a synthesis through the tool, on the CHOLMOD
+# backend; every case runs in the ASan tree.
+if(MANIKIN_RELEASE_STAGE_TESTS)
+  set(cli_generate_cases generate_stl build_small)
+else()
+  set(cli_generate_cases generate_stl generate_json generate_batch generate_bad_rows generate_errors build_small
+      generate_seated gltf_export)
+endif()
 # The `manikin` tool end to end (tests/cli/cli_test.cmake): one CTest per case.
-foreach(case info_body convert_chain exit_codes eval_ols spectrum_body info_lenient_and_empty)
+if(MANIKIN_RELEASE_STAGE_TESTS)
+  set(cli_cases)
+else()
+  set(cli_cases info_body convert_chain exit_codes eval_ols spectrum_body info_lenient_and_empty)
+endif()
+foreach(case ${cli_cases})
   add_test(NAME cli_${case}
     COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli>
             -DSHARED_DIR=${MANIKIN_SHARED_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${case}
@@ -9,8 +22,7 @@ foreach(case info_body convert_chain exit_codes eval_ols spectrum_body info_leni
 endforeach()
 
 # `manikin generate` / `manikin build` on the small shape model (tests/cli/generate_test.cmake).
-foreach(case generate_stl generate_json generate_batch generate_bad_rows generate_errors build_small generate_seated
-        gltf_export)
+foreach(case ${cli_generate_cases})
   add_test(NAME cli_${case}
     COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DMODEL=${MANIKIN_TEST_SHAPE_MODEL}
             -DPOPULATION=${MANIKIN_TEST_SHAPE_POPULATION} -DVALIDATE=${PROJECT_SOURCE_DIR}/scripts/validate-gltf.js
@@ -18,6 +30,10 @@ foreach(case generate_stl generate_json generate_batch generate_bad_rows generat
   set_tests_properties(cli_${case} PROPERTIES FIXTURES_REQUIRED shape_model_file
     ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}" SKIP_REGULAR_EXPRESSION "manikin-cli-test-skipped")
 endforeach()
+
+if(MANIKIN_RELEASE_STAGE_TESTS)
+  return()
+endif()
 
 # `manikin pose` (tests/cli/pose_test.cmake).
 add_test(NAME cli_pose
