@@ -23,7 +23,8 @@ std::vector<Affine34> blend_transforms(const skeleton::SkinWeights& weights, con
                                        Skinning method);
 
 // The same blend one vertex at a time, for bone motions fixed at construction: the posing's
-// derivative (pose_derivative.h) re-blends only the vertices a gradient touches.
+// derivative (pose_derivative.h) re-blends only the vertices a gradient touches. `weights` must
+// outlive it (it keeps a pointer; the bones' motions are copied).
 class VertexBlend {
  public:
   VertexBlend(const skeleton::SkinWeights& weights, const std::vector<Eigen::Isometry3d>& bones, Skinning method);

@@ -131,5 +131,26 @@ TEST(PoseDerivative, RefusesAPoseItCannotDifferentiate) {
   EXPECT_THROW(fx().poser.pose_with_rotations_of(V.topRows(10), fx().poser.pose(V, "standing")), InvalidInputError);
 }
 
+TEST(PoseDerivative, WithAPostureRefusesOneItCannotDifferentiateOrThatDidNotMakeThePose) {
+  const MatrixX3d& V = fx().t.mesh.V;
+  const Posture& standing = find_posture("standing");
+  // Posed with explicit rotations on top of the posture: its rotations are not the posture's.
+  const PosedBody turned = fx().poser.pose(V, standing, {{"lowerarm01.L", Eigen::Vector3d(20, 0, 0)}});
+  EXPECT_THROW(PoseDerivative(fx().poser, turned, Skinning::DualQuaternion, standing), InvalidInputError);
+  // Another posture than the one that made the pose.
+  EXPECT_THROW(PoseDerivative(fx().poser, fx().poser.pose(V, "seated"), Skinning::DualQuaternion, standing),
+               InvalidInputError);
+  // A rotate rule (a turn in the bone's own frame, which its joints' planes set) is refused.
+  Posture rotating = standing;
+  rotating.name = "standing_rotated_wrist";
+  PostureRule rotate;
+  rotate.bone = "wrist.L";
+  rotate.kind = RuleKind::Rotate;
+  rotate.value = Eigen::Vector3d(10, 0, 0);
+  rotating.rules.push_back(rotate);
+  EXPECT_THROW(PoseDerivative(fx().poser, fx().poser.pose(V, rotating), Skinning::DualQuaternion, rotating),
+               InvalidInputError);
+}
+
 }  // namespace
 }  // namespace mnk::pose
