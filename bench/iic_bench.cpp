@@ -1,6 +1,7 @@
 // IIC on the MakeHuman body: encode, blend, cold and warm decode of a blend of 10 bodies,
 // with and without refinement, the direct (refactorizing) frame solve, and the linear vertex
-// blend of the same 10 bodies as the baseline; /1 variants use the body subdivided once (4x faces).
+// blend of the same 10 bodies as the baseline; /1 variants use the body subdivided once (4x faces),
+// /2 twice (16x faces, warm decode only: the growth curve).
 // Run: build/bench/iic_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -64,8 +65,8 @@ const Data& data(int level) {
   const mnk::TriMesh& base = mnk::test::makehuman_base_body();
   d.F = base.F;
   d.bodies = mnk::test::makehuman_bodies(kBodies);
-  if (level == 1) {
-    const Subdivision s = subdivide(base.F, base.V.rows());
+  for (int l = 0; l < level; ++l) {
+    const Subdivision s = subdivide(d.F, d.bodies[0].rows());
     d.F = s.F;
     for (MatrixX3d& V : d.bodies) {
       MatrixX3d W(V.rows() + static_cast<Eigen::Index>(s.mid.size()), 3);
@@ -96,7 +97,7 @@ void BM_LinearVertexBlend(benchmark::State& state) {
   }
   set_size_label(state, d);
 }
-BENCHMARK(BM_LinearVertexBlend)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LinearVertexBlend)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_Encode(benchmark::State& state) {
   const Data& d = data(static_cast<int>(state.range(0)));
@@ -141,7 +142,8 @@ void decode_warm(benchmark::State& state, const mnk::iic::DecodeOptions& opt) {
 }
 
 void BM_DecodeWarm(benchmark::State& state) { decode_warm(state, {}); }
-BENCHMARK(BM_DecodeWarm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecodeWarm)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
 
 void BM_DecodeWarmRefine(benchmark::State& state) {
   mnk::iic::DecodeOptions opt;

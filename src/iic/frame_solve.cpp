@@ -63,6 +63,8 @@ inline void subtract_product(double* acc, const double* Y, const float* D) {
       acc[3 * r + c] -= Y[3 * r + c] + Y[3 * r] * static_cast<double>(D[c]) +
                         Y[3 * r + 1] * static_cast<double>(D[3 + c]) + Y[3 * r + 2] * static_cast<double>(D[6 + c]);
 }
+constexpr int32_t kPrefetchLinks = 12;
+
 // The gauged system sum ||Y_L - Y_R C_k||^2 + sum w ||Y_f - B_f||^2 over free faces, applied
 // row by row (each row gathers its at most three neighbours: no scattered writes).
 struct GaugedSystem {
@@ -80,7 +82,16 @@ struct GaugedSystem {
     const double* y = Y.data();
     double* o = out.data();
     double yay = 0;
+    const int32_t slots = start.back();
     for (Eigen::Index j = 0; j < diag.size(); ++j) {
+      // The neighbours' rows are gathered from all over Y (the factor's order is not the
+      // mesh's), so the loop waits on memory: fetch the rows a few links ahead.
+      const int32_t ahead = start[at(static_cast<int32_t>(j))] + kPrefetchLinks;
+      if (ahead < slots) {
+        const double* p = y + 9 * static_cast<Eigen::Index>(neighbour[at(ahead)]);
+        __builtin_prefetch(p);
+        __builtin_prefetch(p + 8);
+      }
       const double* yj = y + 9 * j;
       double acc[9];
       for (int c = 0; c < 9; ++c) acc[c] = diag[j] * yj[c];
@@ -186,16 +197,20 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
 
   // 3. CG on the exact system in the gauge: unknowns Y (X_f = Y_f G_f), connections
   //    C_k = G_R T_k G_L^T; hard faces have Y = H G^T = I.
-  const std::vector<int32_t>& free_links = sys.free_links();
+  //    Walked in dual-edge order: T and G are then read nearly in sequence (in the factor's
+  //    order both would be gathered at random), and only the block writes scatter.
+  const std::vector<int32_t>& link_of_dual = sys.link_of_dual();
   const std::vector<int32_t>& link_slots = sys.link_slots();
   sc.blocks.resize(9 * link_slots.size());
-  for (std::size_t k = 0; k < free_links.size(); ++k) {
-    const DualEdge& de = dual[at(free_links[k])];
-    const Eigen::Matrix3d C = G[at(de.R)] * T[at(free_links[k])] * G[at(de.L)].transpose();
+  for (std::size_t d = 0; d < dual.size(); ++d) {
+    const int32_t k = link_of_dual[d];
+    if (k < 0) continue;
+    const DualEdge& de = dual[d];
+    const Eigen::Matrix3d C = G[at(de.R)] * T[d] * G[at(de.L)].transpose();
     const Eigen::Matrix3d D = C - Eigen::Matrix3d::Identity();
     using Map3f = Eigen::Map<Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>;
-    Map3f(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * k])) = D.cast<float>();
-    Map3f(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * k + 1])) = D.transpose().cast<float>();
+    Map3f(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * at(k)])) = D.cast<float>();
+    Map3f(sc.blocks.data() + 9 * static_cast<std::size_t>(link_slots[2 * at(k) + 1])) = D.transpose().cast<float>();
   }
   GaugedSystem gs;
   gs.sys = &sys;

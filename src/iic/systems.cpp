@@ -104,6 +104,9 @@ FaceSystem::FaceSystem(const Topology& topology, const std::vector<DualEdge>& du
   std::sort(keyed.begin(), keyed.end());
   free_links_.reserve(keyed.size());
   for (const auto& kd : keyed) free_links_.push_back(kd.second);
+  link_of_dual_.assign(dual.size(), -1);
+  for (std::size_t k = 0; k < free_links_.size(); ++k)
+    link_of_dual_[static_cast<std::size_t>(free_links_[k])] = static_cast<int32_t>(k);
 
   row_link_start_.assign(static_cast<std::size_t>(n_free_) + 1, 0);
   for (int32_t d : free_links_) {

@@ -86,10 +86,14 @@ class FaceSystem : public IndexedSystem {
   const std::vector<int32_t>& row_link_start() const { return row_link_start_; }
   const std::vector<int32_t>& row_neighbour() const { return row_neighbour_; }
   const std::vector<int32_t>& link_slots() const { return link_slots_; }
+  // Free link of each dual edge (index into free_links()), -1 when a face of it is hard: lets
+  // per-body passes walk the dual edges in their own order, which follows the mesh and so
+  // reads the per-face and per-edge arrays nearly in sequence.
+  const std::vector<int32_t>& link_of_dual() const { return link_of_dual_; }
 
  private:
   Eigen::VectorXd degree_;
-  std::vector<int32_t> free_links_, row_link_start_, row_neighbour_, link_slots_;
+  std::vector<int32_t> free_links_, row_link_start_, row_neighbour_, link_slots_, link_of_dual_;
 };
 
 class VertexSystem : public IndexedSystem {

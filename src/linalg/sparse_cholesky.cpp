@@ -180,6 +180,8 @@ double SparseCholesky::analyzed_factor_nonzeros() const { return -1.0; }
 
 namespace {
 
+constexpr int kPrefetchEntries = 24;
+
 // y_j -= sum_q v_q y_{idx_q} over the entries of row/column j, for rows of K values of type S.
 // The first sweep may read its right-hand side from `src` (src == y: in place).
 template <int K, class S>
@@ -196,6 +198,9 @@ void gather_sweep(Eigen::Index n, Eigen::Index kk, const std::vector<int>& ptr, 
       // compiler may vectorize across q instead, with gathers, which is several times slower).
       using Row = Eigen::Array<S, K, 1>;
       Row acc = Eigen::Map<const Row>(sj);
+      // The gathered rows are scattered over y: fetch the ones a few entries ahead.
+      const int ahead = forward ? q0 + kPrefetchEntries : q1 + kPrefetchEntries;
+      if (ahead < static_cast<int>(idx.size())) __builtin_prefetch(y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(ahead)]) * K);
       for (int q = q0; q < q1; ++q)
         acc -= val[static_cast<std::size_t>(q)] *
                Eigen::Map<const Row>(y + static_cast<Eigen::Index>(idx[static_cast<std::size_t>(q)]) * K);
