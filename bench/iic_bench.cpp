@@ -145,6 +145,14 @@ void BM_DecodeWarm(benchmark::State& state) { decode_warm(state, {}); }
 BENCHMARK(BM_DecodeWarm)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 
+// With the SVD orthonormalization, as the synthesizer decodes.
+void BM_DecodeWarmSvd(benchmark::State& state) {
+  mnk::iic::DecodeOptions opt;
+  opt.orthonormalization = mnk::iic::Orthonormalization::SVD;
+  decode_warm(state, opt);
+}
+BENCHMARK(BM_DecodeWarmSvd)->Arg(0)->Unit(benchmark::kMillisecond);
+
 void BM_DecodeWarmRefine(benchmark::State& state) {
   mnk::iic::DecodeOptions opt;
   opt.refine_max_iterations = 10;

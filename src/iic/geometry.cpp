@@ -62,6 +62,39 @@ Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R) {
   return aa.angle() * aa.axis();
 }
 
+namespace {
+
+// Polar factor of X by Newton's iteration X <- (X + X^-T) / 2, with X^-T = [b x c, c x a, a x b]
+// / det for the columns a, b, c of X. False (Q untouched) when the SVD must decide instead: det
+// <= 1e-12 scale^3 (so sigma_min = det / (sigma_1 sigma_2) may be <= 1e-12 scale, the rank
+// test), or no convergence in kMaxSteps. Once a step moves X by less than 1e-8, one more step
+// leaves an error of about (1e-8)^2: the polar factor to rounding, as the SVD gives it.
+bool polar_rotation(const Eigen::Matrix3d& X, double scale, Eigen::Matrix3d& Q) {
+  constexpr int kMaxSteps = 20;
+  Eigen::Matrix3d P = X;
+  bool last = false;
+  for (int step = 0; step < kMaxSteps; ++step) {
+    const Eigen::Vector3d a = P.col(0), b = P.col(1), c = P.col(2);
+    const Eigen::Vector3d bc = b.cross(c);
+    const double det = a.dot(bc);
+    if (!(det > 1e-12 * scale * scale * scale)) return false;
+    Eigen::Matrix3d next;
+    next.col(0) = 0.5 * (a + bc / det);
+    next.col(1) = 0.5 * (b + c.cross(a) / det);
+    next.col(2) = 0.5 * (c + a.cross(b) / det);
+    const double moved = (next - P).cwiseAbs().maxCoeff();
+    P = next;
+    if (last) {
+      Q = P;
+      return true;
+    }
+    last = moved < 1e-8;
+  }
+  return false;
+}
+
+}  // namespace
+
 Eigen::Matrix3d orthonormalize(const Eigen::Matrix3d& X, Orthonormalization method) {
   const double scale = X.norm();
   auto fail = [] { throw SolverError("a reconstructed face frame is rank deficient"); };
@@ -91,6 +124,12 @@ Eigen::Matrix3d orthonormalize(const Eigen::Matrix3d& X, Orthonormalization meth
       break;
     }
     case Orthonormalization::SVD: {
+      // With det X > 0, U V^T is the polar factor of X, which Newton's iteration finds from X
+      // itself at a fraction of a 3x3 SVD's cost. It converges quadratically, and in a few
+      // steps from the near-rotations a decode produces. The rest go to the SVD: det X <= 0
+      // (the det fix-up flips a column there), det X small enough that a singular value may
+      // fail the rank test below, and the rare case that does not converge.
+      if (polar_rotation(X, scale, Q)) break;
       const Eigen::JacobiSVD<Eigen::Matrix3d> svd(X, Eigen::ComputeFullU | Eigen::ComputeFullV);
       const Eigen::Vector3d sv = svd.singularValues();
       if (!(sv.minCoeff() > 1e-12 * scale)) fail();

@@ -2,12 +2,15 @@
 // refinement lowers the length error, decoders sharing a topology run in parallel, bad input.
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "core/error.h"
 #include "iic/blend.h"
 #include "iic/decode.h"
+#include "iic/geometry.h"
 #include "iic_test_util.h"
 #include "support/makehuman_bodies.h"
 #include "support/test_data.h"
@@ -75,6 +78,42 @@ TEST(IicDecode, OrthonormalizationsAgreeAndRefinementLowersTheLengthError) {
   EXPECT_GE(r1.refine_iterations, 1);
   EXPECT_LE(r1.refine_iterations, 10);
   EXPECT_LT(r1.length_error, r0.length_error);
+}
+
+// The SVD orthonormalization takes a Newton polar iteration where det X > 0: it must return
+// the SVD's U V^T to rounding, near rotations (what decodes produce) and far from them, and
+// keep the SVD's det fix-up and rank test where the SVD decides.
+TEST(IicDecode, SvdOrthonormalizationIsTheSvdsNearestRotation) {
+  auto svd_rotation = [](const Eigen::Matrix3d& X) {
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(X, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d U = svd.matrixU();
+    if ((U * svd.matrixV().transpose()).determinant() < 0) U.col(2) = -U.col(2);
+    return Eigen::Matrix3d(U * svd.matrixV().transpose());
+  };
+  std::srand(20);
+  double worst = 0;
+  int tried = 0;
+  for (double spread : {1e-6, 1e-3, 0.05, 0.3, 1.0, 3.0}) {
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::Matrix3d R = iic::rotation_exp(Eigen::Vector3d::Random() * 3.0);
+      const double s = 0.5 + std::abs(Eigen::Vector3d::Random().x());
+      const Eigen::Matrix3d X = s * R + spread * Eigen::Matrix3d::Random();
+      if (X.determinant() <= 0) continue;
+      const Eigen::Matrix3d Q = iic::orthonormalize(X, iic::Orthonormalization::SVD);
+      worst = std::max(worst, (Q - svd_rotation(X)).cwiseAbs().maxCoeff());
+      ++tried;
+    }
+  }
+  EXPECT_GT(tried, 1000);
+  EXPECT_LT(worst, 1e-13);
+  // A reflection: the SVD's fix-up flips the column of the smallest singular value.
+  const Eigen::Matrix3d M = Eigen::Vector3d(1.0, 0.9, -0.2).asDiagonal();
+  const Eigen::Matrix3d Qm = iic::orthonormalize(M, iic::Orthonormalization::SVD);
+  EXPECT_LT((Qm - svd_rotation(M)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_NEAR(Qm.determinant(), 1.0, 1e-14);
+  // Rank deficient: refused, as before.
+  const Eigen::Matrix3d S = Eigen::Vector3d(1.0, 1.0, 1e-14).asDiagonal();
+  EXPECT_THROW(iic::orthonormalize(S, iic::Orthonormalization::SVD), SolverError);
 }
 
 TEST(IicDecode, DecodersSharingATopologyRunInParallel) {
