@@ -1,6 +1,8 @@
 // Latency of a body from measurements on a model file (MANIKIN_MODEL, default the committed
 // models/default.mnk), one thread: the thesis pipeline with IIC blend and refinement, against
-// the in-run baseline of the linear vertex blend of the same local space. Also the cost of
+// the in-run baseline of the linear vertex blend of the same local space. The three requests
+// cycle, so from the fourth body on the members' IIC encodings come from the synthesizer's
+// cache; SynthesizeIicUncached encodes them for every body. Also the cost of
 // opening the model (all checksums, shape-model load) and the resident memory after it.
 //
 //   build/bench/synth_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -51,16 +53,20 @@ synth::Request request(int k, synth::Blend blend) {
   return r;
 }
 
-void synthesize(benchmark::State& state, synth::Blend blend) {
-  synth::Synthesizer s(shared_model());
+void synthesize(benchmark::State& state, synth::Blend blend,
+                std::size_t cached_encodings = synth::Synthesizer::kDefaultCachedEncodings) {
+  synth::Synthesizer s(shared_model(), cached_encodings);
   int k = 0;
   for (auto _ : state) {
     const synth::Result r = s.synthesize(request(k++, blend));
     benchmark::DoNotOptimize(r.V.data());
   }
+  state.counters["encodings_cached"] = static_cast<double>(s.encoding_cache_hits());
 }
 
 void BM_SynthesizeIic(benchmark::State& state) { synthesize(state, synth::Blend::Iic); }
+// Every member encoded afresh for every body (no encoding cache): the cost of the encodings.
+void BM_SynthesizeIicUncached(benchmark::State& state) { synthesize(state, synth::Blend::Iic, 0); }
 void BM_SynthesizeLinearBlendBaseline(benchmark::State& state) { synthesize(state, synth::Blend::Linear); }
 
 void BM_OpenModel(benchmark::State& state) {
@@ -78,6 +84,7 @@ void BM_OpenModel(benchmark::State& state) {
 // Open first: its resident-memory counters then see no other model in the process.
 BENCHMARK(BM_OpenModel)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_SynthesizeIic)->Unit(benchmark::kMillisecond)->Iterations(12);
+BENCHMARK(BM_SynthesizeIicUncached)->Unit(benchmark::kMillisecond)->Iterations(12);
 BENCHMARK(BM_SynthesizeLinearBlendBaseline)->Unit(benchmark::kMillisecond)->Iterations(12);
 
 }  // namespace

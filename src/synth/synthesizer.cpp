@@ -31,8 +31,9 @@ double item_tolerance(const model::ShapeModel& m, const std::string& id) {
 
 }  // namespace
 
-Synthesizer::Synthesizer(std::shared_ptr<const model::ShapeModel> model)
+Synthesizer::Synthesizer(std::shared_ptr<const model::ShapeModel> model, std::size_t cached_encodings)
     : model_(std::move(model)),
+      cached_encodings_(cached_encodings),
       topology_(std::make_shared<const iic::IicTopology>(model_->faces, model_->samples.vertex_count())),
       decoder_(topology_) {
   const model::ShapeModel& m = *model_;
@@ -49,6 +50,23 @@ const Synthesizer::ItemPlan& Synthesizer::plan(const model::GenderModel& gm) con
 }
 
 Synthesizer::~Synthesizer() = default;
+
+std::shared_ptr<const iic::Coordinates> Synthesizer::encoding(Eigen::Index sample, const MatrixX3d& V) {
+  for (std::size_t i = 0; i < encodings_.size(); ++i)
+    if (encodings_[i].sample == sample) {
+      // Most recently used last; the list is a couple of dozen entries, so rotating is cheap.
+      std::rotate(encodings_.begin() + static_cast<std::ptrdiff_t>(i), encodings_.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                  encodings_.end());
+      ++encoding_hits_;
+      return encodings_.back().coords;
+    }
+  auto coords = std::make_shared<const iic::Coordinates>(iic::encode(topology_->topology(), V));
+  if (cached_encodings_ == 0) return coords;
+  // Callers hold shared pointers, so dropping an entry never frees an encoding in use.
+  if (encodings_.size() >= cached_encodings_) encodings_.erase(encodings_.begin());
+  encodings_.push_back({sample, coords});
+  return coords;
+}
 
 Synthesizer::Checked Synthesizer::check(const Request& request) const {
   const model::ShapeModel& m = *model_;
@@ -108,26 +126,26 @@ int Synthesizer::choose_local_space(const model::GenderModel& gm, const Checked&
 
 MatrixX3d Synthesizer::blend_and_decode(const model::GenderModel& gm, const std::vector<int>& members,
                                         const Eigen::VectorXd& weights, Blend blend) {
-  const Topology& topo = topology_->topology();
   // Members of zero weight (the simplex projection leaves several) take no part.
-  std::vector<iic::Coordinates> coords;
+  std::vector<std::shared_ptr<const iic::Coordinates>> coords;
   coords.reserve(members.size());
   std::vector<double> w;
   MatrixX3d linear = MatrixX3d::Zero(model_->samples.vertex_count(), 3);
   for (std::size_t j = 0; j < members.size(); ++j) {
     const double wj = weights[static_cast<Eigen::Index>(j)];
     if (wj == 0.0) continue;
-    const MatrixX3d V = model_->samples.body(gm.samples[static_cast<std::size_t>(members[j])]);
+    const auto sample = gm.samples[static_cast<std::size_t>(members[j])];
+    const MatrixX3d V = model_->samples.body(sample);
     linear += wj * V;
     w.push_back(wj);
-    if (blend == Blend::Iic) coords.push_back(iic::encode(topo, V));
+    if (blend == Blend::Iic) coords.push_back(encoding(sample, V));
   }
   if (blend == Blend::Linear) {
     linear.col(1).array() -= linear.col(1).minCoeff();
     return linear;
   }
   std::vector<const iic::Coordinates*> ptrs;
-  for (const auto& c : coords) ptrs.push_back(&c);
+  for (const auto& c : coords) ptrs.push_back(c.get());
   const iic::Coordinates blended = iic::blend(ptrs, w);
   // The decode is defined up to a rigid motion: put it where the linear blend of the same
   // bodies stands, then its soles on the floor.

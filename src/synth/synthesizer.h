@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <utility>
@@ -70,7 +71,16 @@ struct Result {
 
 class Synthesizer {
  public:
-  explicit Synthesizer(std::shared_ptr<const model::ShapeModel> model);
+  // Encodings kept by default: three local spaces of the default 12 members, about 1 MB each
+  // (35 MB) on the 13,380-vertex body. A session of similar requests (a slider) blends the
+  // same members again and skips their encoding. The cache is least-recently-used, so requests
+  // that cycle over more members than it holds find none of theirs.
+  static constexpr std::size_t kDefaultCachedEncodings = 36;
+
+  // `cached_encodings`: how many members' IIC encodings to keep between bodies (0: none). The
+  // cache changes no result: an encoding is a function of the sample alone.
+  explicit Synthesizer(std::shared_ptr<const model::ShapeModel> model,
+                       std::size_t cached_encodings = kDefaultCachedEncodings);
   ~Synthesizer();
 
   // InvalidInputError for an unknown, duplicated or non-finite item (naming it) or for gender
@@ -82,6 +92,8 @@ class Synthesizer {
   MatrixX3d linear_blend(const Result& result) const;
 
   const model::ShapeModel& model() const { return *model_; }
+  // Members whose encoding came from the cache, over this synthesizer's life.
+  std::size_t encoding_cache_hits() const { return encoding_hits_; }
 
   // The stages of synthesize(), in order; each is a function of its inputs (tested on its own in
   // tests/synth/synthesizer_stages_test.cpp).
@@ -125,8 +137,19 @@ class Synthesizer {
     std::vector<double> tolerance;  // per size item
   };
   const ItemPlan& plan(const model::GenderModel& gm) const;
+  // The IIC encoding of sample body V (index `sample` into the model's samples), from the
+  // cache or encoded now and cached, the least recently used one making room.
+  std::shared_ptr<const iic::Coordinates> encoding(Eigen::Index sample, const MatrixX3d& V);
+
+  struct CachedEncoding {
+    Eigen::Index sample;
+    std::shared_ptr<const iic::Coordinates> coords;
+  };
 
   std::shared_ptr<const model::ShapeModel> model_;
+  std::size_t cached_encodings_;
+  std::vector<CachedEncoding> encodings_;  // least recently used first
+  std::size_t encoding_hits_ = 0;
   std::vector<ItemPlan> plans_;  // by model::Gender
   std::shared_ptr<const iic::IicTopology> topology_;
   iic::Decoder decoder_;

@@ -111,6 +111,26 @@ TEST(SynthesizerStages, BlendOfOneMemberIsThatSample) {
   EXPECT_NEAR(iic.col(1).minCoeff(), 0.0, 1e-9);
 }
 
+// The members' encodings kept between bodies (issue 20) decode to the same bodies, bit for bit,
+// as encodings made afresh for every body.
+TEST(SynthesizerStages, CachedEncodingsDecodeToTheSameBodyAsFreshOnes) {
+  Synthesizer cached(default_model());
+  Synthesizer fresh(default_model(), 0);
+  synth::Request man;
+  man.gender = model::Gender::Male;
+  man.items = {{"stature", 1760}, {"weight", 82}};
+  synth::Request taller = woman();
+  taller.items[1].second = 1650;  // a slider step: the same or a neighbouring local space
+  for (const synth::Request& r : {woman(), man, woman(), taller, man}) {
+    const synth::Result a = cached.synthesize(r);
+    const synth::Result b = fresh.synthesize(r);
+    ASSERT_EQ(a.samples, b.samples);
+    EXPECT_EQ((a.V - b.V).cwiseAbs().maxCoeff(), 0.0);
+  }
+  EXPECT_GT(cached.encoding_cache_hits(), 10u);  // the repeated requests took theirs from the cache
+  EXPECT_EQ(fresh.encoding_cache_hits(), 0u);
+}
+
 TEST(SynthesizerStages, RefinementMovesRequestedItemsTowardTheirValues) {
   Synthesizer s(default_model());
   const auto& m = *default_model();
