@@ -8,9 +8,13 @@
 //   min_c  c^T W c + sum_soft ((m_i(c) - t_i) w_i / tol_i)^2   s.t.  m_i(c) = t_i  (targets, keeps)
 // in the basis coefficients c, each step solving the linearized problem from the input body
 // (so the result is the minimum-energy change, not an accumulation of steps) in its m by m dual
-// form, with a backtracking line search. The Jacobian dm/dc is taken by finite differences
-// through the measurer once, at the reference body, when the Adjuster is made (one measurement
-// per mode), and corrected by Broyden's rank-one update after every step on the body at hand.
+// form, with a backtracking line search that measures values only (gradients are taken at the
+// accepted point). The Jacobian dm/dc comes from the measurer's analytic gradients on the body
+// at hand where it has them (ItemMeasurer::vertex_gradients); the other rows are finite
+// differences through the measurer, taken once at the reference body when the Adjuster is made
+// (one measurement per mode) and corrected by Broyden's rank-one update after every step. A
+// step whose line search fails becomes a damped (Levenberg-Marquardt) increment from the
+// current body, which turns towards the merit's steepest descent as the damping grows.
 // The change is bounded (max_energy); targets the bounded space cannot reach, or that pull
 // against each other, end as a report (which items, how far, with which items they conflict),
 // never as a silent miss. A body the change makes cross itself is refused.
