@@ -38,10 +38,14 @@ asan_skip=(
 )
 
 # The threaded tests (ctest -R) and the targets they need; the fixtures they require
-# (capi.shape_model_fixture, the model fixture) are added by ctest itself.
-tsan_tests='capi\.capi_synth_test|capi\.capi_model_test|capi\.capi_conventions_test|PopulationBuilder\.|IicDecode\.DecodersSharingATopologyRunInParallel|ModelFile\.LazyVerificationIsThreadSafe|SymmetricEigs\.SolvesFromSeveralThreadsAgree|Robustness\.ConcurrentMeasurementsAreIdenticalAndDeterministic|capi\.shape_model_fixture'
-tsan_targets=(capi_synth_test capi_model_test capi_conventions_test shape_model_fixture model_fixture model_tests
-              population_tests iic_tests linalg_tests measure_tests)
+# (capi.shape_model_fixture, the model fixture) are added by ctest itself. The gtest ones are all
+# in one program in this tree, threaded_tests (tests/CMakeLists.txt). The population build's
+# threads under the protocol adjustment are checked by the light
+# PopulationBuilder.AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread (2 steps); the full
+# PopulationBuilder.TheProtocolAdjustmentBringsTheBodiesNearerTheirPeople (25 steps, its
+# assertions about accuracy, 1,198 s under TSan) runs in the Release stage.
+tsan_tests='capi\.capi_synth_test|capi\.capi_model_test|capi\.capi_conventions_test|PopulationBuilder\.(BuildsResumesAndStops|AnUnfittableSubjectIsLeftOutAndListedAndTheBuildGoesOn|AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread)$|IicDecode\.DecodersSharingATopologyRunInParallel|ModelFile\.LazyVerificationIsThreadSafe|SymmetricEigs\.SolvesFromSeveralThreadsAgree|Robustness\.ConcurrentMeasurementsAreIdenticalAndDeterministic|capi\.shape_model_fixture'
+tsan_targets=(threaded_tests capi_synth_test capi_model_test capi_conventions_test shape_model_fixture model_fixture)
 
 # The small shape model's population (the fixture capi.shape_model_file): read from the Release
 # tree when scripts/test.sh has just made it there, rather than fitted again under the sanitizer

@@ -57,6 +57,22 @@ if(MANIKIN_RELEASE_STAGE_TESTS)
   return()
 endif()
 
+# The ThreadSanitizer tree (the tsan preset) runs only the tests that start threads
+# (scripts/test-sanitizers.sh tsan): their source files are compiled into one program here, so
+# that the other 100-odd test files are not compiled under TSan for nothing (ten whole test
+# programs took 757 s of CPU to compile there; docs/testing.md). Each file keeps its home in
+# its capability's folder and its place in that folder's program in the other trees.
+if(MANIKIN_SANITIZE_THREAD)
+  manikin_add_gtest(threaded_tests model/model_file_test.cpp model/model_test_util.cpp model/model_reseal.cpp
+                    linalg/symmetric_eigs_test.cpp iic/decode_test.cpp measure/robustness_test.cpp
+                    population/population_builder_test.cpp)
+  target_compile_definitions(threaded_tests PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(threaded_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/iic)
+  add_subdirectory(model)  # model_fixture: the small model file the C API tests read
+  add_subdirectory(capi)   # the C API's threaded tests and the shape model's fixture
+  return()
+endif()
+
 add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)

@@ -164,6 +164,44 @@ TEST(PopulationBuilder, TheProtocolAdjustmentBringsTheBodiesNearerTheirPeople) {
   }
 }
 
+// The workers of an adjusted build share one ProtocolAdjustment (its adjust() runs on several
+// threads at once): two people on two threads give, record for record and to the last bit, what
+// one thread gives. A short adjustment (2 steps in a small basis) keeps this light enough for
+// ThreadSanitizer, which runs it in place of the test above (scripts/test-sanitizers.sh).
+TEST(PopulationBuilder, AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread) {
+  const TapeMeasure female(test::shared_dir(), kDefaultDensityFemale), male(test::shared_dir(), kDefaultDensityMale);
+  ProtocolAdjustmentOptions ao;
+  ao.max_iterations = 2;
+  ao.basis.eigenfunctions = 60;
+  const auto adjustment = std::make_shared<const ProtocolAdjustment>(test::shared_dir(), ao);
+  TempFile one, two;
+  BuildOptions o;
+  o.shared_dir = test::shared_dir();
+  o.split = SplitChoice::Test;
+  o.limit = 2;
+  o.fit.max_iterations = 3;
+  o.adjustment = adjustment;
+  o.resume = false;
+  o.threads = 1;
+  o.output = one.path;
+  ASSERT_EQ(build_population(o, model(), std::cref(female), std::cref(male)).fitted, 2u);
+  o.threads = 2;
+  o.output = two.path;
+  ASSERT_EQ(build_population(o, model(), std::cref(female), std::cref(male)).fitted, 2u);
+  auto by_subject = [](PopulationFile f) {
+    std::sort(f.records.begin(), f.records.end(),
+              [](const PopulationRecord& a, const PopulationRecord& b) { return a.subject_id < b.subject_id; });
+    return f.records;
+  };
+  const auto a = by_subject(read_population(one.path)), b = by_subject(read_population(two.path));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].subject_id, b[k].subject_id);
+    EXPECT_EQ(a[k].vertices, b[k].vertices) << "subject " << a[k].subject_id;
+    EXPECT_EQ(a[k].measured, b[k].measured) << "subject " << a[k].subject_id;
+  }
+}
+
 TEST(PopulationBuilder, AnUnfittableSubjectIsLeftOutAndListedAndTheBuildGoesOn) {
   TempFile f;
   BuildOptions o;
