@@ -298,6 +298,8 @@ static void bad_requests_are_refused_precisely(void **state) {
   assert_int_equal(mnk_synth_generate(&b, s, NULL), MNK_EINVAL);
   assert_message_has("req is NULL");
   assert_int_equal(mnk_synth_new(NULL, m), MNK_EINVAL);
+  mnk_synth_free(s);
+  s = (mnk_synth *)m; /* must be reset to NULL */
   assert_int_equal(mnk_synth_new(&s, NULL), MNK_EINVAL);
   assert_null(s);
   assert_int_equal(mnk_body_mesh(NULL, b), MNK_EINVAL);
