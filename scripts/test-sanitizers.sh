@@ -35,6 +35,16 @@ asan_skip=(
   '^Fit20\.'  # 20 fits against the recorded per-item bounds (276 s under ASan): BodyFitter.*, PopulationBuilder.BuildsResumesAndStops
   '^PopulationBuilder\.TheProtocolAdjustmentBringsTheBodiesNearerTheirPeople$'  # 228 s under ASan: the other PopulationBuilder.* tests, TemplateAdjust.*
   '^TemplateAdjust\.EachItemAloneOntoPlusMinusTwoSdIsReachedOrReported$'  # every item to +-2 SD, 25 s in Release: the other TemplateAdjust.*, AdjustHostile.*, AdjustCApi.*
+  # The times below are ctest's in the ASan run of 2026-12-17 21:00 UTC (ctest -j2 beside another
+  # build: about twice a quiet run's; cli_adjust_conflict took 130 s there and 50 s alone).
+  '^PopulationBuilder\.AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread$'  # 183 s: an adjusted build on 1 and 2 threads, for TSan (which runs it); under ASan PopulationBuilder.BuildsResumesAndStops, TemplateAdjust.*
+  '^cli_build_small$'  # 147 s, a model build through the tool: capi.shape_model_fixture builds the same model under ASan (mnk_model_build), cli_build_unwritable runs the command's own code
+  '^cli_build_disk_full$'  # 123 s, the same build until the disk fills: cli_build_unwritable, cli_batch_disk_full, PopulationCrashSafety.* (the writers' error paths) under ASan
+  '^cli_adjust_(conflict|protocol|alias)$'  # 130, 24 and 22 s, the adjuster through the tool: cli_adjust, cli_adjust_given_twice, AdjustConflict.ATargetFarBeyondThePopulationIsInfeasibleAndSaysHowFar, TemplateAdjust.*
+  '^AdjustConflict\.ContradictoryTargetsGiveAReportNotAWrongBody$'  # 52 s: AdjustConflict.ATargetFarBeyondThePopulationIsInfeasibleAndSaysHowFar reports under ASan
+  '^AdjustCApi\.AnUnreachedRequestKeepsItsBodyUnlessPartialIsAllowed$'  # 45 s: the other AdjustCApi.* under ASan
+  '^PopulationCrashSafety\.TwentyKillsAtRandomPointsThenResumeGiveTheUninterruptedFile$'  # 46 s, 20 killed builds: PopulationCrashSafety.DiskFull* resume under ASan
+  '^cli_gltf_export$'  # 66 s, a synthesis and a seated pose through the tool, then the glTF validator: BodyExport.*, GltfScene.* write the same files under ASan
 )
 
 # The threaded tests (ctest -R) and the targets they need; the fixtures they require

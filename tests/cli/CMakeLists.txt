@@ -1,7 +1,8 @@
 # MANIKIN_RELEASE_STAGE_TESTS: a model build and a synthesis through the tool, on the CHOLMOD
-# backend; every case runs in the ASan tree.
+# backend, and the heavy cases that the ASan stage leaves out (asan_skip in
+# scripts/test-sanitizers.sh), so that each runs somewhere; every other case runs in the ASan tree.
 if(MANIKIN_RELEASE_STAGE_TESTS)
-  set(cli_generate_cases generate_stl build_small)
+  set(cli_generate_cases generate_stl build_small gltf_export)
 else()
   set(cli_generate_cases generate_stl generate_json generate_batch generate_bad_rows generate_errors build_small
       generate_seated gltf_export)
@@ -31,6 +32,22 @@ foreach(case ${cli_generate_cases})
     ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}" SKIP_REGULAR_EXPRESSION "manikin-cli-test-skipped")
 endforeach()
 
+# Full disk and unwritable output of `manikin build` and `generate --batch`
+# (tests/cli/crash_safety_test.cmake).
+if(MANIKIN_RELEASE_STAGE_TESTS)
+  set(cli_crash_safety_cases build_disk_full)
+else()
+  set(cli_crash_safety_cases build_unwritable build_disk_full batch_disk_full batch_summary_disk_full)
+endif()
+foreach(case ${cli_crash_safety_cases})
+  add_test(NAME cli_${case}
+    COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DMODEL=${MANIKIN_TEST_SHAPE_MODEL}
+            -DPOPULATION=${MANIKIN_TEST_SHAPE_POPULATION}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety_test.cmake)
+  set_tests_properties(cli_${case} PROPERTIES FIXTURES_REQUIRED shape_model_file
+    ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
+endforeach()
+
 if(MANIKIN_RELEASE_STAGE_TESTS)
   return()
 endif()
@@ -40,13 +57,3 @@ add_test(NAME cli_pose
   COMMAND ${CMAKE_COMMAND} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_pose
           -P ${CMAKE_CURRENT_SOURCE_DIR}/pose_test.cmake)
 set_tests_properties(cli_pose PROPERTIES ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
-# Full disk and unwritable output of `manikin build` and `generate --batch`
-# (tests/cli/crash_safety_test.cmake).
-foreach(case build_unwritable build_disk_full batch_disk_full batch_summary_disk_full)
-  add_test(NAME cli_${case}
-    COMMAND ${CMAKE_COMMAND} -DCASE=${case} -DMANIKIN=$<TARGET_FILE:manikin_cli> -DMODEL=${MANIKIN_TEST_SHAPE_MODEL}
-            -DPOPULATION=${MANIKIN_TEST_SHAPE_POPULATION}
-            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${case} -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety_test.cmake)
-  set_tests_properties(cli_${case} PROPERTIES FIXTURES_REQUIRED shape_model_file
-    ENVIRONMENT "MANIKIN_SHARED_DIR=${MANIKIN_SHARED_DIR}")
-endforeach()
