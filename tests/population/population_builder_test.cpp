@@ -173,6 +173,7 @@ TEST(PopulationBuilder, AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread) {
   ProtocolAdjustmentOptions ao;
   ao.max_iterations = 2;
   ao.basis.eigenfunctions = 60;
+  ao.check_intersections = false;  // a tenth of the time; the check's own tests are tests/adjust's
   const auto adjustment = std::make_shared<const ProtocolAdjustment>(test::shared_dir(), ao);
   TempFile one, two;
   BuildOptions o;
