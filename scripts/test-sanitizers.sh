@@ -35,13 +35,27 @@ asan_skip=(
   '^Fit20\.'  # 20 fits against the recorded per-item bounds (276 s under ASan): BodyFitter.*, PopulationBuilder.BuildsResumesAndStops
   '^PopulationBuilder\.TheProtocolAdjustmentBringsTheBodiesNearerTheirPeople$'  # 228 s under ASan: the other PopulationBuilder.* tests, TemplateAdjust.*
   '^TemplateAdjust\.EachItemAloneOntoPlusMinusTwoSdIsReachedOrReported$'  # every item to +-2 SD, 25 s in Release: the other TemplateAdjust.*, AdjustHostile.*, AdjustCApi.*
+  # The times below are ctest's in the ASan run of 2026-12-17 21:00 UTC (ctest -j2 beside another
+  # build: about twice a quiet run's; cli_adjust_conflict took 130 s there and 50 s alone).
+  '^PopulationBuilder\.AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread$'  # 183 s: an adjusted build on 1 and 2 threads, for TSan (which runs it); under ASan PopulationBuilder.BuildsResumesAndStops, TemplateAdjust.*
+  '^cli_build_small$'  # 147 s, a model build through the tool: capi.shape_model_fixture builds the same model under ASan (mnk_model_build), cli_build_unwritable runs the command's own code
+  '^cli_build_disk_full$'  # 123 s, the same build until the disk fills: cli_build_unwritable, cli_batch_disk_full, PopulationCrashSafety.* (the writers' error paths) under ASan
+  '^cli_adjust_(conflict|protocol|alias)$'  # 130, 24 and 22 s, the adjuster through the tool: cli_adjust, cli_adjust_given_twice, AdjustConflict.ATargetFarBeyondThePopulationIsInfeasibleAndSaysHowFar, TemplateAdjust.*
+  '^AdjustConflict\.ContradictoryTargetsGiveAReportNotAWrongBody$'  # 52 s: AdjustConflict.ATargetFarBeyondThePopulationIsInfeasibleAndSaysHowFar reports under ASan
+  '^AdjustCApi\.AnUnreachedRequestKeepsItsBodyUnlessPartialIsAllowed$'  # 45 s: the other AdjustCApi.* under ASan
+  '^PopulationCrashSafety\.TwentyKillsAtRandomPointsThenResumeGiveTheUninterruptedFile$'  # 46 s, 20 killed builds: PopulationCrashSafety.DiskFull* resume under ASan
+  '^cli_gltf_export$'  # 66 s, a synthesis and a seated pose through the tool, then the glTF validator: BodyExport.*, GltfScene.* write the same files under ASan
 )
 
 # The threaded tests (ctest -R) and the targets they need; the fixtures they require
-# (capi.shape_model_fixture, the model fixture) are added by ctest itself.
-tsan_tests='capi\.capi_synth_test|capi\.capi_model_test|capi\.capi_conventions_test|PopulationBuilder\.|IicDecode\.DecodersSharingATopologyRunInParallel|ModelFile\.LazyVerificationIsThreadSafe|SymmetricEigs\.SolvesFromSeveralThreadsAgree|Robustness\.ConcurrentMeasurementsAreIdenticalAndDeterministic|capi\.shape_model_fixture'
-tsan_targets=(capi_synth_test capi_model_test capi_conventions_test shape_model_fixture model_fixture model_tests
-              population_tests iic_tests linalg_tests measure_tests)
+# (capi.shape_model_fixture, the model fixture) are added by ctest itself. The gtest ones are all
+# in one program in this tree, threaded_tests (tests/CMakeLists.txt). The population build's
+# threads under the protocol adjustment are checked by the light
+# PopulationBuilder.AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread (2 steps); the full
+# PopulationBuilder.TheProtocolAdjustmentBringsTheBodiesNearerTheirPeople (25 steps, its
+# assertions about accuracy, 1,198 s under TSan) runs in the Release stage.
+tsan_tests='capi\.capi_synth_test|capi\.capi_model_test|capi\.capi_conventions_test|PopulationBuilder\.(BuildsResumesAndStops|AnUnfittableSubjectIsLeftOutAndListedAndTheBuildGoesOn|AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread)$|IicDecode\.DecodersSharingATopologyRunInParallel|ModelFile\.LazyVerificationIsThreadSafe|SymmetricEigs\.SolvesFromSeveralThreadsAgree|Robustness\.ConcurrentMeasurementsAreIdenticalAndDeterministic|capi\.shape_model_fixture'
+tsan_targets=(threaded_tests capi_synth_test capi_model_test capi_conventions_test shape_model_fixture model_fixture)
 
 # The small shape model's population (the fixture capi.shape_model_file): read from the Release
 # tree when scripts/test.sh has just made it there, rather than fitted again under the sanitizer
