@@ -31,7 +31,15 @@ option(MANIKIN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang and MANIK
 option(MANIKIN_BUILD_BINDINGS "Build and test the C#, Java and Rust bindings (each when its toolchain is found)" ON)
 option(MANIKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MANIKIN_SANITIZE_THREAD "Build with ThreadSanitizer (not together with MANIKIN_SANITIZE)" OFF)
-option(MANIKIN_UNITY_BUILD "Compile the core's sources one unit per capability folder (the sanitizer presets; src/CMakeLists.txt)" OFF)
+# Unity builds: the library one unit per capability folder (src/CMakeLists.txt), every other
+# target (the tool, tests, benchmarks) in CMake's batches of 8 sources. For the tool and the
+# test programs, whose files each parse CLI11, GoogleTest and Eigen, that is about a third of
+# the compile time (docs/testing.md); fresh builds (CI, the Quick start) gain, and incremental
+# development is better served by OFF.
+option(MANIKIN_UNITY_BUILD "Compile in unity units (fresh builds; OFF for incremental development)" ON)
+if(MANIKIN_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 set(MANIKIN_SPARSE_BACKEND "CHOLMOD" CACHE STRING
     "Sparse Cholesky backend: CHOLMOD (SuiteSparse; its supernodal module is GPL) or EIGEN (no GPL code)")
 set_property(CACHE MANIKIN_SPARSE_BACKEND PROPERTY STRINGS CHOLMOD EIGEN)

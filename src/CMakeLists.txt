@@ -42,7 +42,7 @@ add_subdirectory(families)
 add_subdirectory(scan)
 add_subdirectory(capi)
 
-# MANIKIN_UNITY_BUILD (the debug-asan and tsan presets, which CI builds uncached): each capability
+# MANIKIN_UNITY_BUILD (on by default; CMakeLists.txt): each capability
 # folder's sources compile as one unit, so Eigen's templates are parsed and instantiated once per
 # folder rather than once per file (docs/testing.md has the times). Sources with their own
 # compile options (the readers' fuzzing instrumentation, fuzz/CMakeLists.txt) stay on their own,

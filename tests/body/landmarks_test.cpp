@@ -3,16 +3,13 @@
 #include "body/landmark_rules.h"
 #include "body/landmark_table.h"
 #include "core/error.h"
+#include "support/shared_fixtures.h"
 #include "support/test_data.h"
 
 namespace {
 
 using mnk::measure::landmark_position;
 
-const mnk::body::Template& tmpl() {
-  static const mnk::body::Template t = mnk::body::load_template(mnk::test::shared_dir());
-  return t;
-}
 
 TEST(Landmarks, CommittedTableIsWhatTheRulesGive) {
   const auto g = mnk::body::load_template_geometry(mnk::test::shared_dir());
@@ -22,7 +19,7 @@ TEST(Landmarks, CommittedTableIsWhatTheRulesGive) {
 }
 
 TEST(Landmarks, TheIssuesLandmarksExist) {
-  const auto& L = tmpl().landmarks;
+  const auto& L = mnk::test::template_body().landmarks;
   for (const char* id : {"sellion", "menton", "glabella", "opisthocranion", "tragion_l", "tragion_r", "cervicale",
                          "suprasternale", "acromion_l", "acromion_r", "axilla_front_l", "axilla_back_r",
                          "bust_point_l", "omphalion", "radiale_l", "olecranon_l", "wrist_ulnar_l", "wrist_radial_r",
@@ -32,7 +29,7 @@ TEST(Landmarks, TheIssuesLandmarksExist) {
 }
 
 TEST(Landmarks, LeftAndRightAreMirrorImages) {
-  const auto& t = tmpl();
+  const auto& t = mnk::test::template_body();
   const auto& L = t.landmarks;
   int pairs = 0;
   for (std::size_t i = 0; i < L.size(); ++i) {
@@ -49,14 +46,14 @@ TEST(Landmarks, LeftAndRightAreMirrorImages) {
 }
 
 TEST(Landmarks, MidlineLandmarksLieOnTheMidline) {
-  const auto& t = tmpl();
+  const auto& t = mnk::test::template_body();
   for (const char* id : {"sellion", "menton", "glabella", "opisthocranion", "cervicale", "suprasternale", "omphalion",
                          "crotch", "top_of_head", "buttock_point"})
     EXPECT_NEAR(landmark_position(t.landmarks[t.landmarks.index(id)], t.mesh.V).x(), 0.0, 0.01) << id;
 }
 
 TEST(Landmarks, AnatomicalOrderOfHeights) {
-  const auto& t = tmpl();
+  const auto& t = mnk::test::template_body();
   auto y = [&](const char* id) { return landmark_position(t.landmarks[t.landmarks.index(id)], t.mesh.V).y(); };
   EXPECT_GT(y("top_of_head"), y("glabella"));
   EXPECT_GT(y("glabella"), y("sellion"));
@@ -72,7 +69,7 @@ TEST(Landmarks, AnatomicalOrderOfHeights) {
 }
 
 TEST(Landmarks, CsvRoundTrips) {
-  const auto& t = tmpl();
+  const auto& t = mnk::test::template_body();
   mnk::measure::LandmarkSet surface;
   for (const auto& l : t.landmarks.all())
     if (l.face >= 0) surface.add(l);
@@ -86,7 +83,7 @@ TEST(Landmarks, CsvRoundTrips) {
 }
 
 TEST(Landmarks, MalformedCsvIsAParseErrorWithTheLine) {
-  const auto& F = tmpl().mesh.F;
+  const auto& F = mnk::test::template_body().mesh.F;
   EXPECT_THROW(mnk::measure::parse_landmarks_csv("id,face,b0,b1,b2,rule\nx,notanint,1,0,0,r\n", F, "bad"), mnk::ParseError);
   EXPECT_THROW(mnk::measure::parse_landmarks_csv("id,face,b0,b1,b2,rule\nx,99999999,1,0,0,r\n", F, "bad"), mnk::ParseError);
   EXPECT_THROW(mnk::measure::parse_landmarks_csv("id,face,b0,b1,b2,rule\nx,1,0.5,0,0,r\n", F, "bad"), mnk::ParseError);

@@ -2,17 +2,14 @@
 
 #include "body/template.h"
 #include "mesh/validate.h"
+#include "support/shared_fixtures.h"
 #include "support/test_data.h"
 
 namespace {
 
-const mnk::body::Template& tmpl() {
-  static const mnk::body::Template t = mnk::body::load_template(mnk::test::shared_dir());
-  return t;
-}
 
 TEST(Template, IsTheClosedMakeHumanBodyInMillimetres) {
-  const auto& t = tmpl();
+  const auto& t = mnk::test::template_body();
   EXPECT_EQ(t.mesh.V.rows(), 13380);
   EXPECT_EQ(t.mesh.F.rows(), 26756);
   const auto r = mnk::validate_mesh(t.mesh);
@@ -25,7 +22,7 @@ TEST(Template, IsTheClosedMakeHumanBodyInMillimetres) {
 }
 
 TEST(Template, FacesForwardAlongPlusZWithLeftAtPlusX) {
-  const auto& t = tmpl();
+  const auto& t = mnk::test::template_body();
   const auto& L = t.landmarks;
   const Eigen::Vector3d nose = mnk::measure::landmark_position(L[L.index("sellion")], t.mesh.V);
   const Eigen::Vector3d back = mnk::measure::landmark_position(L[L.index("opisthocranion")], t.mesh.V);
@@ -35,7 +32,7 @@ TEST(Template, FacesForwardAlongPlusZWithLeftAtPlusX) {
 
 TEST(Template, QuadsAreFannedFromTheFirstCorner) {
   // Face 2q is (a b c) and 2q+1 is (a c d) of quad q: consecutive faces share corner a and edge a-c.
-  const auto& F = tmpl().mesh.F;
+  const auto& F = mnk::test::template_body().mesh.F;
   for (Eigen::Index q = 0; q < 100; ++q) {
     EXPECT_EQ(F(2 * q, 0), F(2 * q + 1, 0));
     EXPECT_EQ(F(2 * q, 2), F(2 * q + 1, 1));
@@ -43,7 +40,7 @@ TEST(Template, QuadsAreFannedFromTheFirstCorner) {
 }
 
 TEST(Template, MirrorMapIsAnInvolutionThatMirrorsPositions) {
-  const auto& t = tmpl();
+  const auto& t = mnk::test::template_body();
   double worst = 0;
   for (Eigen::Index v = 0; v < t.mesh.V.rows(); ++v) {
     const int32_t m = t.mirror[v];
@@ -66,7 +63,7 @@ TEST(Template, ZUpExportIsARotation) {
 }
 
 TEST(Template, JointPointsReproduceTheJointCubes) {
-  const auto& t = tmpl();
+  const auto& t = mnk::test::template_body();
   const auto& L = t.landmarks;
   for (const char* name : {"l-elbow", "r-knee", "l-shoulder", "pelvis"}) {
     std::string id = std::string("joint_") + name;

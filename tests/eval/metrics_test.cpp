@@ -8,6 +8,7 @@
 #include "eval/evaluation.h"
 #include "eval/metrics.h"
 #include "eval/report.h"
+#include "eval/item_index.h"
 #include "measure/items.h"
 
 namespace mnk::eval {
@@ -41,13 +42,6 @@ TEST(Latency, MedianAndP95InMilliseconds) {
   EXPECT_NEAR(s.p95_ms, 2.9, 1e-12);
 }
 
-int item(const char* id) {
-  const auto& items = measure::standard_items();
-  for (std::size_t k = 0; k < items.size(); ++k)
-    if (items[k].id == id) return static_cast<int>(k);
-  return -1;
-}
-
 // Returns the given values + 1 for the requested items and a constant for all other body items,
 // so every error of the evaluation is known in advance.
 class KnownMethod : public Method {
@@ -58,7 +52,7 @@ class KnownMethod : public Method {
     Prediction p;
     p.values = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(measure::standard_items().size()), 1000.0);
     for (std::size_t k = 0; k < given.size(); ++k) p.values[given[k]] = values[static_cast<Eigen::Index>(k)] + 1.0;
-    p.values[item("head_length")] = std::nan("");  // never produced: a failure
+    p.values[test::standard_item_index("head_length")] = std::nan("");  // never produced: a failure
     p.seconds = 0.001 * ++calls_;
     return p;
   }
@@ -72,15 +66,15 @@ Subject person(int64_t id, double stature, double weight, double waist) {
   s.id = id;
   s.male = id % 2 == 0;
   s.truth = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(measure::standard_items().size()), 500.0);
-  s.truth[item("stature")] = stature;
-  s.truth[item("weight")] = weight;
-  s.truth[item("waist_circumference")] = waist;
+  s.truth[test::standard_item_index("stature")] = stature;
+  s.truth[test::standard_item_index("weight")] = weight;
+  s.truth[test::standard_item_index("waist_circumference")] = waist;
   return s;
 }
 
 const MetricRow& find(const EvalReport& r, const char* id, ErrorKind kind) {
   for (const auto& row : r.rows)
-    if (row.item == item(id) && row.kind == kind) return row;
+    if (row.item == test::standard_item_index(id) && row.kind == kind) return row;
   throw std::runtime_error(std::string("no row for ") + id);
 }
 
@@ -103,8 +97,8 @@ TEST(Evaluation, ScenarioBErrorsOfAHandMadeMethod) {
   EXPECT_EQ(head.errors.failures(), 3u);
   // Stature and weight are requested only; age is no body item and has no row.
   for (const auto& row : r.rows) {
-    EXPECT_NE(row.item, item("age"));
-    if (row.item == item("stature")) {
+    EXPECT_NE(row.item, test::standard_item_index("age"));
+    if (row.item == test::standard_item_index("stature")) {
       EXPECT_EQ(row.kind, ErrorKind::Requested);
     }
   }

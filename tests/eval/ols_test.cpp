@@ -10,6 +10,7 @@
 #include "eval/linear_fit.h"
 #include "eval/ols_baseline.h"
 #include "core/splitmix64.h"
+#include "eval/item_index.h"
 #include "measure/items.h"
 
 namespace mnk::eval {
@@ -35,17 +36,10 @@ std::vector<Subject> synthetic_people(std::size_t n) {
   return out;
 }
 
-int item(const char* id) {
-  const auto& items = measure::standard_items();
-  for (std::size_t k = 0; k < items.size(); ++k)
-    if (items[k].id == id) return static_cast<int>(k);
-  return -1;
-}
-
 TEST(OlsBaseline, EqualsTheNormalEquationsSolution) {
   const auto people = synthetic_people(300);
   OlsBaseline ols(people);
-  std::vector<int> given = {item("stature"), item("weight"), age_item()};
+  std::vector<int> given = {test::standard_item_index("stature"), test::standard_item_index("weight"), age_item()};
   std::sort(given.begin(), given.end());
   const auto& out = body_items();
   for (const bool male : {false, true}) {
@@ -65,7 +59,7 @@ TEST(OlsBaseline, EqualsTheNormalEquationsSolution) {
     Eigen::VectorXd given_values(3);
     for (int c = 0; c < 3; ++c) {
       const int k = given[static_cast<std::size_t>(c)];
-      given_values[c] = k == age_item() ? 30.0 : k == item("stature") ? 1650.0 : 75.0;
+      given_values[c] = k == age_item() ? 30.0 : k == test::standard_item_index("stature") ? 1650.0 : 75.0;
     }
     // Reverse the call order: the baseline sorts the items itself.
     const std::vector<int> reversed(given.rbegin(), given.rend());
@@ -83,7 +77,7 @@ TEST(OlsBaseline, EqualsTheNormalEquationsSolution) {
             << measure::standard_items()[static_cast<std::size_t>(k)].id;
       }
     }
-    EXPECT_TRUE(std::isnan(p.values[item("armscye_circumference")]));
+    EXPECT_TRUE(std::isnan(p.values[test::standard_item_index("armscye_circumference")]));
   }
 }
 
@@ -106,11 +100,11 @@ TEST(LinearFit, RidgeWithoutPenaltyIsOlsAndDropsConstantColumns) {
 TEST(OlsBaseline, RejectsBadGivenItems) {
   OlsBaseline ols(synthetic_people(40));
   const Eigen::VectorXd two = Eigen::Vector2d(1700, 1700);
-  EXPECT_THROW(ols.predict(true, {item("stature"), item("stature")}, two), InvalidInputError);
-  EXPECT_THROW(ols.predict(true, {item("gender"), item("stature")}, two), InvalidInputError);
-  EXPECT_THROW(ols.predict(true, {item("armscye_circumference"), item("stature")}, two), InvalidInputError);
-  EXPECT_THROW(ols.predict(true, {item("stature")}, two), InvalidInputError);
-  EXPECT_THROW(ols.predict(true, {item("stature"), item("weight")}, Eigen::Vector2d(1700, std::nan(""))), InvalidInputError);
+  EXPECT_THROW(ols.predict(true, {test::standard_item_index("stature"), test::standard_item_index("stature")}, two), InvalidInputError);
+  EXPECT_THROW(ols.predict(true, {test::standard_item_index("gender"), test::standard_item_index("stature")}, two), InvalidInputError);
+  EXPECT_THROW(ols.predict(true, {test::standard_item_index("armscye_circumference"), test::standard_item_index("stature")}, two), InvalidInputError);
+  EXPECT_THROW(ols.predict(true, {test::standard_item_index("stature")}, two), InvalidInputError);
+  EXPECT_THROW(ols.predict(true, {test::standard_item_index("stature"), test::standard_item_index("weight")}, Eigen::Vector2d(1700, std::nan(""))), InvalidInputError);
 }
 
 }  // namespace

@@ -12,7 +12,10 @@ foreach(header ${MANIKIN_PUBLIC_HEADERS})
 endforeach()
 add_library(manikin_header_check OBJECT ${sources})
 target_include_directories(manikin_header_check PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
-set_target_properties(manikin_header_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+# UNITY_BUILD OFF: each header must compile in a unit of its own, or one header's includes
+# would hide another's missing ones.
+set_target_properties(manikin_header_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                      UNITY_BUILD OFF)
 target_compile_options(manikin_header_check PRIVATE -Wall -Wextra -pedantic -Werror)
 # The compile itself is the test; ctest checks that it is built and up to date.
 add_test(NAME header.compile_alone_c99

@@ -76,7 +76,7 @@ TEST(AnsurSplit, ParsesAndRejects) {
 }
 
 TEST(AnsurFiles, TheSharedDataReadsWholeWithItsDocumentedMeans) {
-  const std::string dir = test::shared_dir() + "/data/ansur2";
+  const std::string dir = mnk::test::shared_dir() + "/data/ansur2";
   const AnsurTable t = read_ansur(dir);
   const auto split = read_split(dir + "/split.csv");
   ASSERT_EQ(t.subjects.size(), 6068u);

@@ -26,7 +26,7 @@ TEST(TargetFormat, RejectsBadLines) {
 }
 
 TEST(TargetFormat, ReadsAShippedTarget) {
-  const std::string path = test::shared_dir() + "/data/makehuman-hm08/targets/macrodetails/african-female-young.target";
+  const std::string path = mnk::test::shared_dir() + "/data/makehuman-hm08/targets/macrodetails/african-female-young.target";
   if (!std::ifstream(path)) GTEST_SKIP() << "no shared data";
   const MorphTarget t = read_target(path, 19158);
   EXPECT_GT(t.index.size(), 1000u);

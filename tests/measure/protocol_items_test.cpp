@@ -22,6 +22,7 @@
 #include "measure/shapes.h"
 #include "measure/tape.h"
 #include "pose/pose.h"
+#include "measure/sided_landmarks.h"
 #include "support/test_data.h"
 
 namespace {
@@ -275,23 +276,7 @@ TEST_F(Template, ThesisIdsAreAliasesOfTheSameMeasurement) {
   EXPECT_EQ(a.results[0].value, b.results[0].value);
 }
 
-std::string swap_side(const std::string& id) {
-  if (id.size() > 2 && id.substr(id.size() - 2) == "_l") return id.substr(0, id.size() - 2) + "_r";
-  if (id.size() > 2 && id.substr(id.size() - 2) == "_r") return id.substr(0, id.size() - 2) + "_l";
-  for (const char* j : {"joint_l_", "joint_r_"})
-    if (id.rfind(j, 0) == 0) return std::string(j[6] == 'l' ? "joint_r_" : "joint_l_") + id.substr(8);
-  return id;
-}
-
-bool mirror(PointRef& p) {
-  bool changed = false;
-  for (auto& id : p.landmarks) {
-    const std::string s = swap_side(id);
-    changed |= s != id;
-    id = s;
-  }
-  return changed;
-}
+using mnk::test::mirror;
 
 void mirror_x(Region& r, bool& changed) {
   for (int a = 0; a < 3; ++a) changed |= mirror(r.lo[a].point) | mirror(r.hi[a].point);
@@ -313,7 +298,7 @@ TEST_F(Template, LeftAndRightAgree) {
     changed |= mirror(d.range_lo.point) | mirror(d.range_hi.point);
     for (auto& s : d.segments) changed |= mirror(s.a) | mirror(s.b);
     for (auto& [a, b] : d.excluded_segments) changed |= mirror(a) | mirror(b);
-    for (auto& part : d.parts) part = swap_side(part);
+    for (auto& part : d.parts) part = mnk::test::swap_side(part);
     d.clip_side = -d.clip_side;
     if (d.kind == Kind::Breadth && d.axis == Axis::X) d.extent_side = -d.extent_side;
     changed |= !d.parts.empty() && d.parts != it.def.parts;

@@ -7,29 +7,14 @@
 
 #include "body/template.h"
 #include "measure/tape.h"
+#include "measure/sided_landmarks.h"
 #include "support/test_data.h"
 
 namespace {
 
 using namespace mnk::measure;
 
-std::string swap_side(const std::string& id) {
-  if (id.size() > 2 && id.substr(id.size() - 2) == "_l") return id.substr(0, id.size() - 2) + "_r";
-  if (id.size() > 2 && id.substr(id.size() - 2) == "_r") return id.substr(0, id.size() - 2) + "_l";
-  for (const char* j : {"joint_l_", "joint_r_"})
-    if (id.rfind(j, 0) == 0) return std::string(j[6] == 'l' ? "joint_r_" : "joint_l_") + id.substr(8);
-  return id;
-}
-
-bool mirror(PointRef& p) {
-  bool changed = false;
-  for (auto& id : p.landmarks) {
-    const std::string s = swap_side(id);
-    changed |= s != id;
-    id = s;
-  }
-  return changed;
-}
+using mnk::test::mirror;
 
 // The mirrored definition, or false when the item names no sided landmark.
 bool mirrored(ItemDef& item) {

@@ -25,28 +25,14 @@
 #include "population/population_builder.h"
 #include "population/population_file.h"
 #include "support/child_process.h"
+#include "population/standin_measure.h"
+#include "support/shared_fixtures.h"
 #include "support/test_data.h"
 
 namespace mnk::population {
 namespace {
 
 namespace fs = std::filesystem;
-
-const makehuman::BodyModel& model() {
-  static const makehuman::BodyModel m(test::shared_dir() + "/data/makehuman-hm08", makehuman::fitting_modifiers());
-  return m;
-}
-
-// Each item a different smooth functional of the body (as in population_builder_test.cpp).
-Eigen::VectorXd standin(const MatrixX3d& V) {
-  const auto m = static_cast<Eigen::Index>(ansur_items().size());
-  Eigen::VectorXd f(m);
-  for (Eigen::Index i = 0; i < m; ++i) {
-    const Eigen::Index a = (i * 997) % V.rows(), b = (i * 7919 + 13) % V.rows();
-    f[i] = 1000.0 * (V.row(a) - V.row(b)).norm() + 100.0 * V(a, 1);
-  }
-  return f;
-}
 
 struct TempDir {
   fs::path path = fs::temp_directory_path() / ("mnk_crash_" + std::to_string(::getpid()) + "_" +
@@ -110,7 +96,7 @@ int build_expecting_io_error(const BuildOptions& o, rlim_t file_size_limit) {
   const rlimit lim{file_size_limit, file_size_limit};
   if (::setrlimit(RLIMIT_FSIZE, &lim) != 0) return 97;
   try {
-    build_population(o, model(), standin, standin);
+    build_population(o, test::fitting_body_model(), test::standin_measure, test::standin_measure);
   } catch (const IoError& e) {
     const std::string m = e.what();
     std::fprintf(stderr, "child: %s\n", m.c_str());
@@ -121,7 +107,7 @@ int build_expecting_io_error(const BuildOptions& o, rlim_t file_size_limit) {
 
 TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterruptedFile) {
   TempDir dir;
-  model();  // loaded once, before any fork
+  test::fitting_body_model();  // loaded once, before any fork
   const std::string reference = dir.file("reference.mnkp"), killed = dir.file("killed.mnkp");
 
   // The uninterrupted build, timed in CPU time of this process (a loaded machine stretches the
@@ -134,7 +120,7 @@ TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterrup
     if (setup < 0) setup = cpu_seconds() - start;
     return true;
   };
-  const BuildSummary whole = build_population(o, model(), standin, standin);
+  const BuildSummary whole = build_population(o, test::fitting_body_model(), test::standin_measure, test::standin_measure);
   const double total = cpu_seconds() - start;
   ASSERT_EQ(whole.total, 24u);
   ASSERT_EQ(whole.fitted, 24u);
@@ -162,7 +148,7 @@ TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterrup
         if (calls++ == records_first) kill_after_cpu_seconds(delay);  // the setup, then records_first records
         return true;
       };
-      build_population(k, model(), standin, standin);
+      build_population(k, test::fitting_body_model(), test::standin_measure, test::standin_measure);
       return 0;
     });
     if (WIFSIGNALED(status)) {
@@ -183,7 +169,7 @@ TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterrup
     }
   }
   // The last resume finishes the file.
-  const BuildSummary rest = build_population(k, model(), standin, standin);
+  const BuildSummary rest = build_population(k, test::fitting_body_model(), test::standin_measure, test::standin_measure);
   EXPECT_EQ(rest.skipped + rest.fitted, 24u);
   const PopulationFile got = read_population(killed);
   const PopulationFile ref = read_population(reference);
@@ -207,7 +193,7 @@ TEST(PopulationCrashSafety, TwentyKillsAtRandomPointsThenResumeGiveTheUninterrup
 
 TEST(PopulationCrashSafety, DiskFullWhileCreatingLeavesNoFile) {
   TempDir dir;
-  model();
+  test::fitting_body_model();
   const BuildOptions o = small_build(dir.file("full.mnkp"));
   const int status = in_child([&] { return build_expecting_io_error(o, 4096); });
   ASSERT_TRUE(WIFEXITED(status)) << status;
@@ -218,14 +204,14 @@ TEST(PopulationCrashSafety, DiskFullWhileCreatingLeavesNoFile) {
 
 TEST(PopulationCrashSafety, DiskFullAfterSomeRecordsLeavesAnUnfinishedFileThatResumes) {
   TempDir dir;
-  model();
+  test::fitting_body_model();
   // Where the first record ends and about how long one is: complete builds of the first one
   // and the first two subjects (the 20-byte trailer left out).
   BuildOptions one = small_build(dir.file("one.mnkp")), two = small_build(dir.file("two.mnkp"));
   one.limit = 1;
   two.limit = 2;
-  build_population(one, model(), standin, standin);
-  build_population(two, model(), standin, standin);
+  build_population(one, test::fitting_body_model(), test::standin_measure, test::standin_measure);
+  build_population(two, test::fitting_body_model(), test::standin_measure, test::standin_measure);
   const auto end_of_first = fs::file_size(one.output) - 20, end_of_second = fs::file_size(two.output) - 20;
   const rlim_t limit = static_cast<rlim_t>(end_of_first + (end_of_second - end_of_first) / 2);  // inside record 2
 
@@ -237,7 +223,7 @@ TEST(PopulationCrashSafety, DiskFullAfterSomeRecordsLeavesAnUnfinishedFileThatRe
   EXPECT_LE(fs::file_size(o.output), limit);
   EXPECT_THROW(read_population(o.output), CorruptError);  // never reads as complete
   // Resumed without the limit, it finishes like any interrupted build.
-  const BuildSummary s = build_population(o, model(), standin, standin);
+  const BuildSummary s = build_population(o, test::fitting_body_model(), test::standin_measure, test::standin_measure);
   EXPECT_EQ(s.skipped + s.fitted, 24u);
   EXPECT_GE(s.skipped, 1u);
   EXPECT_TRUE(read_population(o.output).complete);
@@ -252,7 +238,7 @@ TEST(PopulationCrashSafety, UnwritableOutputIsAnIoErrorNamingThePath) {
     SCOPED_TRACE(out);
     const BuildOptions o = small_build(out);
     try {
-      build_population(o, model(), standin, standin);
+      build_population(o, test::fitting_body_model(), test::standin_measure, test::standin_measure);
       ADD_FAILURE() << "no error";
     } catch (const IoError& e) {
       EXPECT_NE(std::string(e.what()).find(out), std::string::npos) << e.what();
@@ -274,7 +260,7 @@ TEST(PopulationCrashSafety, CApiReportsEioWithThePath) {
   EXPECT_NE(std::string(mnk_error_last()->message).find(out), std::string::npos) << mnk_error_last()->message;
 
   const std::string full = dir.file("full.mnkp");
-  model();
+  test::fitting_body_model();
   const int status = in_child([&] {
     ::signal(SIGXFSZ, SIG_IGN);
     const rlimit lim{4096, 4096};

@@ -18,26 +18,12 @@
 #include "population/density.h"
 #include "population/protocol_adjustment.h"
 #include "population/tape_measure.h"
+#include "population/standin_measure.h"
+#include "support/shared_fixtures.h"
 #include "support/test_data.h"
 
 namespace mnk::population {
 namespace {
-
-const makehuman::BodyModel& model() {
-  static const makehuman::BodyModel m(test::shared_dir() + "/data/makehuman-hm08", makehuman::fitting_modifiers());
-  return m;
-}
-
-// Each item is a different smooth functional of the body, in mm-like magnitudes.
-Eigen::VectorXd standin(const MatrixX3d& V) {
-  const auto m = static_cast<Eigen::Index>(ansur_items().size());
-  Eigen::VectorXd f(m);
-  for (Eigen::Index i = 0; i < m; ++i) {
-    const Eigen::Index a = (i * 997) % V.rows(), b = (i * 7919 + 13) % V.rows();
-    f[i] = 1000.0 * (V.row(a) - V.row(b)).norm() + 100.0 * V(a, 1);
-  }
-  return f;
-}
 
 struct TempFile {
   static int next() {
@@ -64,21 +50,21 @@ TEST(PopulationBuilder, BuildsResumesAndStops) {
     EXPECT_EQ(total, 3u);
     return ++calls < 3;  // stop after the second record
   };
-  BuildSummary s = build_population(o, model(), standin, standin);
+  BuildSummary s = build_population(o, test::fitting_body_model(), test::standin_measure, test::standin_measure);
   EXPECT_TRUE(s.cancelled);
   EXPECT_EQ(s.fitted, 2u);
   EXPECT_THROW(read_population(f.path), CorruptError);  // unfinished
   EXPECT_EQ(read_population(f.path, true).records.size(), 2u);
 
   o.progress = nullptr;
-  s = build_population(o, model(), standin, standin);
+  s = build_population(o, test::fitting_body_model(), test::standin_measure, test::standin_measure);
   EXPECT_FALSE(s.cancelled);
   EXPECT_EQ(s.skipped, 2u);
   EXPECT_EQ(s.fitted, 1u);
   const PopulationFile p = read_population(f.path);
   ASSERT_TRUE(p.complete);
   ASSERT_EQ(p.records.size(), 3u);
-  EXPECT_EQ(p.header.coefficients.size(), 4 + model().local_count());
+  EXPECT_EQ(p.header.coefficients.size(), 4 + test::fitting_body_model().local_count());
   EXPECT_EQ(p.header.items.size(), ansur_items().size());
 
   // The records are the first three test subjects, and each record's numbers are its body's.
@@ -97,7 +83,7 @@ TEST(PopulationBuilder, BuildsResumesAndStops) {
     EXPECT_EQ(r.targets, ansur_item_values(table, sub));
     MatrixX3d V(static_cast<Eigen::Index>(r.vertices.size() / 3), 3);
     for (std::size_t i = 0; i < r.vertices.size(); ++i) V.data()[i] = r.vertices[i];
-    const Eigen::VectorXd f2 = standin(V);
+    const Eigen::VectorXd f2 = test::standin_measure(V);
     for (std::size_t i = 0; i < r.measured.size(); ++i) EXPECT_NEAR(f2[static_cast<Eigen::Index>(i)], r.measured[i], 1e-2);
   }
   std::sort(got.begin(), got.end());
@@ -118,12 +104,12 @@ TEST(PopulationBuilder, TheProtocolAdjustmentBringsTheBodiesNearerTheirPeople) {
   o.threads = 2;
   o.fit.max_iterations = 5;
   o.output = plain.path;
-  ASSERT_EQ(build_population(o, model(), std::cref(female), std::cref(male)).fitted, 2u);
+  ASSERT_EQ(build_population(o, test::fitting_body_model(), std::cref(female), std::cref(male)).fitted, 2u);
   const auto adjustment = std::make_shared<const ProtocolAdjustment>(test::shared_dir());
   o.adjustment = adjustment;
-  EXPECT_THROW(build_population(o, model(), std::cref(female), std::cref(male)), InvalidInputError);  // not adjusted
+  EXPECT_THROW(build_population(o, test::fitting_body_model(), std::cref(female), std::cref(male)), InvalidInputError);  // not adjusted
   o.output = adjusted.path;
-  const BuildSummary s = build_population(o, model(), std::cref(female), std::cref(male));
+  const BuildSummary s = build_population(o, test::fitting_body_model(), std::cref(female), std::cref(male));
   ASSERT_EQ(s.fitted, 2u);
   EXPECT_EQ(s.adjustment_refused, 0u);
   const PopulationFile a = read_population(adjusted.path), p = read_population(plain.path);
@@ -185,10 +171,10 @@ TEST(PopulationBuilder, AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread) {
   o.resume = false;
   o.threads = 1;
   o.output = one.path;
-  ASSERT_EQ(build_population(o, model(), std::cref(female), std::cref(male)).fitted, 2u);
+  ASSERT_EQ(build_population(o, test::fitting_body_model(), std::cref(female), std::cref(male)).fitted, 2u);
   o.threads = 2;
   o.output = two.path;
-  ASSERT_EQ(build_population(o, model(), std::cref(female), std::cref(male)).fitted, 2u);
+  ASSERT_EQ(build_population(o, test::fitting_body_model(), std::cref(female), std::cref(male)).fitted, 2u);
   auto by_subject = [](PopulationFile f) {
     std::sort(f.records.begin(), f.records.end(),
               [](const PopulationRecord& a, const PopulationRecord& b) { return a.subject_id < b.subject_id; });
@@ -215,12 +201,12 @@ TEST(PopulationBuilder, AnUnfittableSubjectIsLeftOutAndListedAndTheBuildGoesOn) 
     BuildOptions first = o;  // the same three subjects, fitted normally: their ids
     TempFile g;
     first.output = g.path;
-    build_population(first, model(), standin, standin);
+    build_population(first, test::fitting_body_model(), test::standin_measure, test::standin_measure);
     for (const auto& r : read_population(g.path).records) ids.insert(r.subject_id);
   }
   ASSERT_EQ(ids.size(), 3u);
   auto failing = [](const MatrixX3d&) -> Eigen::VectorXd { throw SolverError("the tape lost its way"); };
-  const BuildSummary s = build_population(o, model(), failing, failing);
+  const BuildSummary s = build_population(o, test::fitting_body_model(), failing, failing);
   ASSERT_EQ(s.failures.size(), 3u);  // every subject failed, each listed with its reason
   EXPECT_EQ(s.fitted, 0u);
   for (const auto& fail : s.failures) {
@@ -233,7 +219,7 @@ TEST(PopulationBuilder, AnUnfittableSubjectIsLeftOutAndListedAndTheBuildGoesOn) 
   EXPECT_TRUE(file.complete);  // finished: nothing left to resume but the failures
   EXPECT_TRUE(file.records.empty());
   o.shared_dir = "/nonexistent";
-  EXPECT_THROW(build_population(o, model(), standin, standin), IoError);
+  EXPECT_THROW(build_population(o, test::fitting_body_model(), test::standin_measure, test::standin_measure), IoError);
 }
 
 }  // namespace

@@ -43,13 +43,13 @@ PopulationRecord record(int64_t id) {
   return r;
 }
 
-struct TempFile {
+struct TempPopulationFile {
   std::string path = (std::filesystem::temp_directory_path() / ("mnk_pop_" + std::to_string(::getpid()) + ".mnkp")).string();
-  ~TempFile() { std::filesystem::remove(path); }
+  ~TempPopulationFile() { std::filesystem::remove(path); }
 };
 
 TEST(PopulationFile, WritesAndReadsBack) {
-  TempFile f;
+  TempPopulationFile f;
   {
     PopulationWriter w(f.path, header(), false);
     for (int64_t id = 1; id <= 3; ++id) w.append(record(id));
@@ -74,7 +74,7 @@ TEST(PopulationFile, WritesAndReadsBack) {
 }
 
 TEST(PopulationFile, ResumeSkipsDoneSubjectsAndCutsATornRecord) {
-  TempFile f;
+  TempPopulationFile f;
   {
     PopulationWriter w(f.path, header(), false);
     w.append(record(1));
@@ -109,7 +109,7 @@ TEST(PopulationFile, ResumeSkipsDoneSubjectsAndCutsATornRecord) {
 }
 
 TEST(PopulationFile, DamageIsDetected) {
-  TempFile f;
+  TempPopulationFile f;
   {
     PopulationWriter w(f.path, header(), false);
     for (int64_t id = 1; id <= 3; ++id) w.append(record(id));
@@ -141,7 +141,7 @@ TEST(PopulationFile, DamageIsDetected) {
 // header incompatible with itself (NaN != NaN), so a file that read could not be resumed.
 // Non-finite coordinates are damage: the reader refuses them, in the header and in a record.
 TEST(PopulationFile, NonFiniteCoordinatesAreCorrupt) {
-  TempFile f;
+  TempPopulationFile f;
   PopulationHeader h = header();
   h.reference[4] = std::numeric_limits<float>::quiet_NaN();
   {

@@ -12,17 +12,14 @@
 
 #include "model/model_file.h"
 #include "model/model_store.h"
+#include "support/shared_fixtures.h"
 #include "synth/synthesizer.h"
 
 namespace {
 
 using namespace mnk;
 
-std::shared_ptr<const model::ShapeModel> default_model() {
-  static const auto m =
-      model::load_shape_model(model::ModelFile::open(std::string(MANIKIN_SOURCE_DIR) + "/models/default.mnk"));
-  return m;
-}
+using test::default_model;
 
 std::vector<synth::Request> requests() {
   std::vector<synth::Request> out(4);

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "model/model_file.h"
 #include "model/model_store.h"
+#include "support/shared_fixtures.h"
 #include "synth/synthesizer.h"
 
 namespace {
@@ -15,11 +16,7 @@ namespace {
 using namespace mnk;
 using synth::Synthesizer;
 
-std::shared_ptr<const model::ShapeModel> default_model() {
-  static const auto m =
-      model::load_shape_model(model::ModelFile::open(std::string(MANIKIN_SOURCE_DIR) + "/models/default.mnk"));
-  return m;
-}
+using test::default_model;
 
 synth::Request woman() {
   synth::Request r;
