@@ -70,8 +70,12 @@ int mnk_boundary_family(const mnk_model* model, const mnk_boundary_options* opts
     if (opts->item_count > 0) require(opts->items, "opts->items");
     std::vector<int> key;
     for (size_t i = 0; i < opts->item_count; ++i) key.push_back(item_index(m, opts->items[i]));
-    const mnk::families::BoundaryFamily f = mnk::families::boundary_family(
-        size_gaussian(gender_model(model, opts->gender)), key, opts->accommodation, opts->diagonals != 0);
+    // The model's sample people of the gender (the people its size Gaussian is fitted to): the
+    // ellipsoid's radius is calibrated on them rather than taken from the chi-square law.
+    const auto& gm = gender_model(model, opts->gender);
+    size_gaussian(gm);  // the model holds size statistics for the gender
+    const mnk::families::BoundaryFamily f = mnk::families::boundary_family_of_people(
+        Eigen::MatrixXd(gm.sizes), key, opts->accommodation, opts->diagonals != 0);
     std::vector<double> flat;
     for (const auto& p : f.points) flat.insert(flat.end(), p.values.data(), p.values.data() + p.values.size());
     if (radius) *radius = f.radius;

@@ -136,7 +136,8 @@ int family_command(const Args& args) {
       names.push_back(std::string(gender_string(genders[0])) + "-" + boundary_point_name(i, k));
       jobs.push_back(job);
     }
-    std::printf("boundary family: %zu points on the %.0f%% ellipsoid (Mahalanobis radius %.4f) of %zu key items\n",
+    std::printf("boundary family: %zu points on the %.0f%% ellipsoid (Mahalanobis radius %.4f, calibrated on the "
+                "model's people) of %zu key items\n",
                 jobs.size(), accommodation, radius, k);
   }
   for (std::size_t j = 0; j < jobs.size(); ++j) {

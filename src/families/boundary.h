@@ -1,9 +1,14 @@
 // Percentile and boundary manikins (multivariate accommodation): for k key items and an
-// accommodation level a, the population's ellipsoid (x - mu)^T S^{-1} (x - mu) <= c^2 with
-// c^2 the chi-square quantile of a for k degrees of freedom holds the share a of a Gaussian
-// population; its 2k axis points (along the principal axes) and optionally its 2^k diagonal
-// points (the corners of the principal box, scaled onto the ellipsoid) are the boundary
-// manikins.
+// accommodation level a, the population's ellipsoid (x - mu)^T S^{-1} (x - mu) <= c^2; its 2k
+// axis points (along the principal axes) and optionally its 2^k diagonal points (the corners of
+// the principal box, scaled onto the ellipsoid) are the boundary manikins.
+//
+// The radius c comes in two kinds. For a Gaussian population c^2 is the chi-square quantile of
+// a for k degrees of freedom. For real people it is calibrated on the people the ellipsoid is
+// fitted to: body sizes are not Gaussian (weight and girths are skewed, their Mahalanobis
+// distances have a heavier tail than chi-square: on the ANSUR II train men the 99% quantile of
+// d^2 in stature and weight is 11.0 where chi-square says 9.2), so the chi-square ellipsoid
+// holds fewer people than asked at 95% and 99% (docs/families.md).
 #pragma once
 
 #include <string>
@@ -27,11 +32,28 @@ struct BoundaryFamily {
   std::vector<BoundaryPoint> points;
 };
 
-// Key items: indices into g (1 <= k <= 8 with diagonals, any k without); accommodation in
-// (0, 1). The principal axes are ordered by decreasing variance; each axis's sign is chosen so
-// that its largest component is positive (a reproducible orientation).
+// The family of a Gaussian population, radius from the chi-square law. Key items: indices into
+// g (1 <= k <= 8 with diagonals, any k without); accommodation in (0, 1). The principal axes are
+// ordered by decreasing variance; each axis's sign is chosen so that its largest component is
+// positive (a reproducible orientation).
 BoundaryFamily boundary_family(const Gaussian& g, const std::vector<int>& key_items, double accommodation,
                                bool diagonals);
+
+// The family of a set of people (rows; columns the items key_items index): centre and
+// covariance are their sample mean and covariance (divisor n - 1) in the key items, and the
+// radius is calibrated on them, calibrated_radius below. InvalidInputError for non-finite values
+// and for too few people to calibrate the level.
+BoundaryFamily boundary_family_of_people(const Eigen::MatrixXd& people, const std::vector<int>& key_items,
+                                         double accommodation, bool diagonals);
+
+// The radius whose ellipsoid about the people's own mean and covariance holds the share
+// `accommodation` of new people from their population: the ceil(a (n + 1))-th smallest of the
+// n people's leave-one-out Mahalanobis distances (each person against the mean and covariance of
+// the other n - 1, so that every distance is that of a person the fit has not seen; exchangeable
+// people then fall inside with probability at least a, whatever their distribution). X: n people
+// by k items. InvalidInputError when n <= k + 2, or when ceil(a (n + 1)) > n (too few people for
+// the level: at most n / (n + 1) can be calibrated).
+double calibrated_radius(const Eigen::MatrixXd& X, double accommodation);
 
 // The share of rows of X (people by the key items) inside the family's ellipsoid.
 double coverage(const BoundaryFamily& family, const Eigen::MatrixXd& X);

@@ -71,7 +71,30 @@ static void boundary_points(void **state) {
   o.diagonals = 1;
   assert_int_equal(mnk_boundary_family(m, &o, pts, 16, &needed, &radius), MNK_OK);
   assert_int_equal(needed, 8 * 2);
-  assert_true(fabs(radius * radius + 2 * log(0.1)) < 1e-8); /* chi-square, k = 2: -2 ln(1 - a) */
+  {
+    /* Every point on the ellipsoid of the model's stature-weight Gaussian with radius c
+     * (calibrated on the model's people: near the chi-square -2 ln(1 - a), not equal to it). */
+    size_t p = mnk_model_item_count(m), s = index_of(m, "stature"), w = index_of(m, "weight"), i;
+    double *mean = malloc(p * sizeof *mean), *cov = malloc(p * p * sizeof *cov);
+    double a, b, c, det;
+    assert_int_equal(mnk_model_size_gaussian(m, MNK_GENDER_FEMALE, mean, p, cov, p * p, NULL), MNK_OK);
+    a = cov[s * p + s];
+    b = cov[s * p + w];
+    c = cov[w * p + w];
+    det = a * c - b * b;
+    for (i = 0; i < 8; ++i) {
+      const double x = pts[2 * i] - mean[s], y = pts[2 * i + 1] - mean[w];
+      const double d2 = (c * x * x - 2 * b * x * y + a * y * y) / det;
+      assert_true(fabs(d2 - radius * radius) < 1e-6 * radius * radius);
+    }
+    assert_true(radius > 0.7 * sqrt(-2 * log(0.1)) && radius < 1.5 * sqrt(-2 * log(0.1)));
+    free(mean);
+    free(cov);
+  }
+  /* The small model's 40 women cannot calibrate 99% (it needs 99 people). */
+  o.accommodation = 0.99;
+  assert_int_equal(mnk_boundary_family(m, &o, pts, 16, &needed, &radius), MNK_EINVAL);
+  assert_non_null(strstr(mnk_error_last()->message, "needs at least 99 people"));
   o.accommodation = 1.5;
   assert_int_equal(mnk_boundary_family(m, &o, pts, 16, &needed, &radius), MNK_EINVAL);
   o.accommodation = 0.9;

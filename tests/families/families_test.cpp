@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -64,6 +65,71 @@ TEST(Boundary, CoverageOfASyntheticGaussianIsTheAccommodationLevel) {
       for (std::size_t k = 0; k < key.size(); ++k) X.col(static_cast<Eigen::Index>(k)) = people.col(key[k]);
       EXPECT_NEAR(coverage(f, X), level, 0.003) << key.size() << " items at " << level;
     }
+}
+
+// The leave-one-out distances in closed form are those of refitting without each person: the
+// radius at rank r is the r-th smallest of the refitted distances.
+TEST(Boundary, CalibratedRadiusIsTheRankedLeaveOneOutDistance) {
+  const Eigen::MatrixXd all = draw(body_like(), 30, 3);
+  const Eigen::MatrixXd X = all.leftCols(3);
+  std::vector<double> d2;
+  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+    Eigen::MatrixXd rest(X.rows() - 1, X.cols());
+    for (Eigen::Index r = 0, j = 0; r < X.rows(); ++r)
+      if (r != i) rest.row(j++) = X.row(r);
+    const Eigen::VectorXd m = rest.colwise().mean().transpose();
+    const Eigen::MatrixXd c = rest.rowwise() - m.transpose();
+    const Gaussian g{m, c.transpose() * c / static_cast<double>(rest.rows() - 1)};
+    d2.push_back(mahalanobis_squared(g, X.row(i).transpose()));
+  }
+  std::sort(d2.begin(), d2.end());
+  EXPECT_NEAR(calibrated_radius(X, 0.90), std::sqrt(d2[27]), 1e-9);  // ceil(0.9 * 31) = 28
+  EXPECT_NEAR(calibrated_radius(X, 0.50), std::sqrt(d2[15]), 1e-9);  // ceil(0.5 * 31) = 16
+  EXPECT_NEAR(calibrated_radius(X, 30.0 / 31), std::sqrt(d2[29]), 1e-9);
+  EXPECT_THROW(calibrated_radius(X, 0.97), InvalidInputError);       // ceil(0.97 * 31) = 31 > 30
+  EXPECT_THROW(calibrated_radius(X.topRows(5), 0.5), InvalidInputError);  // n <= k + 2
+}
+
+// A multivariate t population (5 degrees of freedom: heavy tails, like body weight's): the
+// chi-square ellipsoid of its mean and covariance holds fewer than 99% of new people, the
+// calibrated one holds the level within 4 standard errors of its 20,000 calibration people.
+TEST(Boundary, CalibratedRadiusHoldsTheLevelOfAHeavyTailedPopulation) {
+  const Gaussian g = body_like();
+  const int nu = 5;
+  auto t_people = [&](std::size_t n, uint64_t seed) {
+    Eigen::MatrixXd X = draw({Eigen::VectorXd::Zero(4), g.cov}, n, seed);
+    const Eigen::MatrixXd w = draw({Eigen::VectorXd::Zero(nu), Eigen::MatrixXd::Identity(nu, nu)}, n, seed + 1);
+    for (Eigen::Index r = 0; r < X.rows(); ++r)
+      X.row(r) = g.mean.transpose() + X.row(r) / std::sqrt(w.row(r).squaredNorm() / nu);
+    return X;
+  };
+  const Eigen::MatrixXd calibration = t_people(20000, 11), fresh = t_people(200000, 21);
+  const std::vector<int> key = {0, 3};
+  Eigen::MatrixXd fresh_key(fresh.rows(), 2);
+  fresh_key << fresh.col(0), fresh.col(3);
+  for (double level : {0.90, 0.95, 0.99}) {
+    const BoundaryFamily calibrated = boundary_family_of_people(calibration, key, level, true);
+    const BoundaryFamily gaussian = boundary_family(Gaussian{calibrated.key.mean, calibrated.key.cov}, {0, 1}, level, false);
+    const double se = std::sqrt(level * (1 - level) / 20000.0);
+    EXPECT_NEAR(coverage(calibrated, fresh_key), level, 4 * se) << level;
+    if (level == 0.99) {
+      EXPECT_LT(coverage(gaussian, fresh_key), level - 0.015);
+    }
+    for (const auto& p : calibrated.points)
+      EXPECT_NEAR(std::sqrt(mahalanobis_squared(calibrated.key, p.values)), calibrated.radius, 1e-9) << p.name;
+  }
+}
+
+// On a Gaussian population the calibrated radius is the chi-square one (within the calibration's
+// own sampling error: 20,000 people put the 95% quantile's coverage within 0.15 points).
+TEST(Boundary, CalibratedRadiusOfAGaussianPopulationIsTheChiSquareOne) {
+  const Eigen::MatrixXd people = draw(body_like(), 20000, 5);
+  const BoundaryFamily f = boundary_family_of_people(people, {0, 1, 2, 3}, 0.95, false);
+  const double c2 = f.radius * f.radius;
+  EXPECT_NEAR(chi_square_cdf(4, c2), 0.95, 4 * std::sqrt(0.95 * 0.05 / 20000.0));
+  EXPECT_THROW(boundary_family_of_people(people, {0, 4}, 0.95, false), InvalidInputError);
+  EXPECT_THROW(boundary_family_of_people(people, {1, 1}, 0.95, false), InvalidInputError);
+  EXPECT_THROW(boundary_family_of_people(people.topRows(50), {0, 1}, 0.99, false), InvalidInputError);
 }
 
 TEST(Boundary, BadRequestsAreRefused) {
