@@ -59,7 +59,9 @@ int family_command(const Args& args) {
   app.add_option("--gender", gender_text, "female, male (or both, for percentile manikins)")->required();
   app.add_option("--items", items_text, "comma-separated item ids: the percentile items or the boundary key items")->required();
   app.add_option("--percentiles", percentiles_text, "comma-separated percentiles in (0, 100) (default 5,50,95)");
-  app.add_option("--accommodation", accommodation, "boundary: percent of the population inside (default 90)");
+  app.add_option("--accommodation", accommodation,
+                 "boundary: percent of the population inside (default 90); the radius is calibrated on the model's people, "
+                 "so at most n / (n + 1) of them (99.93% for 1500 people)");
   app.add_flag("--diagonals", diagonals, "boundary: also the 2^k diagonal points");
   add_batch_options(app, batch, "where the bodies, summary.csv and contact-sheet.png go");
   add_pose_options(app, pose);
