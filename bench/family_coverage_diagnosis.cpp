@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <numeric>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -68,6 +69,49 @@ double spread(const families::Gaussian& a, const families::Gaussian& b) {
   return a.cov.ldlt().solve(b.cov).trace() / static_cast<double>(a.cov.rows());
 }
 
+// The model build takes `want` people spread evenly over the id order of the population's
+// train people of a gender (list[j * have / want]); the population left out the people it
+// could not fit. From the model's ids (sorted) and every train person's (sorted), the largest
+// `have` consistent with that spread says how many were left out, and where in the id order
+// (the gaps between chosen ids that hold more train people than the spread allows). Prints the
+// share of heavy people (weight more than 1.5 sd above the mean) in those gaps and elsewhere.
+void left_out_people(const std::vector<eval::Subject>& train_by_id, const std::vector<int64_t>& chosen, int weight_item) {
+  const std::size_t all = train_by_id.size(), want = chosen.size();
+  std::unordered_map<int64_t, std::size_t> at;
+  for (std::size_t i = 0; i < all; ++i) at[train_by_id[i].id] = i;
+  double mean = 0, var = 0;
+  for (const auto& p : train_by_id) mean += p.truth[weight_item] / static_cast<double>(all);
+  for (const auto& p : train_by_id) var += (p.truth[weight_item] - mean) * (p.truth[weight_item] - mean) / static_cast<double>(all - 1);
+  for (std::size_t have = all; have >= want; --have) {
+    std::vector<long> excess(want + 1);
+    long total = 0;
+    bool ok = true;
+    for (std::size_t j = 0; j <= want && ok; ++j) {
+      const long first = j == 0 ? 0 : static_cast<long>(at[chosen[j - 1]]) + 1;
+      const long end = j == want ? static_cast<long>(all) : static_cast<long>(at[chosen[j]]);
+      const long pop_first = j == 0 ? 0 : static_cast<long>((j - 1) * have / want) + 1;
+      const long pop_end = j == want ? static_cast<long>(have) : static_cast<long>(j * have / want);
+      excess[j] = (end - first) - (pop_end - pop_first);
+      ok = excess[j] >= 0;
+      total += excess[j];
+    }
+    if (!ok || total != static_cast<long>(all - have)) continue;
+    int heavy[2] = {0, 0}, n[2] = {0, 0}, gaps = 0;
+    for (std::size_t j = 0; j <= want; ++j) {
+      const std::size_t first = j == 0 ? 0 : at[chosen[j - 1]] + 1, end = j == want ? all : at[chosen[j]];
+      for (std::size_t i = first; i < end; ++i) {
+        heavy[excess[j] > 0] += (train_by_id[i].truth[weight_item] - mean) / std::sqrt(var) > 1.5;
+        ++n[excess[j] > 0];
+      }
+      gaps += excess[j] > 0;
+    }
+    std::printf("left out of the population (from the model's id spread): %ld of %zu train people; the %d id gaps that "
+                "hold them: %d/%d heavy (weight > mean + 1.5 sd), the other gaps %d/%d\n",
+                total, all, gaps, heavy[1], n[1], heavy[0], n[0]);
+    return;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,6 +139,14 @@ int main(int argc, char** argv) {
     const families::Gaussian model_gauss{gm.completion->mean(), gm.completion->covariance()};
     std::unordered_set<int64_t> in_model;
     for (int32_t i : gm.samples) in_model.insert(shape->subject_ids[static_cast<std::size_t>(i)]);
+    {
+      std::vector<eval::Subject> by_id = train;
+      std::sort(by_id.begin(), by_id.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+      std::vector<int64_t> chosen(in_model.begin(), in_model.end());
+      std::sort(chosen.begin(), chosen.end());
+      std::printf("\n# %s\n", model::gender_name(g));
+      left_out_people(by_id, chosen, standard_index("weight"));
+    }
     for (const auto& keys : key_sets) {
       std::vector<int> mi, ti;
       for (const auto& id : keys) {
