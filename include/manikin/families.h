@@ -47,14 +47,15 @@ MNK_API int mnk_boundary_options_init(mnk_boundary_options *opts, uint32_t versi
 /* The boundary family: the points of the ellipsoid (x - mu)^T S^{-1} (x - mu) = c^2 of the key
  * items' Gaussian (the model's sample people's mean and covariance), with c calibrated on those
  * people: c^2 is the ceil(a (n + 1))-th smallest of their n leave-one-out Mahalanobis distances,
- * so that the share a of the population falls inside whatever the shape of its distribution
- * (body sizes have heavier tails than a Gaussian: the chi-square quantile of a for k degrees of
- * freedom, exact for a Gaussian, holds fewer people than asked at 95% and 99%). The chi-square
- * family is this one scaled about mu by sqrt(chi2_k(a)) / c. MNK_EINVAL when the model has too
- * few people for the level (a > n / (n + 1), or n <= k + 2). First the 2k axis points ("axis1+", "axis1-", ... along the principal axes by
- * decreasing variance), then with diagonals the 2^k diagonal points ("diag++...", in binary
- * order, + before -). `points` receives n_points by k values (row-major, key item order);
- * capacity and *needed count doubles; *radius (may be NULL) receives c. */
+ * so that about the share a of the population falls inside whatever the shape of its
+ * distribution (body sizes have heavier tails than a Gaussian: the chi-square quantile of a for
+ * k degrees of freedom, exact for a Gaussian, holds fewer people than asked at 95% and 99%). The
+ * chi-square family is this one scaled about mu by sqrt(chi2_k(a)) / c. MNK_EINVAL when the
+ * model has too few people for the level (a > n / (n + 1), or n <= k + 2). First the 2k axis
+ * points ("axis1+", "axis1-", ... along the principal axes by decreasing variance), then with
+ * diagonals the 2^k diagonal points ("diag++...", in binary order, + before -). `points`
+ * receives n_points by k values (row-major, key item order); capacity and *needed count doubles;
+ * *radius (may be NULL) receives c. */
 MNK_API int mnk_boundary_family(const mnk_model *model, const mnk_boundary_options *opts, double *points,
                                 size_t capacity, size_t *needed, double *radius);
 

@@ -6,8 +6,8 @@
 // The radius c comes in two kinds. For a Gaussian population c^2 is the chi-square quantile of
 // a for k degrees of freedom. For real people it is calibrated on the people the ellipsoid is
 // fitted to: body sizes are not Gaussian (weight and girths are skewed, their Mahalanobis
-// distances have a heavier tail than chi-square: on the ANSUR II train men the 99% quantile of
-// d^2 in stature and weight is 11.0 where chi-square says 9.2), so the chi-square ellipsoid
+// distances have a heavier tail than chi-square: for the default model's men the calibrated 99%
+// c^2 in stature and weight is 11.25 where chi-square says 9.21), so the chi-square ellipsoid
 // holds fewer people than asked at 95% and 99% (docs/families.md).
 #pragma once
 
@@ -49,9 +49,10 @@ BoundaryFamily boundary_family_of_people(const Eigen::MatrixXd& people, const st
 // The radius whose ellipsoid about the people's own mean and covariance holds the share
 // `accommodation` of new people from their population: the ceil(a (n + 1))-th smallest of the
 // n people's leave-one-out Mahalanobis distances (each person against the mean and covariance of
-// the other n - 1, so that every distance is that of a person the fit has not seen; exchangeable
-// people then fall inside with probability at least a, whatever their distribution). X: n people
-// by k items. InvalidInputError when n <= k + 2, or when ceil(a (n + 1)) > n (too few people for
+// the other n - 1, so that every distance is that of a person the fit has not seen). It is the
+// rank rule of conformal prediction in its jackknife form: no distribution is assumed, and new
+// people from the same population fall inside with probability close to a (the tests check it on
+// a heavy-tailed population). X: n people by k items. InvalidInputError when n <= k + 2, or when ceil(a (n + 1)) > n (too few people for
 // the level: at most n / (n + 1) can be calibrated).
 double calibrated_radius(const Eigen::MatrixXd& X, double accommodation);
 
