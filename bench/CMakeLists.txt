@@ -24,6 +24,11 @@ manikin_add_benchmark(spectrum_bench spectrum_bench.cpp ${PROJECT_SOURCE_DIR}/te
 manikin_add_benchmark(spectrum_proportionality_eval spectrum_proportionality_eval.cpp ${PROJECT_SOURCE_DIR}/tests/spectrum/proportionality.cpp ${PROJECT_SOURCE_DIR}/tests/spectrum/spectrum_fixtures.cpp)
 manikin_add_benchmark(synth_bench synth_bench.cpp)
 target_compile_definitions(synth_bench PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The first open of the model in a fresh process (a plain program: each run is a new process).
+add_executable(model_open_bench model_open_bench.cpp)
+target_link_libraries(model_open_bench PRIVATE manikin_static manikin_warnings)
+target_include_directories(model_open_bench PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(model_open_bench PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 manikin_add_benchmark(iic_blend_eval iic_blend_eval.cpp)
 manikin_add_benchmark(scan_fit_eval scan_fit_eval.cpp)
 manikin_add_benchmark(scan_population_eval scan_population_eval.cpp)
