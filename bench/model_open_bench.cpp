@@ -11,8 +11,8 @@
 // the two binaries alternate, their order swapped every round, so that drift of the shared
 // machine hits both alike. Printed per binary: every run, then the median and the 9-of-10
 // figure (the value 9 of 10 runs stay at or below: the ceil(0.9 n)-th smallest) of the open's
-// CPU time (user + system), and the medians of the other columns. `--once` is one run (what
-// the driver starts). Default model: MANIKIN_MODEL, else the committed models/default.mnk.
+// CPU time (user + system), and the medians of the other columns, and the XXH64 of the body's
+// coordinates (equal hashes: bit-identical bodies). `--once` is one run (what the driver starts). Default model: MANIKIN_MODEL, else the committed models/default.mnk.
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -33,6 +33,7 @@
 
 #include "model/model_file.h"
 #include "model/model_store.h"
+#include "model/xxhash64.h"
 #include "resident_memory.h"
 #include "synth/synthesizer.h"
 
@@ -83,14 +84,20 @@ int run_once(const std::string& path) {
   const long f2 = minor_faults();
   if (body.V.rows() == 0) return 1;
   std::printf("open_cpu_ms=%.2f open_wall_ms=%.2f open_faults=%ld rss_before_MiB=%.1f rss_open_MiB=%.1f "
-              "hwm_open_MiB=%.1f body_cpu_ms=%.2f body_faults=%ld rss_body_MiB=%.1f hwm_body_MiB=%.1f\n",
+              "hwm_open_MiB=%.1f body_cpu_ms=%.2f body_faults=%ld rss_body_MiB=%.1f hwm_body_MiB=%.1f body_xxh64=%s\n",
               c1 - c0, w1 - w0, f1 - f0, rss_before, rss_open, hwm_open, c2 - c1, f2 - f1, bench::vm_rss_mb(),
-              bench::vm_hwm_mb());
+              bench::vm_hwm_mb(),
+              model::hex64(model::xxh64(body.V.data(), static_cast<std::size_t>(body.V.size()) * sizeof(double))).c_str());
   return 0;
 }
 
 // Runs `binary --once --model path` and parses its line; empty on failure.
-std::map<std::string, double> spawn_once(const std::string& binary, const std::string& path) {
+struct Run {
+  std::map<std::string, double> values;
+  std::string body_hash;
+};
+
+Run spawn_once(const std::string& binary, const std::string& path) {
   int fds[2];
   if (pipe(fds) != 0) return {};
   posix_spawn_file_actions_t actions;
@@ -115,14 +122,16 @@ std::map<std::string, double> spawn_once(const std::string& binary, const std::s
     std::fprintf(stderr, "model_open_bench: '%s --once' failed\n", binary.c_str());
     return {};
   }
-  std::map<std::string, double> values;
+  Run run;
   std::istringstream words(out);
   std::string word;
   while (words >> word) {
     const auto eq = word.find('=');
-    if (eq != std::string::npos) values[word.substr(0, eq)] = std::atof(word.c_str() + eq + 1);
+    if (eq == std::string::npos) continue;
+    if (word.compare(0, eq, "body_xxh64") == 0) run.body_hash = word.substr(eq + 1);
+    else run.values[word.substr(0, eq)] = std::atof(word.c_str() + eq + 1);
   }
-  return values;
+  return run;
 }
 
 double median(std::vector<double> v) {
@@ -138,19 +147,24 @@ double nine_of_ten(std::vector<double> v) {
   return v[std::max<std::size_t>(k, 1) - 1];
 }
 
-void summarize(const std::string& label, const std::vector<std::map<std::string, double>>& runs) {
+void summarize(const std::string& label, const std::vector<Run>& runs) {
   std::printf("\n%s: %zu fresh processes\n", label.c_str(), runs.size());
   std::printf("  open_cpu_ms per run:");
-  for (const auto& r : runs) std::printf(" %.1f", r.at("open_cpu_ms"));
+  for (const auto& r : runs) std::printf(" %.1f", r.values.at("open_cpu_ms"));
   std::vector<double> open;
-  for (const auto& r : runs) open.push_back(r.at("open_cpu_ms"));
+  for (const auto& r : runs) open.push_back(r.values.at("open_cpu_ms"));
   std::printf("\n  open CPU: median %.1f ms, 9 of 10 runs <= %.1f ms\n", median(open), nine_of_ten(open));
   std::printf("  medians:");
   for (const char* c : kColumns) {
     std::vector<double> v;
-    for (const auto& r : runs) v.push_back(r.at(c));
+    for (const auto& r : runs) v.push_back(r.values.at(c));
     std::printf(" %s=%.1f", c, median(v));
   }
+  std::printf("\n  body XXH64:");
+  std::vector<std::string> hashes;
+  for (const auto& r : runs)
+    if (std::find(hashes.begin(), hashes.end(), r.body_hash) == hashes.end()) hashes.push_back(r.body_hash);
+  for (const auto& h : hashes) std::printf(" %s", h.c_str());
   std::printf("\n");
 }
 
@@ -192,15 +206,15 @@ int main(int argc, char** argv) {
   self[len] = '\0';
   std::vector<std::string> binaries = {self};
   if (!baseline.empty()) binaries.push_back(baseline);
-  std::vector<std::vector<std::map<std::string, double>>> runs(binaries.size());
+  std::vector<std::vector<Run>> runs(binaries.size());
   for (int round = 0; round < processes; ++round)
     for (std::size_t j = 0; j < binaries.size(); ++j) {
       const std::size_t b = round % 2 ? binaries.size() - 1 - j : j;
       auto r = spawn_once(binaries[b], path);
-      if (r.size() < std::size(kColumns)) return 1;
+      if (r.values.size() < std::size(kColumns)) return 1;
       std::printf("%-9s run %2d:", b ? "baseline" : "this", round + 1);
-      for (const char* c : kColumns) std::printf(" %s=%.1f", c, r.at(c));
-      std::printf("\n");
+      for (const char* c : kColumns) std::printf(" %s=%.1f", c, r.values.at(c));
+      std::printf(" body_xxh64=%s\n", r.body_hash.c_str());
       runs[b].push_back(std::move(r));
     }
   summarize(std::string("this (") + self + ")", runs[0]);
