@@ -75,10 +75,10 @@ ModelFile ModelFile::open(const std::string& path, const OpenOptions& options) {
 
 ModelFile ModelFile::parse(FileBytes bytes, std::string name, Verify verify) {
   ModelFile m;
-  m.bytes_ = std::move(bytes);
+  m.bytes_ = std::make_shared<const FileBytes>(std::move(bytes));
   m.name_ = std::move(name);
-  const unsigned char* d = m.bytes_.data();
-  const std::uint64_t size = m.bytes_.size();
+  const unsigned char* d = m.bytes_->data();
+  const std::uint64_t size = m.bytes_->size();
   const std::string at = m.where();
   auto corrupt = [&](const std::string& what) { return CorruptError(at + ": " + what); };
 
@@ -231,7 +231,7 @@ void ModelFile::verify_section(std::size_t index) const {
   std::uint8_t st = state_[index].load(std::memory_order_acquire);
   if (st == 0) {
     const SectionInfo& s = sections_[index];
-    const std::uint64_t h = xxh64(bytes_.data() + s.offset, static_cast<std::size_t>(s.size));
+    const std::uint64_t h = xxh64(bytes_->data() + s.offset, static_cast<std::size_t>(s.size));
     st = h == s.hash ? 1 : 2;
     state_[index].store(st, std::memory_order_release);
   }
@@ -239,7 +239,7 @@ void ModelFile::verify_section(std::size_t index) const {
     const SectionInfo& s = sections_[index];
     throw CorruptError(where() + ": section '" + s.name + "' (" + range_string(s.offset, s.offset + s.size) +
                        ") checksum mismatch: stored " + hex64(s.hash) + ", computed " +
-                       hex64(xxh64(bytes_.data() + s.offset, static_cast<std::size_t>(s.size))));
+                       hex64(xxh64(bytes_->data() + s.offset, static_cast<std::size_t>(s.size))));
   }
 }
 
@@ -268,7 +268,7 @@ std::string_view ModelFile::payload(std::size_t index) const {
                             std::to_string(sections_.size()));
   verify_section(index);
   const SectionInfo& s = sections_[index];
-  return {reinterpret_cast<const char*>(bytes_.data() + s.offset), static_cast<std::size_t>(s.size)};
+  return {reinterpret_cast<const char*>(bytes_->data() + s.offset), static_cast<std::size_t>(s.size)};
 }
 
 }  // namespace mnk::model

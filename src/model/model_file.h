@@ -61,8 +61,12 @@ class ModelFile {
   std::uint16_t minor_version() const noexcept { return minor_; }
   std::uint32_t flags() const noexcept { return flags_; }
   const std::string& name() const noexcept { return name_; }
-  std::size_t file_size() const noexcept { return bytes_.size(); }
-  bool mapped() const noexcept { return bytes_.mapped(); }
+  std::size_t file_size() const noexcept { return bytes_ ? bytes_->size() : 0; }
+  bool mapped() const noexcept { return bytes_ && bytes_->mapped(); }
+  // Keeps the file's bytes (the map or the buffer), and so every payload, valid for as long as
+  // the returned pointer or a copy lives, even after this ModelFile is gone: for data used in
+  // place later (a shape model's float16 sample basis, decoded on first use).
+  std::shared_ptr<const void> retain_bytes() const noexcept { return bytes_; }
 
   // Sections in table order.
   const std::vector<SectionInfo>& sections() const noexcept { return sections_; }
@@ -84,7 +88,7 @@ class ModelFile {
   void verify_section(std::size_t index) const;
   std::string where() const;  // "model file 'x.mnk'"
 
-  FileBytes bytes_;
+  std::shared_ptr<const FileBytes> bytes_;
   std::string name_;
   std::uint16_t major_ = 0;
   std::uint16_t minor_ = 0;

@@ -57,7 +57,7 @@ void store_shape_model(const ShapeModel& m, ModelWriter& w) {
   // Exact as built, so store -> load -> store is byte-identical (a q16 re-quantization of
   // decoded values would not be).
   // float16: the basis was rounded to it at build (sample_basis.h), so this is exact.
-  add_float16(w, "samples.basis", m.samples.basis.data(),
+  add_float16(w, "samples.basis", m.samples.basis.matrix().data(),
               {static_cast<std::uint64_t>(m.samples.basis.rows()), static_cast<std::uint64_t>(m.samples.basis.cols())});
   add_matrix(w, "samples.coefficients", m.samples.coefficients);
   add_array<std::int64_t>(w, "samples.subject_ids", m.subject_ids.data(), {m.subject_ids.size()});
@@ -126,7 +126,14 @@ std::shared_ptr<const ShapeModel> load_shape_model(const ModelFile& f) {
   {
     const auto& s = f.section("samples.basis");
     if (s.rank != 2 || s.dims[1] != static_cast<std::uint64_t>(dim)) bad(f, "samples.basis", "does not match samples.mean");
-    m->samples.basis = read_float_matrix(f, "samples.basis");
+    if (s.type() == DType::F16) {
+      // Decoded on first use (model/lazy_float_matrix.h), from the file's bytes, which the
+      // matrix keeps until then; payload() verifies the checksum now, as for every section.
+      const auto* halves = reinterpret_cast<const std::uint16_t*>(f.payload("samples.basis").data());
+      m->samples.basis = LazyFloatMatrix::from_float16(halves, static_cast<Eigen::Index>(s.dims[0]), dim, f.retain_bytes());
+    } else {
+      m->samples.basis = LazyFloatMatrix(read_float_matrix(f, "samples.basis"));
+    }
   }
   m->samples.coefficients = load_matrix<float>(f, "samples.coefficients", -1, m->samples.rank());
   m->subject_ids = load_vector<std::int64_t>(f, "samples.subject_ids", static_cast<std::size_t>(m->samples.sample_count()));

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "model/float16.h"
@@ -12,7 +13,7 @@ namespace mnk::model {
 
 MatrixX3d SampleBasis::decode(const Eigen::Ref<const Eigen::VectorXf>& c) const {
   if (c.size() != rank()) throw InvalidInputError("a sample code needs " + std::to_string(rank()) + " coefficients");
-  const Eigen::VectorXd flat = mean + (basis.transpose() * c).cast<double>();
+  const Eigen::VectorXd flat = mean + (basis.matrix().transpose() * c).cast<double>();
   return Eigen::Map<const MatrixX3d>(flat.data(), vertex_count(), 3);
 }
 
@@ -109,34 +110,36 @@ SampleBasis build_sample_basis(const RowMatrixXf& samples, const SampleBasisOpti
   // Grow the rank geometrically until every sample is within tolerance (each try costs a few
   // N x 3#V x r products, so few tries matter more than the smallest possible rank).
   Eigen::Index r = std::min<Eigen::Index>(limit, 8);
+  RowMatrixXf basis;
   for (;;) {
     const Eigen::MatrixXd Ur = U.leftCols(r);
     const Eigen::VectorXd inv_sqrt = lambda.head(r).cwiseSqrt().cwiseInverse();
-    out.basis = (inv_sqrt.asDiagonal() * Ur.transpose()).cast<float>() * centred;
+    basis = (inv_sqrt.asDiagonal() * Ur.transpose()).cast<float>() * centred;
     // Re-orthonormalize in double: float accumulation leaves rows slightly off unit length.
-    Eigen::MatrixXd B = out.basis.cast<double>();
+    Eigen::MatrixXd B = basis.cast<double>();
     Eigen::HouseholderQR<Eigen::MatrixXd> qr(B.transpose());
     B = qr.householderQ() * Eigen::MatrixXd::Identity(dim, r);
     B.transposeInPlace();
-    out.basis = B.cast<float>();
+    basis = B.cast<float>();
     if (options.half_precision_basis) {
       // Round the basis to float16 now, so that the coefficients fit and the errors measure
       // the basis the model file stores (float16 -> float32 -> float16 is exact).
-      std::vector<std::uint16_t> half(static_cast<std::size_t>(out.basis.size()));
-      encode_float16_array(out.basis.data(), half.size(), half.data());
-      decode_float16_array(half.data(), half.size(), out.basis.data());
+      std::vector<std::uint16_t> half(static_cast<std::size_t>(basis.size()));
+      encode_float16_array(basis.data(), half.size(), half.data());
+      decode_float16_array(half.data(), half.size(), basis.data());
       // The rounded rows are not exactly orthonormal: least-squares coefficients.
-      const Eigen::MatrixXd Bq = out.basis.cast<double>();
+      const Eigen::MatrixXd Bq = basis.cast<double>();
       const Eigen::MatrixXd gram_b = Bq * Bq.transpose();
-      const Eigen::MatrixXd proj = (centred * out.basis.transpose()).cast<double>();
+      const Eigen::MatrixXd proj = (centred * basis.transpose()).cast<double>();
       out.coefficients = gram_b.ldlt().solve(proj.transpose()).transpose().cast<float>();
     } else {
-      out.coefficients = centred * out.basis.transpose();
+      out.coefficients = centred * basis.transpose();
     }
-    code_errors(centred, out.basis, out.coefficients, out.max_error_mm, out.rms_error_mm);
+    code_errors(centred, basis, out.coefficients, out.max_error_mm, out.rms_error_mm);
     if (out.max_error_mm <= options.tolerance_mm || r >= limit) break;
     r = std::min(limit, std::max(r + 4, r * 3 / 2));
   }
+  out.basis = LazyFloatMatrix(std::move(basis));
   return out;
 }
 

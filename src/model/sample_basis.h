@@ -8,10 +8,9 @@
 #include <vector>
 
 #include "mesh/tri_mesh.h"
+#include "model/lazy_float_matrix.h"
 
 namespace mnk::model {
-
-using RowMatrixXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct SampleBasisOptions {
   double tolerance_mm = 0.05;  // largest vertex error allowed over the samples
@@ -22,7 +21,9 @@ struct SampleBasisOptions {
 
 struct SampleBasis {
   Eigen::VectorXd mean;        // 3 #V: x0 y0 z0 x1 ...
-  RowMatrixXf basis;           // r by 3 #V, orthonormal rows (to float16 precision when rounded)
+  // r by 3 #V, orthonormal rows (to float16 precision when rounded). Loaded from a model file
+  // it is decoded from float16 on first use (basis.matrix()).
+  LazyFloatMatrix basis;
   RowMatrixXf coefficients;    // N by r
   double max_error_mm = 0;     // measured: largest vertex distance over all samples
   double rms_error_mm = 0;     // measured: RMS vertex distance over all samples

@@ -301,7 +301,7 @@ int Synthesizer::refine(const model::GenderModel& gm, const Checked& in, const E
     // Apply: the code change L J^T (t step) mapped to vertices by the sample basis.
     const Eigen::VectorXf delta = (gm.refine.LJt * (t * step)).cast<float>();
     before_step = V;
-    const Eigen::VectorXf change = model_->samples.basis.transpose() * delta;  // 3 #V: x0 y0 z0 x1 ...
+    const Eigen::VectorXf change = model_->samples.basis.matrix().transpose() * delta;  // 3 #V: x0 y0 z0 x1 ...
     V += Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(change.data(), V.rows(), 3)
              .cast<double>();
     V.col(1).array() -= V.col(1).minCoeff();

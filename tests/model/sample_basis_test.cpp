@@ -40,7 +40,7 @@ TEST(SampleBasis, FindsTheRankOfALowDimensionalFamilyAndMeetsTolerance) {
     for (Eigen::Index v = 0; v < V.rows(); v += 97)
       EXPECT_NEAR(V(v, 1), X(j, 3 * v + 1), 0.01);
   }
-  const RowMatrixXf BBt = b.basis * b.basis.transpose();
+  const RowMatrixXf BBt = b.basis.matrix() * b.basis.matrix().transpose();
   EXPECT_LT((BBt - RowMatrixXf::Identity(b.rank(), b.rank())).norm(), 1e-4);
 }
 
@@ -57,7 +57,7 @@ TEST(SampleBasis, AFloat16BasisKeepsTheRankAndMeasuresItsOwnError) {
                                                                       X.row(j).data(), X.cols() / 3, 3).cast<double>())
                                                            .rowwise().norm().maxCoeff());
   EXPECT_NEAR(worst, b.max_error_mm, 1e-3);
-  const RowMatrixXf BBt = b.basis * b.basis.transpose();
+  const RowMatrixXf BBt = b.basis.matrix() * b.basis.matrix().transpose();
   EXPECT_LT((BBt - RowMatrixXf::Identity(b.rank(), b.rank())).norm(), 1e-2);
 }
 
