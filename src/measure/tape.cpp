@@ -95,7 +95,10 @@ ItemResult ok(double v) {
 }  // namespace
 
 struct detail::TapeImpl {
-  Topology topo;
+  // Shared, not copied, by with_density (a model's tapes differ only in density), and
+  // immutable.
+  std::shared_ptr<const Topology> topology;
+  const Topology& topo() const { return *topology; }
   LandmarkSet landmarks;
   std::vector<ItemDef> items;
   DensityModel density;
@@ -112,9 +115,9 @@ struct detail::TapeImpl {
 
   TapeImpl(const MatrixX3i& F, Eigen::Index nv, LandmarkSet lm, std::vector<ItemDef> it, DensityModel d,
            PartLabels pl, std::shared_ptr<const MeshPoser> ps)
-      : topo(F, nv), landmarks(std::move(lm)), items(std::move(it)), density(d), parts(std::move(pl)),
+      : topology(std::make_shared<const Topology>(F, nv)), landmarks(std::move(lm)), items(std::move(it)), density(d), parts(std::move(pl)),
         poser(std::move(ps)) {
-    closed = topo.boundary_edge_count() == 0;
+    closed = topo().boundary_edge_count() == 0;
     if (!parts.names.empty() || !parts.vertex_part.empty()) {
       if (parts.names.size() > 32) throw InvalidInputError("at most 32 body parts");
       if (static_cast<Eigen::Index>(parts.vertex_part.size()) != nv)
@@ -137,7 +140,7 @@ struct detail::TapeImpl {
       if (l.face >= F.rows())
         throw TopologyError("landmark " + l.id + " lies on face " + std::to_string(l.face) + " of " +
                             std::to_string(F.rows()));
-      landmark_faces.push_back(l.face >= 0 ? face_neighbourhood(topo, l.face) : std::vector<int32_t>{});
+      landmark_faces.push_back(l.face >= 0 ? face_neighbourhood(topo(), l.face) : std::vector<int32_t>{});
     }
     for (const auto& item : items) resolved.push_back(resolve(item));
     for (const auto& item : items) {
@@ -288,7 +291,7 @@ struct Body {
   }
 
   const std::vector<int32_t>& faces_at_height(double y) {
-    const auto& F = t.topo.faces();
+    const auto& F = t.topo().faces();
     if (buckets.empty()) {
       // kBucket mm buckets, at most kMaxBuckets of them (a body with a stray far vertex must
       // not allocate without bound).
@@ -313,7 +316,7 @@ struct Body {
   }
 
   Eigen::Vector3d normal_near(int landmark) const {
-    const auto& F = t.topo.faces();
+    const auto& F = t.topo().faces();
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
     for (int32_t f : t.landmark_faces[landmark]) {
       const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
@@ -371,7 +374,7 @@ void crossings_gradient(const Body& b, const Plane& p, const std::vector<Eigen::
 // The girth of the chosen parts only: the hull of the plane's crossings of their faces.
 ItemResult part_girth(Body& b, const Plane& p, const std::vector<int32_t>& cand, const GirthSpec& g,
                       PlaneGradient* grad) {
-  const auto& F = b.t.topo.faces();
+  const auto& F = b.t.topo().faces();
   const Eigen::Vector3d u = p.u(), w = p.w();
   std::vector<Eigen::Vector2d> pts;
   std::vector<std::array<int32_t, 2>> edges;
@@ -406,7 +409,7 @@ ItemResult slice_girth(Body& b, const Plane& p, const Eigen::Vector3d& anchor, b
   if (!cand.empty() && cand[0] < 0)
     return fail(ItemStatus::PlaneMisses, "no face of the body crosses the plane's height");
   if (g.part_mask) return part_girth(b, p, cand, g, grad);
-  const auto loops = slice_loops(b.V, b.t.topo, p, cand, b.scratch);
+  const auto loops = slice_loops(b.V, b.t.topo(), p, cand, b.scratch);
   if (loops.empty()) return fail(ItemStatus::PlaneMisses, "the plane does not cut the body");
   if (g.hull_all) {
     // Every closed loop inside the region, one hull round all of them.
@@ -763,7 +766,7 @@ ItemResult surface_path(Body& b, const ItemDef& item, const ResolvedItem& r, Ite
     auto cached = b.paths.find({ia, ib});
     if (cached == b.paths.end())
       cached = b.paths.emplace(std::make_pair(ia, ib),
-                               shortest_plane_path(b.V, b.t.topo, a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized(),
+                               shortest_plane_path(b.V, b.t.topo(), a, c, (b.normal_near(ia) + b.normal_near(ib)).normalized(),
                                                    grad != nullptr)).first;
     const PathResult& pr = cached->second;
     if (!pr.ok) {
@@ -839,7 +842,7 @@ ItemResult evaluate(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGra
 }
 
 ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r, ItemGradient* grad) {
-  const auto& F = b.t.topo.faces();
+  const auto& F = b.t.topo().faces();
   // The derivative of the kinds that are a few points and vertices (the others fill it in).
   VertexGradient* g = nullptr;
   if (grad && item.def.kind != Kind::Conditioning && item.def.kind != Kind::Girth &&
@@ -949,7 +952,7 @@ ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r, It
     case Kind::Volume:
     case Kind::Weight: {
       if (!b.t.closed)
-        return fail(ItemStatus::OpenMesh, "the mesh has " + std::to_string(b.t.topo.boundary_edge_count()) +
+        return fail(ItemStatus::OpenMesh, "the mesh has " + std::to_string(b.t.topo().boundary_edge_count()) +
                                               " boundary edges: it encloses no volume");
       const double litres = enclosed_volume(b.V, F) * 1e-6;
       if (g) {
@@ -1054,9 +1057,9 @@ MeasureResult measure_items(const detail::TapeImpl& t, const MatrixX3d& V, const
   out.items = items;
   out.results.resize(items.size());
   std::string bad;
-  if (V.rows() != t.topo.vertex_count())
+  if (V.rows() != t.topo().vertex_count())
     bad = "the body has " + std::to_string(V.rows()) + " vertices, the topology " +
-          std::to_string(t.topo.vertex_count());
+          std::to_string(t.topo().vertex_count());
   else if (!V.allFinite())
     bad = "the body has non-finite coordinates";
   if (!bad.empty()) {
@@ -1144,9 +1147,9 @@ MeasureResult Tape::measure_with_gradients(const MatrixX3d& V, const std::vector
 }
 
 MatrixX3d Tape::landmark_positions(const MatrixX3d& V) const {
-  if (V.rows() != impl_->topo.vertex_count())
+  if (V.rows() != impl_->topo().vertex_count())
     throw TopologyError("the body has " + std::to_string(V.rows()) + " vertices, the topology " +
-                        std::to_string(impl_->topo.vertex_count()));
+                        std::to_string(impl_->topo().vertex_count()));
   MatrixX3d L(static_cast<Eigen::Index>(impl_->landmarks.size()), 3);
   for (std::size_t i = 0; i < impl_->landmarks.size(); ++i)
     L.row(i) = landmark_position(impl_->landmarks[i], V).transpose();

@@ -1,6 +1,7 @@
 #include "model/lazy_float_matrix.h"
 
 #include <atomic>
+#include <cstring>
 #include <mutex>
 #include <utility>
 
@@ -45,6 +46,19 @@ LazyFloatMatrix LazyFloatMatrix::from_float16(const std::uint16_t* halves, Eigen
   m.state_->halves = halves;
   m.state_->owner = std::move(owner);
   m.state_->data.store(nullptr, std::memory_order_relaxed);
+  return m;
+}
+
+LazyFloatMatrix LazyFloatMatrix::copy_of(const float* values, Eigen::Index rows, Eigen::Index cols) {
+  LazyFloatMatrix m;
+  State& s = *m.state_;
+  s.rows = rows;
+  s.cols = cols;
+  const auto n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  s.decoded_values = HugePageBuffer(n * sizeof(float));
+  auto* out = static_cast<float*>(s.decoded_values.data());
+  if (n) std::memcpy(out, values, n * sizeof(float));
+  s.data.store(ready(out), std::memory_order_release);
   return m;
 }
 

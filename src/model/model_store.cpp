@@ -17,9 +17,10 @@ std::string g_(Gender g, const char* what) { return std::string(gender_name(g)) 
   throw CorruptError("model file '" + f.name() + "': section '" + section + "' " + what);
 }
 
+// The section in place, its shape checked: assigning it to a matrix copies (and, for a
+// column-major one, transposes) in one pass, with no row-major temporary.
 template <class T>
-Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> load_matrix(const ModelFile& f, const std::string& name,
-                                                                               Eigen::Index rows, Eigen::Index cols) {
+RowMajorMap<T> load_matrix(const ModelFile& f, const std::string& name, Eigen::Index rows, Eigen::Index cols) {
   const auto m = matrix_view<T>(f, name);
   if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols))
     bad(f, name, "is [" + std::to_string(m.rows()) + ", " + std::to_string(m.cols()) + "], expected [" +
@@ -59,7 +60,7 @@ void store_shape_model(const ShapeModel& m, ModelWriter& w) {
   // float16: the basis was rounded to it at build (sample_basis.h), so this is exact.
   add_float16(w, "samples.basis", m.samples.basis.matrix().data(),
               {static_cast<std::uint64_t>(m.samples.basis.rows()), static_cast<std::uint64_t>(m.samples.basis.cols())});
-  add_matrix(w, "samples.coefficients", m.samples.coefficients);
+  add_matrix(w, "samples.coefficients", m.samples.coefficients.matrix());
   add_array<std::int64_t>(w, "samples.subject_ids", m.subject_ids.data(), {m.subject_ids.size()});
   std::map<std::string, std::string> meta{{"female.density_kg_per_litre", io::format_double(m.genders[0].density.kg_per_litre)},
                                           {"male.density_kg_per_litre", io::format_double(m.genders[1].density.kg_per_litre)},
@@ -119,8 +120,11 @@ std::shared_ptr<const ShapeModel> load_shape_model(const ModelFile& f) {
     m->genders[g].density.kg_per_litre =
         number(meta, f, "model.meta", std::string(gender_name(static_cast<Gender>(g))) + ".density_kg_per_litre");
 
-  m->samples.mean = Eigen::Map<const Eigen::VectorXd>(load_vector<double>(f, "samples.mean", static_cast<std::size_t>(-1)).data(),
-                                                      static_cast<Eigen::Index>(f.section("samples.mean").dims[0]));
+  {
+    const ArrayView<double> mean = array_view<double>(f, "samples.mean");
+    if (mean.dims.size() != 1) bad(f, "samples.mean", "is not a vector");
+    m->samples.mean = Eigen::Map<const Eigen::VectorXd>(mean.data, static_cast<Eigen::Index>(mean.size()));
+  }
   const Eigen::Index dim = m->samples.mean.size();
   if (dim % 3 != 0 || dim / 3 <= m->faces.maxCoeff()) bad(f, "samples.mean", "does not match template.faces");
   {
@@ -135,7 +139,10 @@ std::shared_ptr<const ShapeModel> load_shape_model(const ModelFile& f) {
       m->samples.basis = LazyFloatMatrix(read_float_matrix(f, "samples.basis"));
     }
   }
-  m->samples.coefficients = load_matrix<float>(f, "samples.coefficients", -1, m->samples.rank());
+  {
+    const auto c = load_matrix<float>(f, "samples.coefficients", -1, m->samples.rank());
+    m->samples.coefficients = LazyFloatMatrix::copy_of(c.data(), c.rows(), c.cols());
+  }
   m->subject_ids = load_vector<std::int64_t>(f, "samples.subject_ids", static_cast<std::size_t>(m->samples.sample_count()));
   m->samples.max_error_mm = number(meta, f, "model.meta", "samples.max_error_mm");
   m->samples.rms_error_mm = number(meta, f, "model.meta", "samples.rms_error_mm");

@@ -16,7 +16,7 @@ RefinementPrior compute_refinement_prior(const SampleBasis& basis, const std::ve
   const auto n = static_cast<Eigen::Index>(samples.size());
   if (n < 2) throw InvalidInputError("the refinement prior needs at least 2 samples");
   Eigen::MatrixXd C(n, r);
-  for (Eigen::Index j = 0; j < n; ++j) C.row(j) = basis.coefficients.row(samples[static_cast<std::size_t>(j)]).cast<double>();
+  for (Eigen::Index j = 0; j < n; ++j) C.row(j) = basis.coefficients.matrix().row(samples[static_cast<std::size_t>(j)]).cast<double>();
   const Eigen::RowVectorXd mean = C.colwise().mean();
   const Eigen::MatrixXd centred = C.rowwise() - mean;
   const Eigen::MatrixXd L = centred.transpose() * centred / static_cast<double>(n - 1);

@@ -19,7 +19,7 @@ MatrixX3d SampleBasis::decode(const Eigen::Ref<const Eigen::VectorXf>& c) const 
 
 MatrixX3d SampleBasis::body(Eigen::Index j) const {
   if (j < 0 || j >= sample_count()) throw InvalidInputError("sample " + std::to_string(j) + " does not exist");
-  return decode(coefficients.row(j).transpose());
+  return decode(coefficients.matrix().row(j).transpose());
 }
 
 namespace {
@@ -110,7 +110,7 @@ SampleBasis build_sample_basis(const RowMatrixXf& samples, const SampleBasisOpti
   // Grow the rank geometrically until every sample is within tolerance (each try costs a few
   // N x 3#V x r products, so few tries matter more than the smallest possible rank).
   Eigen::Index r = std::min<Eigen::Index>(limit, 8);
-  RowMatrixXf basis;
+  RowMatrixXf basis, coefficients;
   for (;;) {
     const Eigen::MatrixXd Ur = U.leftCols(r);
     const Eigen::VectorXd inv_sqrt = lambda.head(r).cwiseSqrt().cwiseInverse();
@@ -131,15 +131,16 @@ SampleBasis build_sample_basis(const RowMatrixXf& samples, const SampleBasisOpti
       const Eigen::MatrixXd Bq = basis.cast<double>();
       const Eigen::MatrixXd gram_b = Bq * Bq.transpose();
       const Eigen::MatrixXd proj = (centred * basis.transpose()).cast<double>();
-      out.coefficients = gram_b.ldlt().solve(proj.transpose()).transpose().cast<float>();
+      coefficients = gram_b.ldlt().solve(proj.transpose()).transpose().cast<float>();
     } else {
-      out.coefficients = centred * basis.transpose();
+      coefficients = centred * basis.transpose();
     }
-    code_errors(centred, basis, out.coefficients, out.max_error_mm, out.rms_error_mm);
+    code_errors(centred, basis, coefficients, out.max_error_mm, out.rms_error_mm);
     if (out.max_error_mm <= options.tolerance_mm || r >= limit) break;
     r = std::min(limit, std::max(r + 4, r * 3 / 2));
   }
   out.basis = LazyFloatMatrix(std::move(basis));
+  out.coefficients = LazyFloatMatrix(std::move(coefficients));
   return out;
 }
 

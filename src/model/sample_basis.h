@@ -24,7 +24,7 @@ struct SampleBasis {
   // r by 3 #V, orthonormal rows (to float16 precision when rounded). Loaded from a model file
   // it is decoded from float16 on first use (basis.matrix()).
   LazyFloatMatrix basis;
-  RowMatrixXf coefficients;    // N by r
+  LazyFloatMatrix coefficients;  // N by r
   double max_error_mm = 0;     // measured: largest vertex distance over all samples
   double rms_error_mm = 0;     // measured: RMS vertex distance over all samples
 
