@@ -30,7 +30,9 @@ typedef enum mnk_model_verify_mode {
 } mnk_model_verify_mode;
 
 typedef enum mnk_model_load_mode {
-  MNK_MODEL_LOAD_AUTO = 0,  /* memory-map the file, read it into memory if mapping fails (default) */
+  MNK_MODEL_LOAD_AUTO = 0,  /* verifying on open: read the file into memory (every byte is hashed
+                               anyway, and reading is the cheaper way to touch them all); verifying
+                               on access: memory-map it, or read it if mapping fails (default) */
   MNK_MODEL_LOAD_MMAP = 1,  /* memory-map only; MNK_EIO when the platform or file does not allow it.
                                Do not truncate or rewrite a mapped file in place while it is open */
   MNK_MODEL_LOAD_READ = 2   /* read the whole file into memory */

@@ -72,7 +72,7 @@ FileBytes FileBytes::open(const std::string& path, Backing backing, bool prefaul
   const auto size = static_cast<std::size_t>(st.st_size);
   if (size == 0) return copy_of(nullptr, 0);  // nothing to map; the parser reports the truncation
 
-  if (backing != Backing::Read) {
+  if (backing == Backing::Map || (backing == Backing::Auto && !prefault)) {
     int flags = MAP_PRIVATE;
 #ifdef MAP_POPULATE
     // Eager verification touches every page anyway; populating in one call is cheaper than
@@ -96,7 +96,12 @@ FileBytes FileBytes::open(const std::string& path, Backing backing, bool prefaul
   }
 
   FileBytes f;
-  unsigned char* p = alloc_aligned(size);
+  try {
+    f.read_buffer_ = HugePageBuffer(size);
+  } catch (const std::bad_alloc&) {
+    throw Error(MNK_ENOMEM, "cannot allocate " + std::to_string(size) + " bytes to read '" + path + "' into");
+  }
+  auto* p = static_cast<unsigned char*>(f.read_buffer_.data());
   f.data_ = p;  // owned by f from here on, freed on any throw below
   std::size_t got = 0;
   while (got < size) {
@@ -125,13 +130,15 @@ FileBytes FileBytes::open(const std::string& path, Backing backing, bool /*prefa
 #endif
 
 FileBytes::FileBytes(FileBytes&& other) noexcept
-    : data_(std::exchange(other.data_, nullptr)),
+    : read_buffer_(std::move(other.read_buffer_)),
+      data_(std::exchange(other.data_, nullptr)),
       size_(std::exchange(other.size_, 0)),
       mapped_(std::exchange(other.mapped_, false)) {}
 
 FileBytes& FileBytes::operator=(FileBytes&& other) noexcept {
   if (this != &other) {
     release();
+    read_buffer_ = std::move(other.read_buffer_);
     data_ = std::exchange(other.data_, nullptr);
     size_ = std::exchange(other.size_, 0);
     mapped_ = std::exchange(other.mapped_, false);
@@ -150,7 +157,11 @@ void FileBytes::release() noexcept {
     return;
   }
 #endif
-  std::free(const_cast<unsigned char*>(data_));
+  if (read_buffer_.data()) {
+    read_buffer_ = HugePageBuffer();
+  } else {
+    std::free(const_cast<unsigned char*>(data_));
+  }
   data_ = nullptr;
 }
 
