@@ -19,8 +19,10 @@ struct HalfEdge {
 
 Topology::Topology(const MatrixX3i& F, Eigen::Index n_vertices) : n_vertices_(n_vertices), F_(F) {
   const Eigen::Index nf = F.rows();
-  std::vector<HalfEdge> he;
-  he.reserve(static_cast<std::size_t>(nf) * 3);
+  // Half-edges grouped by their lower vertex with a counting sort, then each group (a vertex's
+  // few edges to higher vertices) sorted by the upper one: the (lo, hi) order a comparison sort
+  // gives, in linear time (the model's tapes build this topology when a model is opened).
+  std::vector<int32_t> start(static_cast<std::size_t>(n_vertices) + 1, 0);
   for (Eigen::Index f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
       const int32_t a = F(f, k), b = F(f, (k + 1) % 3);
@@ -29,15 +31,27 @@ Topology::Topology(const MatrixX3i& F, Eigen::Index n_vertices) : n_vertices_(n_
                                 std::to_string(n_vertices) + ")");
       if (a == b)
         throw MeshError("face " + std::to_string(f) + " repeats vertex " + std::to_string(a));
-      he.push_back({std::min(a, b), std::max(a, b), static_cast<int32_t>(f),
-                    static_cast<int8_t>(k), a < b});
+      ++start[static_cast<std::size_t>(std::min(a, b)) + 1];
     }
   }
-  std::sort(he.begin(), he.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi;
-  });
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) start[v + 1] += start[v];
+  std::vector<HalfEdge> he(static_cast<std::size_t>(nf) * 3);
+  {
+    std::vector<int32_t> next(start.begin(), start.end() - 1);
+    for (Eigen::Index f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int32_t a = F(f, k), b = F(f, (k + 1) % 3);
+        he[static_cast<std::size_t>(next[static_cast<std::size_t>(std::min(a, b))]++)] = {
+            std::min(a, b), std::max(a, b), static_cast<int32_t>(f), static_cast<int8_t>(k), a < b};
+      }
+  }
+  for (std::size_t v = 0; v + 1 < start.size(); ++v)
+    for (auto i = static_cast<std::size_t>(start[v]) + 1; i < static_cast<std::size_t>(start[v + 1]); ++i)
+      for (std::size_t j = i; j > static_cast<std::size_t>(start[v]) && he[j - 1].hi > he[j].hi; --j)
+        std::swap(he[j - 1], he[j]);
 
   std::vector<std::array<int32_t, 4>> rows;  // lo, hi, face fwd, face back
+  rows.reserve(he.size() / 2 + 1);
   face_edges_.setConstant(nf, 3, -1);
   for (std::size_t i = 0; i < he.size();) {
     std::size_t j = i;
