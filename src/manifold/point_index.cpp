@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <string>
 
 #include "core/error.h"
@@ -29,7 +30,18 @@ using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<do
 struct PointIndex::Impl {
   RowMatrix points;
   RowsAdaptor adaptor;
+  // Built by the first query, not by the constructor: a model holds four indices, and opening
+  // it should not build trees a synthesis may never search (issue 20). The tree is the same
+  // whenever it is built; queries from several threads wait for the one that builds it.
+  std::once_flag built;
   std::unique_ptr<Tree> tree;
+
+  const Tree& get() {
+    std::call_once(built, [this] {
+      tree = std::make_unique<Tree>(static_cast<int>(points.cols()), adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    });
+    return *tree;
+  }
 };
 
 PointIndex::PointIndex() = default;
@@ -42,8 +54,6 @@ PointIndex::PointIndex(const Eigen::Ref<const RowMatrix>& P) : impl_(std::make_u
   require_finite(P, "point");
   impl_->points = P;
   impl_->adaptor.P = &impl_->points;
-  impl_->tree = std::make_unique<Tree>(static_cast<int>(P.cols()), impl_->adaptor,
-                                       nanoflann::KDTreeSingleIndexAdaptorParams(10));
 }
 
 std::vector<int> PointIndex::nearest(const double* q, int count) const {
@@ -54,7 +64,7 @@ std::vector<int> PointIndex::nearest(const double* q, int count) const {
   const auto n = static_cast<size_t>(std::max(1, std::min<int>(count, static_cast<int>(impl_->points.rows()))));
   std::vector<uint32_t> idx(n);
   std::vector<double> dist(n);
-  const size_t found = impl_->tree->knnSearch(q, n, idx.data(), dist.data());
+  const size_t found = impl_->get().knnSearch(q, n, idx.data(), dist.data());
   // The tree breaks ties arbitrarily; order equal distances by index for reproducible results.
   std::vector<std::pair<double, int>> hits(found);
   for (size_t a = 0; a < found; ++a) hits[a] = {dist[a], static_cast<int>(idx[a])};
