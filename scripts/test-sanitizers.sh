@@ -45,6 +45,9 @@ asan_skip=(
   '^AdjustCApi\.AnUnreachedRequestKeepsItsBodyUnlessPartialIsAllowed$'  # 45 s: the other AdjustCApi.* under ASan
   '^PopulationCrashSafety\.TwentyKillsAtRandomPointsThenResumeGiveTheUninterruptedFile$'  # 46 s, 20 killed builds: PopulationCrashSafety.DiskFull* resume under ASan
   '^cli_gltf_export$'  # 66 s, a synthesis and a seated pose through the tool, then the glTF validator: BodyExport.*, GltfScene.* write the same files under ASan
+  # The times below are ctest's in the ASan run of 2026-12-18 00:50 UTC (a quiet machine).
+  '^ScanFitter\.RoughRegistrationBringsTheTemplateTowardsAnotherBody$'  # 66 s: a tetgen ED-graph registration, off by default; ScanFitter.ProxyMeshVirtualScanOfAnotherBody and Tetrahedralize.* under ASan
+  '^SpectrumProportionality\.MdsIsMoreLinearThanLaplaceBeltrami'  # 50 and 33 s, MDS and Laplace-Beltrami spectra (k = 30) of 5 bodies along each of 3 pairs: Spectrum.*, SlicedEigensolver.* solve the same operators under ASan
 )
 
 # The threaded tests (ctest -R) and the targets they need; the fixtures they require

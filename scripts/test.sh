@@ -10,14 +10,14 @@
 #   3. each libFuzzer target, synthesis request included, for MANIKIN_FUZZ_SECONDS (default 60)
 #      seconds, two at a time, on that same ASan build (fuzz/run-fuzzers.sh);
 #   4. the threaded tests under ThreadSanitizer (scripts/test-sanitizers.sh tsan).
-# MANIKIN_SANITIZERS=1 runs 2 and 4 (and so only the Release stage's tests in 1). The default, 0,
-# leaves them out and runs the whole suite in the Release tree: with them, a whole run on this
-# 2-core machine took 4,049 s, about 3,200 s on CI, over its 45 minutes (docs/testing.md).
+# MANIKIN_SANITIZERS=0 leaves out 2 and 4 and runs the whole suite in the Release tree instead
+# (a quicker local check). The default, 1, is what CI runs: the whole uncached run took 2,793 s
+# on the 2-core development machine, about 2,270 s on CI, within its 45 minutes (docs/testing.md).
 # docs/testing.md lists the stages, what each leaves out and why, and their times.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=${MANIKIN_BUILD_DIR:-$src/build}
-sanitizers=${MANIKIN_SANITIZERS:-0}
+sanitizers=${MANIKIN_SANITIZERS:-1}
 SECONDS=0
 release_stage_only=ON
 [ "$sanitizers" != 0 ] || release_stage_only=OFF  # no ASan stage: the Release tree runs every test

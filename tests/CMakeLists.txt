@@ -43,9 +43,12 @@ set(MANIKIN_TEST_SHAPE_MODEL ${MANIKIN_TEST_SHAPE_MODEL} PARENT_SCOPE)  # bench/
 # come from the top-level CMakeLists.txt.
 # The programs of the heavy tests the ASan stage leaves out (asan_skip in
 # scripts/test-sanitizers.sh, each with its reason) are built here too, and run here:
-# tests/population, tests/eval, tests/adjust and tests/model's shape_model_tests.
+# tests/population, tests/eval, tests/adjust, tests/scan, tests/spectrum and tests/model's
+# shape_model_tests.
 if(MANIKIN_RELEASE_STAGE_TESTS)
   add_subdirectory(linalg)
+  add_subdirectory(spectrum)
+  add_subdirectory(scan)
   add_subdirectory(model)
   add_subdirectory(population)
   add_subdirectory(eval)
