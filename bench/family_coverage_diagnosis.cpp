@@ -16,6 +16,7 @@
 #include "core/splitmix64.h"
 #include "eval/subjects.h"
 #include "families/boundary.h"
+#include "family_coverage_inputs.h"
 #include "families/distributions.h"
 #include "io/ansur_table.h"
 #include "measure/items.h"
@@ -117,19 +118,9 @@ void left_out_people(const std::vector<eval::Subject>& train_by_id, const std::v
 int main(int argc, char** argv) {
   const std::string model_path = argc > 1 ? argv[1] : MANIKIN_SOURCE_DIR "/models/default.mnk";
   const int resplits = argc > 2 ? std::atoi(argv[2]) : 200;
-  const std::string ansur = std::string(MANIKIN_DEFAULT_SHARED_DIR) + "/data/ansur2";
-  const auto shape = model::load_shape_model(model::ModelFile::open(model_path));
-  const io::AnsurTable table = io::read_ansur(ansur);
-  const auto split = io::read_split(ansur + "/split.csv");
-  const auto& items = measure::standard_items();
-  auto standard_index = [&](const std::string& id) {
-    for (std::size_t i = 0; i < items.size(); ++i)
-      if (items[i].id == id) return static_cast<int>(i);
-    return -1;
-  };
-  const std::vector<std::vector<std::string>> key_sets = {
-      {"stature", "weight"}, {"stature", "knee_height", "hip_circumference"},
-      {"stature", "weight", "chest_circumference", "waist_circumference"}};
+  const auto [shape, table, split] = bench::read_coverage_inputs(model_path);
+  using bench::standard_index;
+  const auto& key_sets = bench::coverage_key_sets();
   const double levels[3] = {0.90, 0.95, 0.99};
   for (const model::Gender g : {model::Gender::Female, model::Gender::Male}) {
     const auto genders = g == model::Gender::Female ? eval::Genders::Female : eval::Genders::Male;

@@ -18,6 +18,7 @@
 
 #include "eval/subjects.h"
 #include "families/boundary.h"
+#include "family_coverage_inputs.h"
 #include "io/ansur_table.h"
 #include "measure/items.h"
 #include "model/model_file.h"
@@ -47,19 +48,9 @@ Eigen::MatrixXd key_values(const std::vector<eval::Subject>& people, const std::
 
 int main(int argc, char** argv) {
   const std::string model_path = argc > 1 ? argv[1] : MANIKIN_SOURCE_DIR "/models/default.mnk";
-  const std::string ansur = std::string(MANIKIN_DEFAULT_SHARED_DIR) + "/data/ansur2";
-  const auto shape = model::load_shape_model(model::ModelFile::open(model_path));
-  const io::AnsurTable table = io::read_ansur(ansur);
-  const auto split = io::read_split(ansur + "/split.csv");
-  const auto& items = measure::standard_items();
-  auto standard_index = [&](const std::string& id) {
-    for (std::size_t i = 0; i < items.size(); ++i)
-      if (items[i].id == id) return static_cast<int>(i);
-    return -1;
-  };
-  const std::vector<std::vector<std::string>> key_sets = {
-      {"stature", "weight"}, {"stature", "knee_height", "hip_circumference"},
-      {"stature", "weight", "chest_circumference", "waist_circumference"}};
+  const auto [shape, table, split] = bench::read_coverage_inputs(model_path);
+  using bench::standard_index;
+  const auto& key_sets = bench::coverage_key_sets();
   std::printf("| gender | key items | level | test people | chi-square: inside (points) | calibrated: inside (points) | "
               "all train: inside (points) | SE (points) |\n|---|---|---|---|---|---|---|---|\n");
   int within[3][2] = {};
