@@ -25,7 +25,7 @@ struct LazyFloatMatrix::State {
   const std::uint16_t* halves = nullptr;  // when constructed from float16 data, until decoded
   std::shared_ptr<const void> owner;    // keeps `halves` valid until decoded
   HugePageBuffer decoded_values;        // the decoded float16 data
-  std::once_flag once;
+  std::mutex decode_mutex;               // held by the one decode
   std::atomic<const float*> data{nullptr};  // set when the values are ready
 };
 
@@ -71,7 +71,12 @@ LazyFloatMatrix::ConstMap LazyFloatMatrix::matrix() const {
   State& s = *state_;
   const float* p = s.data.load(std::memory_order_acquire);
   if (!p) {
-    std::call_once(s.once, [&s] {
+    // A mutex, not std::call_once: the decode may throw (std::bad_alloc under a memory limit),
+    // and the next use must then try again; libstdc++'s call_once does not release its flag
+    // on an exception under ThreadSanitizer (src/fit/body_fitter.cpp has the same rule).
+    std::lock_guard<std::mutex> lock(s.decode_mutex);
+    p = s.data.load(std::memory_order_acquire);
+    if (!p) {
       const auto n = static_cast<std::size_t>(s.rows) * static_cast<std::size_t>(s.cols);
       HugePageBuffer buffer(n * sizeof(float));
       auto* out = static_cast<float*>(buffer.data());
@@ -79,9 +84,9 @@ LazyFloatMatrix::ConstMap LazyFloatMatrix::matrix() const {
       s.decoded_values = std::move(buffer);
       s.halves = nullptr;
       s.owner.reset();  // the file's bytes may go now (unless the file is still open)
-      s.data.store(ready(out), std::memory_order_release);
-    });
-    p = s.data.load(std::memory_order_acquire);
+      p = ready(out);
+      s.data.store(p, std::memory_order_release);
+    }
   }
   return ConstMap(p, s.rows, s.cols);
 }
