@@ -103,14 +103,14 @@ int mnk_manifold_explained_variance(const mnk_manifold* manifold, double* buffer
 
 int mnk_manifold_parameters(const mnk_manifold* manifold, double* buffer, size_t capacity, size_t* needed) {
   return guard(__func__, [&] {
-    const mnk::RowMatrix& S = of(manifold).parameters();
+    const auto& S = of(manifold).parameters();
     mnk::capi::copy_out(__func__, S.data(), static_cast<size_t>(S.size()), buffer, capacity, needed);
   });
 }
 
 int mnk_manifold_neighbors(const mnk_manifold* manifold, int32_t* buffer, size_t capacity, size_t* needed) {
   return guard(__func__, [&] {
-    const mnk::IndexMatrix& nb = of(manifold).neighbors();
+    const auto& nb = of(manifold).neighbors();
     mnk::capi::copy_out(__func__, nb.data(), static_cast<size_t>(nb.size()), buffer, capacity, needed);
   });
 }

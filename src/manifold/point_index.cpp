@@ -16,7 +16,7 @@ namespace {
 
 // nanoflann's dataset interface over a row-major matrix.
 struct RowsAdaptor {
-  const RowMatrix* P = nullptr;
+  const SharedMatrix<RowMatrix>* P = nullptr;
   size_t kdtree_get_point_count() const { return static_cast<size_t>(P->rows()); }
   double kdtree_get_pt(size_t i, size_t d) const { return (*P)(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d)); }
   template <class BBox>
@@ -29,7 +29,7 @@ using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<do
 }  // namespace
 
 struct PointIndex::Impl {
-  RowMatrix points;
+  SharedMatrix<RowMatrix> points;
   RowsAdaptor adaptor;
   // Built by the first query, not by the constructor: a model holds four indices, and opening
   // it should not build trees a synthesis may never search (issue 20). The tree is the same
@@ -55,10 +55,10 @@ PointIndex::~PointIndex() = default;
 PointIndex::PointIndex(PointIndex&&) noexcept = default;
 PointIndex& PointIndex::operator=(PointIndex&&) noexcept = default;
 
-PointIndex::PointIndex(const Eigen::Ref<const RowMatrix>& P) : impl_(std::make_unique<Impl>()) {
+PointIndex::PointIndex(SharedMatrix<RowMatrix> P) : impl_(std::make_unique<Impl>()) {
   if (P.rows() < 1 || P.cols() < 1) throw InvalidInputError("a point index needs at least one point of dimension >= 1");
   require_finite(P, "point");
-  impl_->points = P;
+  impl_->points = std::move(P);
   impl_->adaptor.P = &impl_->points;
 }
 
@@ -84,7 +84,7 @@ int PointIndex::nearest(const double* q) const { return nearest(q, 1).front(); }
 
 Eigen::Index PointIndex::size() const { return impl_ ? impl_->points.rows() : 0; }
 Eigen::Index PointIndex::dimension() const { return impl_ ? impl_->points.cols() : 0; }
-const RowMatrix& PointIndex::points() const {
+const SharedMatrix<RowMatrix>& PointIndex::points() const {
   if (!impl_) throw InvalidInputError("the point index is empty");
   return impl_->points;
 }

@@ -6,14 +6,16 @@
 #include <vector>
 
 #include "manifold/dense_types.h"
+#include "manifold/shared_matrix.h"
 
 namespace mnk::manifold {
 
 class PointIndex {
  public:
   PointIndex();
-  // P  N by d points (copied), N >= 1, d >= 1, finite.
-  explicit PointIndex(const Eigen::Ref<const RowMatrix>& P);
+  // P  N by d points, N >= 1, d >= 1, finite: shared, not copied (a copy is made of anything
+  // that is not a SharedMatrix already).
+  explicit PointIndex(SharedMatrix<RowMatrix> P);
   ~PointIndex();
   PointIndex(PointIndex&&) noexcept;
   PointIndex& operator=(PointIndex&&) noexcept;
@@ -26,7 +28,7 @@ class PointIndex {
 
   Eigen::Index size() const;
   Eigen::Index dimension() const;
-  const RowMatrix& points() const;
+  const SharedMatrix<RowMatrix>& points() const;
 
  private:
   struct Impl;

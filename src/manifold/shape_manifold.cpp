@@ -37,7 +37,7 @@ auto block(M& A, int i, Eigen::Index c) {
   return A.middleCols(static_cast<Eigen::Index>(i) * c, c);
 }
 
-RowMatrix gather_rows(const RowMatrix& A, const IndexMatrix& neighbors, int i) {
+RowMatrix gather_rows(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const IndexMatrix>& neighbors, int i) {
   const Eigen::Index k = neighbors.cols();
   RowMatrix out(k, A.cols());
   for (Eigen::Index j = 0; j < k; ++j) out.row(j) = A.row(neighbors(i, j));
@@ -73,8 +73,9 @@ ShapeManifold ShapeManifold::learn(const Eigen::Ref<const RowMatrix>& X, const M
   ShapeManifold sm;
   sm.X_ = X;
   sm.centering_ = o.centering;
-  sm.neighbors_ = knn_exact(sm.X_, o.k);
-  const int components = neighbor_graph_components(sm.neighbors_);
+  const IndexMatrix neighbors = knn_exact(sm.X_, o.k);
+  sm.neighbors_ = neighbors;
+  const int components = neighbor_graph_components(neighbors);
   if (components > 1)
     throw SolverError("the " + std::to_string(o.k) + "-nearest-neighbour graph falls apart into " +
                       std::to_string(components) + " components, so their parameters cannot be aligned; raise k");
@@ -95,22 +96,23 @@ ShapeManifold ShapeManifold::learn(const Eigen::Ref<const RowMatrix>& X, const M
   eigs.clear();
 
   // Algorithm 6.1: A = L M, parameters from the eigenvectors 2..m+1 of A A^T.
-  const linalg::SparseMatrix A = alignment_L(sm.neighbors_, sm.r_) * alignment_M(spaces);
+  const linalg::SparseMatrix A = alignment_L(neighbors, sm.r_) * alignment_M(spaces);
   const linalg::SparseMatrix K = A * linalg::SparseMatrix(A.transpose());
   const AlignmentSpectrum spec = alignment_spectrum(K, m, o.eigensolver);
   sm.eigenvalues_ = spec.values;
   sm.eigensolver_used_ = spec.used;
-  sm.S_ = spec.vectors * std::sqrt(static_cast<double>(N));
+  RowMatrix S = spec.vectors * std::sqrt(static_cast<double>(N));
   for (int c = 0; c < m; ++c) {
     Eigen::Index at = 0;
-    sm.S_.col(c).cwiseAbs().maxCoeff(&at);
-    if (sm.S_(at, c) < 0) sm.S_.col(c) *= -1.0;
+    S.col(c).cwiseAbs().maxCoeff(&at);
+    if (S(at, c) < 0) S.col(c) *= -1.0;
   }
+  sm.S_ = std::move(S);
 
   // Per local space: P_i = S_i T_i^+, G_i = T_i^+ P_i^{-1}, F_i = X_i G_i.
   sm.T_pinv_.resize(k, m * N);
   sm.P_.resize(m, m * N);
-  sm.G_.setZero(k, m * N);
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(k, m * N);
   if (o.precompute_F) sm.F_.setZero(n, m * N);
   sm.P_condition_.assign(static_cast<std::size_t>(N), 0.0);
   const Eigen::RowVectorXd ones = Eigen::RowVectorXd::Ones(k);
@@ -127,12 +129,13 @@ ShapeManifold ShapeManifold::learn(const Eigen::Ref<const RowMatrix>& X, const M
     sm.P_condition_[static_cast<std::size_t>(i)] = cond;
     if (!(cond <= kMaxLocalCondition)) continue;
     const Eigen::MatrixXd Gi = ls.T_pinv * Pi.inverse();
-    block(sm.G_, i, m) = Gi;
+    block(G, i, m) = Gi;
     if (o.precompute_F) {
       const Eigen::MatrixXd XN = gather_rows(sm.X_, sm.neighbors_, i).transpose();  // n by k
       block(sm.F_, i, m) = XN * Gi - (XN * sm.r_) * (ones * Gi);
     }
   }
+  sm.G_ = RowMatrix(G);
   sm.parameter_index_ = PointIndex(sm.S_);
   return sm;
 }
@@ -175,7 +178,11 @@ LocalWeights ShapeManifold::weights_in(int i, const Eigen::Ref<const Eigen::Vect
     throw InvalidInputError("local space " + std::to_string(i) + " outside [0, " + std::to_string(S_.rows()) + ")");
   check_invertible(i);
   const Eigen::Index m = S_.cols(), k = neighbors_.cols();
-  const Eigen::VectorXd g = block(G_, i, m) * (s - reference_parameter(i));
+  // The block copied to a column-major k x m matrix first: the product then sums in the order
+  // it always did (G_ was column-major before it was held row-major), so weights stay bit
+  // for bit what they were.
+  const Eigen::MatrixXd Gi = block(G_, i, m);
+  const Eigen::VectorXd g = Gi * (s - reference_parameter(i));
   LocalWeights w;
   w.local_space = i;
   w.indices.assign(neighbors_.row(i).data(), neighbors_.row(i).data() + k);
@@ -199,7 +206,7 @@ ShapeManifold ShapeManifold::from_state(State st) {
     if (st.neighbors(i, 0) != i) throw InvalidInputError("manifold state: local space " + std::to_string(i) + " does not start with its sample");
   if (!st.S.allFinite() || !st.G.allFinite()) throw InvalidInputError("manifold state has non-finite values");
   ShapeManifold sm;
-  sm.S_ = std::move(st.S);
+  sm.S_ = std::move(st.S);  // shared, not copied: in place in a model file's bytes when loaded
   sm.neighbors_ = std::move(st.neighbors);
   sm.centering_ = st.centering;
   sm.r_ = reference_weights(st.centering, static_cast<int>(k));

@@ -13,6 +13,7 @@
 #include "manifold/intrinsic_dimension.h"
 #include "manifold/local_space.h"
 #include "manifold/point_index.h"
+#include "manifold/shared_matrix.h"
 
 namespace mnk::manifold {
 
@@ -46,20 +47,22 @@ class ShapeManifold {
   Centering centering() const { return centering_; }
 
   const RowMatrix& samples() const { return X_; }
-  const RowMatrix& parameters() const { return S_; }        // N by m
-  const IndexMatrix& neighbors() const { return neighbors_; }  // N by k, row i starts with i
+  const SharedMatrix<RowMatrix>& parameters() const { return S_; }        // N by m
+  const SharedMatrix<IndexMatrix>& neighbors() const { return neighbors_; }  // N by k, row i starts with i
   const DimensionEstimate& dimension_estimate() const { return estimate_; }
   const Eigen::VectorXd& eigenvalues() const { return eigenvalues_; }  // lambda_2..lambda_{m+1}
   Eigensolver eigensolver_used() const { return eigensolver_used_; }
 
   // What local_space_of() and weights() need, for storing a learned manifold in a model file.
+  // The matrices may be views of a model file's bytes (SharedMatrix::view): a restored
+  // manifold uses them in place.
   struct State {
-    RowMatrix S;                       // N by m parameters
-    IndexMatrix neighbors;             // N by k
+    SharedMatrix<RowMatrix> S;           // N by m parameters
+    SharedMatrix<IndexMatrix> neighbors; // N by k
     Centering centering = Centering::Sample;
-    Eigen::MatrixXd G;                 // k by (m N): block i = T_i^+ P_i^{-1}
-    std::vector<double> P_condition;   // N
-    Eigen::VectorXd eigenvalues;       // lambda_2..lambda_{m+1}
+    SharedMatrix<RowMatrix> G;           // k by (m N), row-major as stored: block i = T_i^+ P_i^{-1}
+    std::vector<double> P_condition;     // N
+    Eigen::VectorXd eigenvalues;         // lambda_2..lambda_{m+1}
   };
   State state() const;
   // A manifold restored from a State: weights() and local_space_of() work; samples(),
@@ -91,13 +94,16 @@ class ShapeManifold {
   Eigen::VectorXd reference_parameter(int i) const;  // S_N^T r
   Eigen::VectorXd reference_sample(int i) const;     // X_N^T r
 
-  RowMatrix X_, S_;
-  IndexMatrix neighbors_;
+  RowMatrix X_;
+  SharedMatrix<RowMatrix> S_;
+  SharedMatrix<IndexMatrix> neighbors_;
   Centering centering_ = Centering::Sample;
   Eigen::VectorXd r_;
   Eigen::MatrixXd T_pinv_;  // k by (m N): block i = T_i^+
   Eigen::MatrixXd P_;       // m by (m N): block i = P_i
-  Eigen::MatrixXd G_;       // k by (m N): block i = T_i^+ P_i^{-1}
+  // k by (m N): block i = T_i^+ P_i^{-1}; row-major, the layout of a model file, so that a
+  // restored manifold uses the file's values in place.
+  SharedMatrix<RowMatrix> G_;
   Eigen::MatrixXd F_;       // n by (m N): block i = F_i (empty unless precomputed)
   std::vector<double> P_condition_;
   DimensionEstimate estimate_;

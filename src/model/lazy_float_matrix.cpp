@@ -83,7 +83,7 @@ LazyFloatMatrix::ConstMap LazyFloatMatrix::matrix() const {
       decode_float16_array(s.halves, n, out);
       s.decoded_values = std::move(buffer);
       s.halves = nullptr;
-      s.owner.reset();  // the file's bytes may go now (unless the file is still open)
+      s.owner.reset();  // this matrix no longer needs the bytes (others may: a shape model keeps them)
       p = ready(out);
       s.data.store(p, std::memory_order_release);
     }

@@ -256,7 +256,7 @@ ShapeModel build_shape_model(const population::PopulationFile& population, const
     // work on people's values, so a request is compared with people, not with the tape's
     // reading of their fitted bodies (which differs by the fit's error and, for a few items,
     // by a different definition; docs/population.md). The tape's values enter the ranges.
-    gm.sizes.resize(n, n_sizes);
+    RowMatrix sizes(n, n_sizes);
     RowMatrix tape_sizes(n, n_sizes);
     for (Eigen::Index j = 0; j < n; ++j) {
       const Sample& smp = samples[offset + static_cast<std::size_t>(j)];
@@ -264,9 +264,10 @@ ShapeModel build_shape_model(const population::PopulationFile& population, const
       tape_sizes.row(j) = smp.sizes.transpose();
       for (std::size_t k = 0; k < model.size_items.size(); ++k) {
         const double v = survey_value(*smp.record, k);
-        gm.sizes(j, static_cast<Eigen::Index>(k)) = std::isfinite(v) ? v : smp.sizes[static_cast<Eigen::Index>(k)];
+        sizes(j, static_cast<Eigen::Index>(k)) = std::isfinite(v) ? v : smp.sizes[static_cast<Eigen::Index>(k)];
       }
     }
+    gm.sizes = std::move(sizes);
     // The accepted range of a size item: the sample bodies' tape values and every train
     // person's survey value of this gender.
     gm.size_min = tape_sizes.colwise().minCoeff().cwiseMin(gm.sizes.colwise().minCoeff()).transpose();

@@ -29,6 +29,16 @@ RowMajorMap<T> load_matrix(const ModelFile& f, const std::string& name, Eigen::I
   return m;
 }
 
+// The same section used in place: the matrix keeps the file's bytes (ModelFile::retain_bytes)
+// alive, so it stays valid after the ModelFile is gone. The payloads start at multiples of 64
+// bytes of a buffer aligned to at least 64, so the values are aligned for their type.
+template <class M>
+SharedMatrix<M> shared_matrix(const ModelFile& f, const std::string& name, Eigen::Index rows, Eigen::Index cols) {
+  static_assert(M::IsRowMajor, "sections are stored row-major");
+  const auto m = load_matrix<typename M::Scalar>(f, name, rows, cols);
+  return SharedMatrix<M>::view(m.data(), m.rows(), m.cols(), f.retain_bytes());
+}
+
 template <class T>
 std::vector<T> load_vector(const ModelFile& f, const std::string& name, std::size_t n) {
   const ArrayView<T> v = array_view<T>(f, name);
@@ -155,15 +165,17 @@ std::shared_ptr<const ShapeModel> load_shape_model(const ModelFile& f) {
     for (auto s : gm.samples)
       if (s < 0 || s >= m->samples.sample_count()) bad(f, g_(g, "samples"), "names a sample that does not exist");
     const auto n = static_cast<Eigen::Index>(gm.samples.size());
-    gm.sizes = load_matrix<double>(f, g_(g, "sizes"), n, p);
+    gm.sizes = shared_matrix<RowMatrix>(f, g_(g, "sizes"), n, p);
     gm.refine.LJt = load_matrix<double>(f, g_(g, "refine.LJt"), m->samples.rank(), p - 1);
     gm.refine.JLJt = load_matrix<double>(f, g_(g, "refine.JLJt"), p - 1, p - 1);
     const std::string pre = gender_name(g);
     try {
       manifold::ShapeManifold::State ms;
-      ms.S = load_matrix<double>(f, g_(g, "manifold.parameters"), n, -1);
-      ms.neighbors = load_matrix<std::int32_t>(f, g_(g, "manifold.neighbors"), n, -1);
-      ms.G = load_matrix<double>(f, g_(g, "manifold.G"), ms.neighbors.cols(), -1);
+      // The large matrices stay in the file's bytes (SharedMatrix): copying them touched
+      // ~2,000 fresh 4 KiB pages of heap, most of what opening a model cost (issue 20).
+      ms.S = shared_matrix<RowMatrix>(f, g_(g, "manifold.parameters"), n, -1);
+      ms.neighbors = shared_matrix<IndexMatrix>(f, g_(g, "manifold.neighbors"), n, -1);
+      ms.G = shared_matrix<RowMatrix>(f, g_(g, "manifold.G"), ms.neighbors.cols(), -1);
       ms.P_condition = load_vector<double>(f, g_(g, "manifold.condition"), static_cast<std::size_t>(n));
       const auto ev = load_vector<double>(f, g_(g, "manifold.eigenvalues"), static_cast<std::size_t>(ms.S.cols()));
       ms.eigenvalues = Eigen::Map<const Eigen::VectorXd>(ev.data(), static_cast<Eigen::Index>(ev.size()));
@@ -171,13 +183,13 @@ std::shared_ptr<const ShapeModel> load_shape_model(const ModelFile& f) {
       gm.manifold = manifold::ShapeManifold::from_state(std::move(ms));
 
       reparam::PiecewiseRbf::State rs;
-      rs.problem.Z = load_matrix<double>(f, g_(g, "rbf.Z"), n, p);
+      rs.problem.Z = shared_matrix<RowMatrix>(f, g_(g, "rbf.Z"), n, p);
       rs.problem.S = gm.manifold.parameters();
       rs.problem.neighbors = gm.manifold.neighbors();
       const auto st = load_matrix<double>(f, g_(g, "rbf.standardizer"), 2, p);
       rs.problem.standardizer.mean = st.row(0);
       rs.problem.standardizer.sd = st.row(1);
-      rs.W = load_matrix<double>(f, g_(g, "rbf.W"), gm.manifold.neighbors_per_space(), -1);
+      rs.W = shared_matrix<RowMatrix>(f, g_(g, "rbf.W"), gm.manifold.neighbors_per_space(), -1);
       const int kernel = static_cast<int>(number(meta, f, "model.meta", pre + ".rbf.kernel"));
       if (kernel < 0 || kernel >= reparam::kKernelCount) bad(f, "model.meta", "names an unknown RBF kernel");
       rs.kernel = static_cast<reparam::RbfKernel>(kernel);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "manifold/shape_manifold.h"
+#include "manifold/shared_matrix.h"
 #include "measure/items.h"
 #include "measure/landmarks.h"
 #include "measure/tape.h"
@@ -30,8 +31,8 @@ struct GenderModel {
   Gender gender = Gender::Female;
   std::vector<int32_t> samples;   // indices into ShapeModel::samples (and subject_ids)
   // #samples by #size_items: the samples' body sizes as their people's survey values (the
-  // tape's value on the body where the survey has no column).
-  RowMatrix sizes;
+  // tape's value on the body where the survey has no column). In place in the file when loaded.
+  SharedMatrix<RowMatrix> sizes;
   // Accepted request range per size item: the samples' measured sizes and the gender's train
   // people's survey values together.
   Eigen::VectorXd size_min, size_max;

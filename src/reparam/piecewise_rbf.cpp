@@ -24,7 +24,7 @@ RowMatrix Standardizer::apply(const Eigen::Ref<const RowMatrix>& U) const {
 }
 
 RbfProblem RbfProblem::make(const Eigen::Ref<const RowMatrix>& U, const Eigen::Ref<const RowMatrix>& S,
-                            const IndexMatrix& neighbors) {
+                            const Eigen::Ref<const IndexMatrix>& neighbors) {
   const Eigen::Index N = U.rows();
   if (N < 2 || U.cols() < 1) throw InvalidInputError("body sizes must be N >= 2 rows of p >= 1 items");
   if (S.rows() != N || S.cols() < 1)
@@ -69,7 +69,7 @@ PiecewiseRbf PiecewiseRbf::fit(RbfProblem problem, RbfKernel kernel, double sigm
   f.sigma_ = sigma;
   const int N = static_cast<int>(problem.Z.rows());
   const Eigen::Index k = problem.neighbors.cols(), m = problem.S.cols();
-  f.W_.resize(k, m * N);
+  RowMatrix W(k, m * N);
   int bad = 0, first_bad = -1;
   double first_cond = 0.0, loocv = 0.0;
   for (int i = 0; i < N; ++i) {
@@ -80,7 +80,7 @@ PiecewiseRbf PiecewiseRbf::fit(RbfProblem problem, RbfKernel kernel, double sigm
       continue;
     }
     loocv += sol.loocv;
-    f.W_.middleCols(static_cast<Eigen::Index>(i) * m, m) = sol.W;
+    W.middleCols(static_cast<Eigen::Index>(i) * m, m) = sol.W;
   }
   if (bad > 0)
     throw SolverError(std::string("RBF matrix of local space ") + std::to_string(first_bad) + " is ill-conditioned (" +
@@ -88,6 +88,7 @@ PiecewiseRbf PiecewiseRbf::fit(RbfProblem problem, RbfKernel kernel, double sigm
                       std::to_string(first_cond) + " > limit " + std::to_string(condition_limit) + "; " +
                       std::to_string(bad) + " of " + std::to_string(N) +
                       " local spaces exceed it); pick sigma or kernel from a sweep, or check for repeated body sizes");
+  f.W_ = std::move(W);
   f.mean_loocv_ = loocv / N;
   f.index_ = manifold::PointIndex(problem.Z);
   f.problem_ = std::move(problem);

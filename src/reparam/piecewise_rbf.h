@@ -13,6 +13,7 @@
 
 #include "manifold/dense_types.h"
 #include "manifold/point_index.h"
+#include "manifold/shared_matrix.h"
 #include "reparam/local_rbf.h"
 
 namespace mnk::reparam {
@@ -29,17 +30,19 @@ struct Standardizer {
   RowMatrix apply(const Eigen::Ref<const RowMatrix>& U) const;
 };
 
-// The inputs of a reparameterization, checked and standardized once.
+// The inputs of a reparameterization, checked and standardized once. The matrices may be views
+// of a model file's bytes, or shared with the manifold (a loaded model's S and neighbors are
+// its manifold's).
 struct RbfProblem {
-  RowMatrix Z;            // N by p standardized body sizes
-  RowMatrix S;            // N by m shape parameters
-  IndexMatrix neighbors;  // N by k local spaces, row i starts with i
+  SharedMatrix<RowMatrix> Z;            // N by p standardized body sizes
+  SharedMatrix<RowMatrix> S;            // N by m shape parameters
+  SharedMatrix<IndexMatrix> neighbors;  // N by k local spaces, row i starts with i
   Standardizer standardizer;
 
   // U  N by p body sizes, S  N by m parameters, neighbors  N by k with row i = (i, ...), all
   // indices in [0, N). InvalidInputError on mismatched sizes, non-finite values, bad indices.
   static RbfProblem make(const Eigen::Ref<const RowMatrix>& U, const Eigen::Ref<const RowMatrix>& S,
-                         const IndexMatrix& neighbors);
+                         const Eigen::Ref<const IndexMatrix>& neighbors);
   // Local space i: centre distances and right-hand side F = [s_N(j) - s_i].
   Eigen::MatrixXd distances(int i) const;
   Eigen::MatrixXd values(int i) const;
@@ -57,7 +60,7 @@ class PiecewiseRbf {
     RbfProblem problem;
     RbfKernel kernel = RbfKernel::Gaussian;
     double sigma = 1.0;
-    Eigen::MatrixXd W;  // k by (m N)
+    SharedMatrix<RowMatrix> W;  // k by (m N), row-major as stored
     double max_condition = 0.0, mean_loocv = 0.0;
   };
   State state() const { return State{problem_, kernel_, sigma_, W_, max_condition_, mean_loocv_}; }
@@ -85,7 +88,9 @@ class PiecewiseRbf {
   RbfProblem problem_;
   RbfKernel kernel_ = RbfKernel::Gaussian;
   double sigma_ = 1.0;
-  Eigen::MatrixXd W_;  // k by (m N): block i = weights of local space i
+  // k by (m N): block i = weights of local space i; row-major, the layout of a model file, so
+  // that a loaded map uses the file's values in place.
+  SharedMatrix<RowMatrix> W_;
   double max_condition_ = 0.0, mean_loocv_ = 0.0;
   manifold::PointIndex index_;
 };

@@ -33,19 +33,37 @@ Eigen::MatrixXd gather(const Eigen::MatrixXd& S, const std::vector<int>& rows, c
 
 }  // namespace
 
-GaussianCompletion::GaussianCompletion(const Eigen::MatrixXd& U, double ridge) {
-  if (U.rows() <= U.cols())
-    throw InvalidInputError("a Gaussian over " + std::to_string(U.cols()) + " items needs more than " +
-                            std::to_string(U.cols()) + " people, got " + std::to_string(U.rows()));
-  if (!U.allFinite()) throw InvalidInputError("population values contain NaN or infinity");
+GaussianCompletion::GaussianCompletion(SharedMatrix<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> U,
+                                       double ridge)
+    : U_(std::move(U)), ridge_(ridge) {
+  if (U_.rows() <= U_.cols())
+    throw InvalidInputError("a Gaussian over " + std::to_string(U_.cols()) + " items needs more than " +
+                            std::to_string(U_.cols()) + " people, got " + std::to_string(U_.rows()));
+  if (!U_.allFinite()) throw InvalidInputError("population values contain NaN or infinity");
   if (!(ridge >= 0)) throw InvalidInputError("ridge must be >= 0");
-  mean_ = U.colwise().mean().transpose();
-  const Eigen::MatrixXd centred = U.rowwise() - mean_.transpose();
-  cov_ = centred.transpose() * centred / static_cast<double>(U.rows() - 1);
-  for (Eigen::Index i = 0; i < cov_.rows(); ++i) {
-    if (!(cov_(i, i) > 0)) throw InvalidInputError("item " + std::to_string(i) + " has no variance");
-    cov_(i, i) *= 1.0 + ridge;
+  // What the variance check of moments() finds, without its temporaries: a constant item.
+  for (Eigen::Index i = 0; i < U_.cols(); ++i)
+    if ((U_.col(i).array() == U_(0, i)).all()) throw InvalidInputError("item " + std::to_string(i) + " has no variance");
+}
+
+const GaussianCompletion::Moments& GaussianCompletion::moments() const {
+  if (const Moments* m = ready_.load(std::memory_order_acquire)) return *m;
+  std::lock_guard<std::mutex> lock(moments_mutex_);
+  if (!moments_) {
+    // Column-major, as the values were always summed: the same bits as before it was lazy.
+    const Eigen::MatrixXd U = U_;
+    auto m = std::make_unique<Moments>();
+    m->mean = U.colwise().mean().transpose();
+    const Eigen::MatrixXd centred = U.rowwise() - m->mean.transpose();
+    m->cov = centred.transpose() * centred / static_cast<double>(U.rows() - 1);
+    for (Eigen::Index i = 0; i < m->cov.rows(); ++i) {
+      if (!(m->cov(i, i) > 0)) throw InvalidInputError("item " + std::to_string(i) + " has no variance");
+      m->cov(i, i) *= 1.0 + ridge_;
+    }
+    moments_ = std::move(m);
+    ready_.store(moments_.get(), std::memory_order_release);
   }
+  return *moments_;
 }
 
 Eigen::VectorXd GaussianCompletion::complete(const std::vector<int>& given, const Eigen::VectorXd& values) const {
@@ -54,26 +72,30 @@ Eigen::VectorXd GaussianCompletion::complete(const std::vector<int>& given, cons
                             std::to_string(values.size()) + " values");
   if (!values.allFinite()) throw InvalidInputError("a given value is NaN or infinite");
   const std::vector<int> missing = missing_items(given, item_count());
-  Eigen::VectorXd out = mean_;
+  const Moments& mo = moments();
+  const Eigen::VectorXd& mean = mo.mean;
+  const Eigen::MatrixXd& cov = mo.cov;
+  Eigen::VectorXd out = mean;
   for (std::size_t k = 0; k < given.size(); ++k) out[given[k]] = values[k];
   if (given.empty() || missing.empty()) return out;
   Eigen::VectorXd dev(given.size());
-  for (std::size_t k = 0; k < given.size(); ++k) dev[k] = values[k] - mean_[given[k]];
-  const Eigen::LDLT<Eigen::MatrixXd> Sgg(gather(cov_, given, given));
+  for (std::size_t k = 0; k < given.size(); ++k) dev[k] = values[k] - mean[given[k]];
+  const Eigen::LDLT<Eigen::MatrixXd> Sgg(gather(cov, given, given));
   if (Sgg.info() != Eigen::Success || !Sgg.isPositive())
     throw SolverError("the covariance of the given items is singular");
-  const Eigen::VectorXd cond = gather(cov_, missing, given) * Sgg.solve(dev);
+  const Eigen::VectorXd cond = gather(cov, missing, given) * Sgg.solve(dev);
   for (std::size_t k = 0; k < missing.size(); ++k) out[missing[k]] += cond[k];
   return out;
 }
 
 Eigen::VectorXd GaussianCompletion::conditional_sd(const std::vector<int>& given) const {
   const std::vector<int> missing = missing_items(given, item_count());
+  const Eigen::MatrixXd& cov = moments().cov;
   Eigen::VectorXd sd = Eigen::VectorXd::Zero(item_count());
-  if (given.empty()) return cov_.diagonal().cwiseSqrt();
-  const Eigen::LDLT<Eigen::MatrixXd> Sgg(gather(cov_, given, given));
-  const Eigen::MatrixXd Smg = gather(cov_, missing, given);
-  const Eigen::MatrixXd reduced = gather(cov_, missing, missing) - Smg * Sgg.solve(Smg.transpose());
+  if (given.empty()) return cov.diagonal().cwiseSqrt();
+  const Eigen::LDLT<Eigen::MatrixXd> Sgg(gather(cov, given, given));
+  const Eigen::MatrixXd Smg = gather(cov, missing, given);
+  const Eigen::MatrixXd reduced = gather(cov, missing, missing) - Smg * Sgg.solve(Smg.transpose());
   for (std::size_t k = 0; k < missing.size(); ++k) sd[missing[k]] = std::sqrt(std::max(0.0, reduced(k, k)));
   return sd;
 }

@@ -4,20 +4,31 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
+#include <memory>
+#include <mutex>
 #include <vector>
+
+#include "manifold/shared_matrix.h"
 
 namespace mnk::synth {
 
+// The mean and covariance are computed at the first use, not by the constructor: a loaded
+// model holds one completion per gender, and their N x p temporaries cost 4-5 ms of first page
+// touches each when a model is opened (issue 20), although a body needs one gender's.
+// Thread-safe: the first use computes under a mutex, later ones read.
 class GaussianCompletion {
  public:
-  // U: N by p population values (one row per person, one column per item), finite, N > p.
-  // ridge: added to the covariance diagonal in units of each item's variance (keeps S_gg
-  // invertible when given items are nearly collinear); 0 gives plain OLS.
-  explicit GaussianCompletion(const Eigen::MatrixXd& U, double ridge = 1e-9);
+  // U: N by p population values (one row per person, one column per item), finite, N > p,
+  // no item constant; InvalidInputError otherwise. Shared, not copied (a loaded model's are in
+  // place in its file). ridge: added to the covariance diagonal in units of each item's
+  // variance (keeps S_gg invertible when given items are nearly collinear); 0 gives plain OLS.
+  explicit GaussianCompletion(SharedMatrix<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> U,
+                              double ridge = 1e-9);
 
-  Eigen::Index item_count() const { return mean_.size(); }
-  const Eigen::VectorXd& mean() const { return mean_; }
-  const Eigen::MatrixXd& covariance() const { return cov_; }
+  Eigen::Index item_count() const { return U_.cols(); }
+  const Eigen::VectorXd& mean() const { return moments().mean; }
+  const Eigen::MatrixXd& covariance() const { return moments().cov; }
 
   // All p values: the given ones unchanged, the others their conditional mean.
   // given: distinct item indices; values: their values. InvalidInputError on bad indices,
@@ -28,8 +39,19 @@ class GaussianCompletion {
   Eigen::VectorXd conditional_sd(const std::vector<int>& given) const;
 
  private:
-  Eigen::VectorXd mean_;
-  Eigen::MatrixXd cov_;
+  struct Moments {
+    Eigen::VectorXd mean;
+    Eigen::MatrixXd cov;
+  };
+  // Computed by the first call (std::bad_alloc leaves the next call to try again: a mutex, not
+  // std::call_once, as in src/fit/body_fitter.cpp).
+  const Moments& moments() const;
+
+  SharedMatrix<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> U_;
+  double ridge_;
+  mutable std::mutex moments_mutex_;
+  mutable std::unique_ptr<const Moments> moments_;
+  mutable std::atomic<const Moments*> ready_{nullptr};
 };
 
 }  // namespace mnk::synth

@@ -26,7 +26,8 @@ if(MANIKIN_RELEASE_STAGE_TESTS)
 endif()
 
 manikin_add_gtest(model_tests xxhash64_test.cpp float_codec_test.cpp model_test_util.cpp model_reseal.cpp model_file_test.cpp
-                  model_corruption_test.cpp model_capi_test.cpp sample_basis_test.cpp lazy_float_matrix_test.cpp)
+                  model_corruption_test.cpp model_capi_test.cpp sample_basis_test.cpp lazy_float_matrix_test.cpp
+                  shape_model_in_place_test.cpp)
 target_compile_definitions(model_tests PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The CLI's model-info on the same file.
 add_test(NAME cli_model_info COMMAND manikin_cli model-info ${MANIKIN_TEST_MODEL})

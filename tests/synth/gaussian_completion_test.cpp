@@ -4,8 +4,11 @@
 
 #include <Eigen/Dense>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "core/error.h"
+#include "manifold/dense_types.h"
 
 namespace mnk::synth {
 namespace {
@@ -66,6 +69,25 @@ TEST(GaussianCompletion, RejectsBadInput) {
   Eigen::MatrixXd constant = U;
   constant.col(2).setConstant(5.0);
   EXPECT_THROW(GaussianCompletion{constant}, InvalidInputError);
+}
+
+// The moments are computed at the first use: racing first uses from several threads all get the
+// values one serial use gets, and the shared values are the population's (no copy made).
+TEST(GaussianCompletion, ConcurrentFirstUsesGiveTheSerialValues) {
+  const RowMatrix U = population();
+  const GaussianCompletion serial(U);
+  const Eigen::VectorXd expected = serial.complete({0, 2}, Eigen::Vector2d(1750, 520));
+  const SharedMatrix<RowMatrix> shared = U;
+  for (int round = 0; round < 5; ++round) {
+    const GaussianCompletion g(shared);
+    std::vector<Eigen::VectorXd> got(4);
+    std::vector<std::thread> threads;
+    for (std::size_t t = 0; t < got.size(); ++t)
+      threads.emplace_back([&, t] { got[t] = g.complete({0, 2}, Eigen::Vector2d(1750, 520)); });
+    for (auto& t : threads) t.join();
+    for (const auto& v : got) EXPECT_TRUE(v == expected);
+    EXPECT_TRUE(g.covariance() == serial.covariance());
+  }
 }
 
 }  // namespace
