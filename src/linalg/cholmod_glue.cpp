@@ -2,6 +2,7 @@
 
 #if defined(MANIKIN_WITH_CHOLMOD)
 
+#include <new>
 #include <string>
 
 #include "core/error.h"
@@ -39,12 +40,18 @@ cholmod_sparse upper_view(const SparseMatrix& A) {
   return s;
 }
 
+void throw_if_out_of_memory(int status) {
+  if (status == CHOLMOD_OUT_OF_MEMORY || status == CHOLMOD_TOO_LARGE) throw std::bad_alloc();
+}
+
 cholmod_factor* analyze(const SparseMatrix& A, cholmod_common& common) {
   cholmod_sparse s = upper_view(A);
   cholmod_factor* factor = cholmod_analyze(&s, &common);
   if (!factor || common.status < CHOLMOD_OK) {
+    const int status = common.status;
     if (factor) cholmod_free_factor(&factor, &common);
-    throw SolverError("CHOLMOD analysis failed (status " + std::to_string(common.status) + ")");
+    throw_if_out_of_memory(status);
+    throw SolverError("CHOLMOD analysis failed (status " + std::to_string(status) + ")");
   }
   return factor;
 }
@@ -59,8 +66,10 @@ void solve_in_place(cholmod_factor* L, Eigen::Ref<Eigen::MatrixXd> B, SolveBuffe
   b.x = B.data();
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
-  if (!cholmod_solve2(CHOLMOD_A, L, &b, nullptr, &buffers.x, nullptr, &buffers.y, &buffers.e, &common))
+  if (!cholmod_solve2(CHOLMOD_A, L, &b, nullptr, &buffers.x, nullptr, &buffers.y, &buffers.e, &common)) {
+    throw_if_out_of_memory(common.status);
     throw SolverError("CHOLMOD solve failed (status " + std::to_string(common.status) + ")");
+  }
   const double* xv = static_cast<const double*>(buffers.x->x);
   const auto ld = static_cast<Eigen::Index>(buffers.x->d);
   for (Eigen::Index c = 0; c < B.cols(); ++c) B.col(c) = Eigen::Map<const Eigen::VectorXd>(xv + c * ld, B.rows());

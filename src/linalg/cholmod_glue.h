@@ -35,7 +35,14 @@ struct SolveBuffers {
 // upper triangle (stype = 1).
 cholmod_sparse upper_view(const SparseMatrix& A);
 
-// The symbolic analysis of square, compressed A; SolverError "CHOLMOD analysis failed" otherwise.
+// std::bad_alloc when a CHOLMOD status says it ran out of memory (CHOLMOD_OUT_OF_MEMORY or
+// CHOLMOD_TOO_LARGE): a solver failure it is not, and callers that turn a SolverError into a
+// statement about the matrix ("not positive definite", "free to move rigidly") must not see
+// one (the C API reports std::bad_alloc as MNK_ENOMEM).
+void throw_if_out_of_memory(int status);
+
+// The symbolic analysis of square, compressed A; std::bad_alloc when memory runs out,
+// SolverError "CHOLMOD analysis failed" otherwise.
 cholmod_factor* analyze(const SparseMatrix& A, cholmod_common& common);
 
 // B := A^{-1} B with the factor L of A, through `buffers`.

@@ -47,6 +47,7 @@ void SparseCholesky::factorize(const SparseMatrix& A) {
   if (impl_->common.status == CHOLMOD_NOT_POSDEF)
     throw SolverError("matrix is not positive definite (CHOLMOD stopped at column " +
                       std::to_string(impl_->factor->minor) + " of " + std::to_string(impl_->n) + ")");
+  cholmod_glue::throw_if_out_of_memory(impl_->common.status);
   if (impl_->common.status < CHOLMOD_OK)
     throw SolverError("CHOLMOD factorization failed (status " + std::to_string(impl_->common.status) + ")");
   impl_->numeric = true;
@@ -63,7 +64,9 @@ LdltRowSolver SparseCholesky::row_solver() const {
   cholmod_factor* f = cholmod_copy_factor(impl_->factor, &impl_->common);
   if (!f || !cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/0, /*to_super=*/0, /*to_packed=*/1,
                                    /*to_monotonic=*/1, f, &impl_->common)) {
+    const int status = impl_->common.status;
     if (f) cholmod_free_factor(&f, &impl_->common);
+    cholmod_glue::throw_if_out_of_memory(status);
     throw SolverError("CHOLMOD could not convert the factor to LDL' form");
   }
   LdltRowSolver r;
