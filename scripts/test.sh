@@ -7,12 +7,13 @@
 #   2. every other CTest test (unit, C API, header, CLI) once, under AddressSanitizer + UBSan with
 #      leak checking, in the clang debug-asan build, Eigen-only backend
 #      (scripts/test-sanitizers.sh asan), on the population stage 1 fitted;
-#   3. each libFuzzer target, synthesis request included, for MANIKIN_FUZZ_SECONDS (default 60)
+#   3. each libFuzzer target, synthesis request included, for MANIKIN_FUZZ_SECONDS (default 30)
 #      seconds, two at a time, on that same ASan build (fuzz/run-fuzzers.sh);
 #   4. the threaded tests under ThreadSanitizer (scripts/test-sanitizers.sh tsan).
 # MANIKIN_SANITIZERS=0 leaves out 2 and 4 and runs the whole suite in the Release tree instead
-# (a quicker local check). The default, 1, is what CI runs: the whole uncached run took 2,793 s
-# on the 2-core development machine, about 2,270 s on CI, within its 45 minutes (docs/testing.md).
+# (a quicker local check). The default, 1, is what CI runs: the first such CI run took 2,735 s
+# of its 2,700 s (45 minutes); the fuzzers' 30 s and the ASan tree's instrumented units took
+# about 260 s off since (docs/testing.md).
 # docs/testing.md lists the stages, what each leaves out and why, and their times.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
@@ -25,6 +26,6 @@ release_stage_only=ON
 (cd "$build" && ctest --output-on-failure -j"$(nproc 2>/dev/null || echo 2)" --timeout 900)
 echo "release build and tests: $SECONDS s"
 [ "$sanitizers" = 0 ] || "$src/scripts/test-sanitizers.sh" asan
-"$src/fuzz/run-fuzzers.sh" "${MANIKIN_FUZZ_SECONDS:-60}"
+"$src/fuzz/run-fuzzers.sh" "${MANIKIN_FUZZ_SECONDS:-30}"
 [ "$sanitizers" = 0 ] || "$src/scripts/test-sanitizers.sh" tsan
 echo "scripts/test.sh: $SECONDS s in all"
