@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include <time.h>
+
 #include "core/error.h"
 #include "fit/body_fitter.h"
 #include "io/ansur_table.h"
@@ -35,9 +37,22 @@ using namespace mnk;
 
 namespace {
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 struct Person {
   bool done = false, reached = false;
-  double seconds = 0;  // the adjustment's wall time
+  double seconds = 0;      // the adjustment's wall time
+  double cpu_seconds = 0;  // its CPU time (the thread's): what the load on a shared machine leaves alone
   int iterations = 0, crossings = 0;
   int differenced = 0, refreshes = 0;  // items without an analytic gradient; Jacobian refreshes
   bool energy_bounded = false;         // the change hit the energy bound
@@ -111,7 +126,9 @@ int main(int argc, char** argv) {
                                                                                  static_cast<Eigen::Index>(fit_targets.size())));
         r.target = adjustment.targets(table, s);
         const auto a0 = std::chrono::steady_clock::now();
+        const double c0 = thread_cpu_seconds();
         const population::ProtocolAdjusted a = adjustment.adjust(fitted.V, s.male, r.target);
+        r.cpu_seconds = thread_cpu_seconds() - c0;
         r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - a0).count();
         r.reached = a.result.reached;
         r.iterations = a.result.iterations;
@@ -133,9 +150,9 @@ int main(int argc, char** argv) {
         r.problem = e.what();
       }
       std::lock_guard<std::mutex> lock(mutex);
-      std::fprintf(stderr, "person %zu/%zu (%s): %s, %.2f s, %d steps, %d differenced, %d refreshes%s%s%s\n", p + 1,
+      std::fprintf(stderr, "person %zu/%zu (%s): %s, %.2f s (%.2f s CPU), %d steps, %d differenced, %d refreshes%s%s%s\n", p + 1,
                    people.size(), s.male ? "man" : "woman", r.done ? (r.reached ? "reached" : "not reached") : "failed",
-                   r.seconds, r.iterations, r.differenced, r.refreshes, r.energy_bounded ? ", energy bounded" : "", r.problem.empty() ? "" : ": ", r.problem.c_str());
+                   r.seconds, r.cpu_seconds, r.iterations, r.differenced, r.refreshes, r.energy_bounded ? ", energy bounded" : "", r.problem.empty() ? "" : ": ", r.problem.c_str());
       results[p] = std::move(r);
     }
   };
@@ -144,19 +161,25 @@ int main(int argc, char** argv) {
   for (auto& t : pool) t.join();
 
   std::size_t done = 0, reached = 0, crossed = 0, repaired = 0;
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpu;
   for (const auto& r : results)
-    if (r.done) ++done, reached += r.reached, crossed += r.crossings > 0, repaired += r.repair_radius > 0, seconds.push_back(r.seconds);
+    if (r.done)
+      ++done, reached += r.reached, crossed += r.crossings > 0, repaired += r.repair_radius > 0,
+          seconds.push_back(r.seconds), cpu.push_back(r.cpu_seconds);
   std::sort(seconds.begin(), seconds.end());
+  std::sort(cpu.begin(), cpu.end());
+  double cpu_sum = 0;
+  for (double c : cpu) cpu_sum += c;
   std::FILE* out = std::fopen(out_path.c_str(), "w");
   if (!out) return std::perror(out_path.c_str()), 1;
   std::fprintf(out, "# Protocol adjustment of population bodies (%zu train people)\n\n", people.size());
   std::fprintf(out, "`build/bench/population_adjust_eval %zu %d %s %d %d %g %g %g %g`: adjusted %zu, reached (every item within 0.25 ISO, "
-                    "no crossing) %zu, repaired a crossing %zu, crossed itself (the population keeps the fitted body) %zu; adjustment wall time per body median %.2f s, max %.2f s (%d threads); setup %.1f s; "
-                    "total %.0f s.\n\n",
+                    "no crossing) %zu, repaired a crossing %zu, crossed itself (the population keeps the fitted body) %zu; adjustment wall time per body median %.2f s, max %.2f s (%d threads); "
+                    "CPU time per body median %.2f s, max %.2f s, mean %.2f s; setup %.1f s; total %.0f s.\n\n",
                n_people, threads, out_path.c_str(), options.basis.eigenfunctions, options.max_iterations,
                options.adjuster.max_energy, options.tolerance_fraction, options.basis.contact_radius, options.target_weight, done, reached, repaired, crossed, seconds.empty() ? NAN : seconds[seconds.size() / 2],
-               seconds.empty() ? NAN : seconds.back(), threads, setup_seconds,
+               seconds.empty() ? NAN : seconds.back(), threads, median(cpu), cpu.empty() ? NAN : cpu.back(),
+               cpu.empty() ? NAN : cpu_sum / static_cast<double>(cpu.size()), setup_seconds,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   std::fprintf(out, "| item | ISO limit | within ISO before | after | MAE before | after | mean error after |\n|---|---:|---:|---:|---:|---:|---:|\n");
   std::size_t items_95_before = 0, items_95_after = 0;
@@ -185,8 +208,8 @@ int main(int argc, char** argv) {
                items_95_before, ids.size(), items_95_after, mean_before, mean_after);
   std::fclose(out);
   std::printf("adjusted %zu of %zu, reached %zu, crossed %zu; items >= 95%% within ISO: before %zu, after %zu of %zu; "
-              "mean share within ISO %.1f%% -> %.1f%%; median %.2f s; table in %s\n",
+              "mean share within ISO %.1f%% -> %.1f%%; median %.2f s (CPU %.2f s, max %.2f s); table in %s\n",
               done, people.size(), reached, crossed, items_95_before, items_95_after, ids.size(), mean_before, mean_after,
-              seconds.empty() ? NAN : seconds[seconds.size() / 2], out_path.c_str());
+              seconds.empty() ? NAN : seconds[seconds.size() / 2], median(cpu), cpu.empty() ? NAN : cpu.back(), out_path.c_str());
   return 0;
 }
