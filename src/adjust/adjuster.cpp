@@ -32,6 +32,13 @@ constexpr int kMaxRefreshes = 2;
 // goes back to the undamped least-energy step.
 constexpr double kFirstDamping = 0.1, kDampingGrowth = 10.0;
 constexpr int kMaxDampingLevels = 4;
+// A line-search trial is first measured on the items whose merit terms were the largest when
+// last measured (at most this many), one posture at a time, largest first, and refused without
+// the others as soon as those reach the merit to beat (each item's term is non-negative, so the
+// full measurement would refuse it too). Most trials of a stalled solve are refused by one or
+// two items that jump (docs/adjustment.md, "Cost"), so a refusal costs a few items and one or
+// two postures instead of the whole tape.
+constexpr int kProbeItems = 8;
 
 std::string fmt(double v) { return io::format_double(std::round(v * 100) / 100); }
 
@@ -244,8 +251,50 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     return m.allFinite();
   };
   auto merit = [&](const Eigen::VectorXd& m) { return ((m - target).cwiseQuotient(scale)).squaredNorm(); };
-  auto body_at = [&](const Eigen::VectorXd& c) {
-    MatrixX3d V = V0 + basis_->displacement(c);
+  // Each active item's merit term when it was last measured: which items a trial probes first.
+  Eigen::VectorXd last_terms = Eigen::VectorXd::Zero(na);
+  auto note_terms = [&](const Eigen::VectorXd& m) {
+    if (m.allFinite()) last_terms = (m - target).cwiseQuotient(scale).cwiseAbs2();
+  };
+  // True when the trial body Vt is refused on its probe items alone (kProbeItems): one of them
+  // cannot be taken, or their terms reach f0. The full measurement would refuse it as well.
+  auto refused_on_probe = [&](const MatrixX3d& Vt, double f0) {
+    if (na <= kProbeItems) return false;
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(na));
+    for (Eigen::Index a = 0; a < na; ++a) order[static_cast<std::size_t>(a)] = a;
+    std::partial_sort(order.begin(), order.begin() + kProbeItems, order.end(),
+                      [&](Eigen::Index x, Eigen::Index y) { return last_terms[x] > last_terms[y]; });
+    order.resize(kProbeItems);
+    std::vector<char> probed(order.size(), 0);
+    double partial = 0;
+    // The margin keeps the decision the full sum's whatever the order of the additions.
+    const double bar = f0 * (1 + 1e-12);
+    for (std::size_t first = 0; first < order.size(); ++first) {
+      if (probed[first]) continue;
+      const std::string& posture = items[static_cast<std::size_t>(active_items[static_cast<std::size_t>(order[first])])].posture;
+      std::vector<int> probe;
+      std::vector<Eigen::Index> at;
+      for (std::size_t k = first; k < order.size(); ++k) {
+        const int i = active_items[static_cast<std::size_t>(order[k])];
+        if (probed[k] || items[static_cast<std::size_t>(i)].posture != posture) continue;
+        probed[k] = 1;
+        probe.push_back(i);
+        at.push_back(order[k]);
+      }
+      const std::vector<ItemValue> r = measurer_->measure(Vt, probe);
+      for (std::size_t k = 0; k < at.size(); ++k) {
+        if (!std::isfinite(r[k].value)) return true;
+        last_terms[at[k]] = std::pow((r[k].value - target[at[k]]) / scale[at[k]], 2);
+        partial += last_terms[at[k]];
+      }
+      if (partial >= bar) return true;
+    }
+    return false;
+  };
+  // The body of coefficients c + t step from D(c) and D(step): the displacement is linear in the
+  // coefficients, so a line search forms D(step) once instead of D(c + t step) per trial.
+  auto body_at = [&](const MatrixX3d& Dc, double t, const MatrixX3d& Dstep) {
+    MatrixX3d V = V0 + Dc + t * Dstep;
     V.col(1).array() += V0.col(1).minCoeff() - V.col(1).minCoeff();
     return V;
   };
@@ -258,7 +307,9 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
 
   Eigen::VectorXd c = Eigen::VectorXd::Zero(n), m(na);
   for (Eigen::Index a = 0; a < na; ++a) m[a] = before_value[static_cast<std::size_t>(active[static_cast<std::size_t>(a)].item)];
+  note_terms(m);
   MatrixX3d V = V0;
+  MatrixX3d Dc = MatrixX3d::Zero(nv, 3);  // D(c)
   Eigen::MatrixXd G;  // J W^-1 J^T of the last step
   int refreshes = 0;
   Eigen::VectorXd energy_share;  // per active item, when the bound was hit
@@ -309,16 +360,24 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     // lowers the merit.
     const double f0 = merit(m);
     Eigen::VectorXd step = c_new - c, m_try;
+    const MatrixX3d Dstep = basis_->displacement(step);
     double t = 1.0;
     bool accepted = false;
     MatrixX3d V_try;
     Eigen::MatrixXd J_try;
     std::vector<char> exact_try;
     for (int h = 0; h <= kLineSearchHalvings; ++h, t *= 0.5) {
-      V_try = body_at(c + t * step);
+      V_try = body_at(Dc, t, Dstep);
+      ++out.trials;
+      if (refused_on_probe(V_try, f0)) {
+        ++out.trials_refused_on_probe;
+        continue;
+      }
       // Values only: a trial the merit refuses needs no gradients (a stalled solve tries up to
       // 25 of them before it stops).
-      if (measure_active(V_try, m_try, nullptr, nullptr) && merit(m_try) < f0) {
+      const bool measured = measure_active(V_try, m_try, nullptr, nullptr);
+      if (measured) note_terms(m_try);
+      if (measured && merit(m_try) < f0) {
         accepted = true;
         break;
       }
@@ -364,6 +423,7 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
       exact = exact_try;
     }
     c += dc;
+    Dc = basis_->displacement(c);
     m = m_try;
     V = std::move(V_try);
     out.iterations = it + 1;

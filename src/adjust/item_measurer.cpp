@@ -13,8 +13,10 @@ int ItemMeasurer::find(const std::string& id) const {
 
 TapeMeasurer::TapeMeasurer(std::shared_ptr<const measure::Tape> tape, Eigen::Index n_vertices)
     : tape_(std::move(tape)), n_vertices_(n_vertices) {
+  const auto& postures = tape_->item_mesh_postures();
   for (const auto& def : tape_->items()) {
     ItemInfo info;
+    info.posture = postures[items_.size()];
     info.id = def.id;
     info.unit = def.unit;
     info.iso_limit = measure::iso_limit_mm(def.iso_class);

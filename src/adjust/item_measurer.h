@@ -30,6 +30,9 @@ struct ItemInfo {
   std::string unit;         // "mm", "kg"
   double iso_limit = 0;     // ISO 20685 maximum allowable error in `unit`; 0 when none
   bool measurable = true;   // false for model inputs such as gender and age
+  // The posture the tape poses the body into for this item ("" = the body as given): items of
+  // one posture measured together share its posing, which the adjuster's probes use.
+  std::string posture;
 };
 
 struct ItemValue {
