@@ -55,7 +55,7 @@ struct Person {
   double cpu_seconds = 0;  // its CPU time (the thread's): what the load on a shared machine leaves alone
   int iterations = 0, crossings = 0;
   int differenced = 0, refreshes = 0;  // items without an analytic gradient; Jacobian refreshes
-  int trials = 0, refused_on_probe = 0;  // line-search trials; of them refused on their probe items
+  int trials = 0, refused_on_probe = 0;  // line-search trials; of them refused before every item was measured
   bool energy_bounded = false;         // the change hit the energy bound
   double repair_radius = 0;
   std::vector<double> target, before, after;
@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
         r.differenced = a.result.differenced_items;
         r.refreshes = a.result.jacobian_refreshes;
         r.trials = a.result.trials;
-        r.refused_on_probe = a.result.trials_refused_on_probe;
+        r.refused_on_probe = a.result.trials_refused_early;
         r.energy_bounded = a.result.energy_bounded;
         r.crossings = a.result.intersections_introduced;
         r.repair_radius = a.result.repair_radius;
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
         r.problem = e.what();
       }
       std::lock_guard<std::mutex> lock(mutex);
-      std::fprintf(stderr, "person %zu/%zu (%s): %s, %.2f s (%.2f s CPU), %d steps, %d trials (%d refused on probe), %d differenced, %d refreshes%s%s%s\n", p + 1,
+      std::fprintf(stderr, "person %zu/%zu (%s): %s, %.2f s (%.2f s CPU), %d steps, %d trials (%d refused early), %d differenced, %d refreshes%s%s%s\n", p + 1,
                    people.size(), s.male ? "man" : "woman", r.done ? (r.reached ? "reached" : "not reached") : "failed",
                    r.seconds, r.cpu_seconds, r.iterations, r.trials, r.refused_on_probe, r.differenced, r.refreshes, r.energy_bounded ? ", energy bounded" : "", r.problem.empty() ? "" : ": ", r.problem.c_str());
       results[p] = std::move(r);

@@ -32,12 +32,13 @@ constexpr int kMaxRefreshes = 2;
 // goes back to the undamped least-energy step.
 constexpr double kFirstDamping = 0.1, kDampingGrowth = 10.0;
 constexpr int kMaxDampingLevels = 4;
-// A line-search trial is first measured on the items whose merit terms were the largest when
-// last measured (at most this many), one posture at a time, largest first, and refused without
-// the others as soon as those reach the merit to beat (each item's term is non-negative, so the
-// full measurement would refuse it too). Most trials of a stalled solve are refused by one or
-// two items that jump (docs/adjustment.md, "Cost"), so a refusal costs a few items and one or
-// two postures instead of the whole tape.
+// A line-search trial is measured a few items at a time, each call one posture's items (their
+// posing shared), those with the largest merit terms when last measured first: the first
+// kProbeItems of them, then the others. It is refused as soon as the terms measured reach the
+// merit to beat (each item's term is non-negative, so the whole tape would refuse it too), and
+// a trial that is not refused has every item measured once, as one call would. Most trials of
+// a stalled solve are refused by one or two items that jump (docs/population-adjustment.md), so
+// a refusal costs a few items and one or two postures instead of the whole tape.
 constexpr int kProbeItems = 8;
 
 std::string fmt(double v) { return io::format_double(std::round(v * 100) / 100); }
@@ -256,40 +257,41 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
   auto note_terms = [&](const Eigen::VectorXd& m) {
     if (m.allFinite()) last_terms = (m - target).cwiseQuotient(scale).cwiseAbs2();
   };
-  // True when the trial body Vt is refused on its probe items alone (kProbeItems): one of them
-  // cannot be taken, or their terms reach f0. The full measurement would refuse it as well.
-  auto refused_on_probe = [&](const MatrixX3d& Vt, double f0) {
-    if (na <= kProbeItems) return false;
+  // The active items' values on the trial body Vt into m (kProbeItems); false when refused
+  // before every item was measured: one of them cannot be taken, or their terms reach f0.
+  auto measure_trial = [&](const MatrixX3d& Vt, double f0, Eigen::VectorXd& m) {
+    m.setConstant(na, kNaN);
     std::vector<Eigen::Index> order(static_cast<std::size_t>(na));
     for (Eigen::Index a = 0; a < na; ++a) order[static_cast<std::size_t>(a)] = a;
-    std::partial_sort(order.begin(), order.begin() + kProbeItems, order.end(),
-                      [&](Eigen::Index x, Eigen::Index y) { return last_terms[x] > last_terms[y]; });
-    order.resize(kProbeItems);
-    std::vector<char> probed(order.size(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](Eigen::Index x, Eigen::Index y) { return last_terms[x] > last_terms[y]; });
+    std::vector<char> measured(order.size(), 0);
     double partial = 0;
     // The margin keeps the decision the full sum's whatever the order of the additions.
     const double bar = f0 * (1 + 1e-12);
     for (std::size_t first = 0; first < order.size(); ++first) {
-      if (probed[first]) continue;
+      if (measured[first]) continue;
+      const std::size_t tier_end = first < static_cast<std::size_t>(kProbeItems) ? std::min<std::size_t>(kProbeItems, order.size()) : order.size();
       const std::string& posture = items[static_cast<std::size_t>(active_items[static_cast<std::size_t>(order[first])])].posture;
-      std::vector<int> probe;
+      std::vector<int> group;
       std::vector<Eigen::Index> at;
-      for (std::size_t k = first; k < order.size(); ++k) {
+      for (std::size_t k = first; k < tier_end; ++k) {
         const int i = active_items[static_cast<std::size_t>(order[k])];
-        if (probed[k] || items[static_cast<std::size_t>(i)].posture != posture) continue;
-        probed[k] = 1;
-        probe.push_back(i);
+        if (measured[k] || items[static_cast<std::size_t>(i)].posture != posture) continue;
+        measured[k] = 1;
+        group.push_back(i);
         at.push_back(order[k]);
       }
-      const std::vector<ItemValue> r = measurer_->measure(Vt, probe);
+      const std::vector<ItemValue> r = measurer_->measure(Vt, group);
       for (std::size_t k = 0; k < at.size(); ++k) {
-        if (!std::isfinite(r[k].value)) return true;
+        if (!std::isfinite(r[k].value)) return false;
+        m[at[k]] = r[k].value;
         last_terms[at[k]] = std::pow((r[k].value - target[at[k]]) / scale[at[k]], 2);
         partial += last_terms[at[k]];
       }
-      if (partial >= bar) return true;
+      if (partial >= bar) return false;
     }
-    return false;
+    return true;
   };
   // The body of coefficients c + t step from D(c) and D(step): the displacement is linear in the
   // coefficients, so a line search forms D(step) once instead of D(c + t step) per trial.
@@ -369,15 +371,13 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     for (int h = 0; h <= kLineSearchHalvings; ++h, t *= 0.5) {
       V_try = body_at(Dc, t, Dstep);
       ++out.trials;
-      if (refused_on_probe(V_try, f0)) {
-        ++out.trials_refused_on_probe;
-        continue;
-      }
       // Values only: a trial the merit refuses needs no gradients (a stalled solve tries up to
       // 25 of them before it stops).
-      const bool measured = measure_active(V_try, m_try, nullptr, nullptr);
-      if (measured) note_terms(m_try);
-      if (measured && merit(m_try) < f0) {
+      if (!measure_trial(V_try, f0, m_try)) {
+        ++out.trials_refused_early;
+        continue;
+      }
+      if (merit(m_try) < f0) {
         accepted = true;
         break;
       }

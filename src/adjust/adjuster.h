@@ -101,7 +101,7 @@ struct AdjustResult {
                                    // finite differences (of the items without analytic gradients)
   int differenced_items = 0;       // active items without an analytic gradient on the input body
   int trials = 0;                  // line-search trials (bodies measured to decide a step)
-  int trials_refused_on_probe = 0; // of them, refused on their few probe items alone
+  int trials_refused_early = 0;    // of them, refused before the tape had taken every item
   double energy = 0;               // c^T W c of the change
   bool energy_bounded = false;     // the change hit max_energy (the targets need more)
   double max_displacement = 0;     // mm, largest vertex move
