@@ -13,7 +13,8 @@
 # MANIKIN_SANITIZERS=0 leaves out 2 and 4 and runs the whole suite in the Release tree instead
 # (a quicker local check). The default, 1, is what CI runs: the first such CI run took 2,735 s
 # of its 2,700 s (45 minutes); the fuzzers' 30 s and the ASan tree's instrumented units took
-# about 260 s off since (docs/testing.md).
+# about 260 s off since, and the whole uncached run took 2,286 s on the 2-core development
+# machine after them (docs/testing.md).
 # docs/testing.md lists the stages, what each leaves out and why, and their times.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
