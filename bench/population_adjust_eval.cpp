@@ -20,8 +20,7 @@
 #include <thread>
 #include <vector>
 
-#include <time.h>
-
+#include "core/cpu_clock.h"
 #include "core/error.h"
 #include "fit/body_fitter.h"
 #include "io/ansur_table.h"
@@ -36,12 +35,6 @@
 using namespace mnk;
 
 namespace {
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;

@@ -17,7 +17,6 @@
 //
 // usage: scan_fit_eval [--count N] [--no-prior] [--no-fine] [--rough off|on|both] [--items]
 //                      [--graph-vertices N] [--graph-quality Q] [--scenario NAME] [--points N] [--components K] [--samples N] [--dump DIR]
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cpu_clock.h"
 #include "body/protocol_tape.h"
 #include "body/template.h"
 #include "skeleton/body_rig.h"
@@ -47,12 +47,6 @@
 using namespace mnk;
 
 namespace {
-
-double thread_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
@@ -93,7 +87,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string shared = test::shared_dir();
-  const double tl0 = thread_seconds();
+  const double tl0 = thread_cpu_seconds();
   scan::ScanFitOptions opt;
   opt.shape_prior = prior;
   if (no_fine) opt.fine.stages.clear();
@@ -116,7 +110,7 @@ int main(int argc, char** argv) {
   }
   if (const char* k = std::getenv("MNK_ROUGH_K")) opt.rough_fit.neighbours = std::atoi(k);
   const scan::ScanFitter first(shared, opt);
-  std::printf("fitter ready in %.1f s CPU (template%s%s)\n", thread_seconds() - tl0,
+  std::printf("fitter ready in %.1f s CPU (template%s%s)\n", thread_cpu_seconds() - tl0,
               prior ? " + MakeHuman targets + shape space" : "", opt.rough ? " + deformation graph" : "");
   // The variants compared on the same scans, interleaved: without and with the rough stage.
   struct Variant {
@@ -128,12 +122,12 @@ int main(int argc, char** argv) {
   if (rough == "both") {
     scan::ScanFitOptions o2 = opt;
     o2.rough = true;
-    const double g0 = thread_seconds();
+    const double g0 = thread_cpu_seconds();
     second = std::make_unique<scan::ScanFitter>(first.template_body(), first.shared_shape_space(), o2);
     const auto& g = *second->graph();
     std::printf("deformation graph in %.1f s CPU: %zu surface nodes (%d faces), %lld nodes, %zu edges, %d tets, "
                 "mean edge %.1f mm\n",
-                thread_seconds() - g0, g.surface_source.size(), g.surface_faces, static_cast<long long>(g.nodes.rows()),
+                thread_cpu_seconds() - g0, g.surface_source.size(), g.surface_faces, static_cast<long long>(g.nodes.rows()),
                 g.edges.size(), g.tets, g.mean_edge);
     variants.push_back({"rough", second.get()});
   }
@@ -206,9 +200,9 @@ int main(int argc, char** argv) {
       const scan::VirtualScan v = scan::make_virtual_scan(truths[static_cast<std::size_t>(k)], t, vo);
       for (std::size_t vi = 0; vi < variants.size(); ++vi) {
         Acc& a = acc[vi];
-        const double c0 = thread_seconds();
+        const double c0 = thread_cpu_seconds();
         const scan::ScanFit fit = variants[vi].fitter->fit(v.scan);
-        a.seconds.push_back(thread_seconds() - c0);
+        a.seconds.push_back(thread_cpu_seconds() - c0);
         a.rough_seconds.push_back(fit.stage_seconds[2]);
         if (!fit.ok) ++a.failed;
         double sum = 0;

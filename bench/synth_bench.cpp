@@ -1,13 +1,16 @@
 // Latency of a body from measurements on a model file (MANIKIN_MODEL, default the committed
 // models/default.mnk), one thread: the thesis pipeline with IIC blend and refinement, against
 // the in-run baseline of the linear vertex blend of the same local space. The three requests
-// cycle, so from the fourth body on the members' IIC encodings come from the synthesizer's
-// cache; SynthesizeIicUncached encodes them for every body. Also the cost of
+// cycle after one warm-up body each, so the members' IIC encodings come from the synthesizer's
+// cache; SynthesizeIicUncached encodes them for every body. The counters split each body's CPU
+// time by stage (check and local space, completion, weights, blend and decode, refinement,
+// report). Also the cost of
 // opening the model (all checksums, shape-model load) and the resident memory after it.
 //
 //   build/bench/synth_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -56,12 +59,30 @@ synth::Request request(int k, synth::Blend blend) {
 void synthesize(benchmark::State& state, synth::Blend blend,
                 std::size_t cached_encodings = synth::Synthesizer::kDefaultCachedEncodings) {
   synth::Synthesizer s(shared_model(), cached_encodings);
+  // One body per request before the clock starts: the timed bodies are those of a running
+  // session, whose synthesizer has built its lazy parts (and, with the cache, holds the members'
+  // encodings). A fresh process's first body is bench/model_open_bench's figure.
+  for (int k = 0; k < 3; ++k) s.synthesize(request(k, blend));
+  const std::size_t hits_before = s.encoding_cache_hits();
+  synth::StageSeconds sum;
   int k = 0;
   for (auto _ : state) {
     const synth::Result r = s.synthesize(request(k++, blend));
     benchmark::DoNotOptimize(r.V.data());
+    const synth::StageSeconds& t = r.stage_cpu;
+    sum.check += t.check, sum.local_space += t.local_space, sum.completion += t.completion;
+    sum.weights += t.weights, sum.blend_and_decode += t.blend_and_decode, sum.refine += t.refine;
+    sum.report += t.report;
   }
-  state.counters["encodings_cached"] = static_cast<double>(s.encoding_cache_hits());
+  state.counters["encodings_cached"] = static_cast<double>(s.encoding_cache_hits() - hits_before);
+  // The per-stage split, CPU ms per body (the synthesizer's own clock, stage by stage).
+  const double per_body_ms = 1e3 / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+  state.counters["check_ms"] = (sum.check + sum.local_space) * per_body_ms;
+  state.counters["complete_ms"] = sum.completion * per_body_ms;
+  state.counters["weights_ms"] = sum.weights * per_body_ms;
+  state.counters["blend_decode_ms"] = sum.blend_and_decode * per_body_ms;
+  state.counters["refine_ms"] = sum.refine * per_body_ms;
+  state.counters["report_ms"] = sum.report * per_body_ms;
 }
 
 void BM_SynthesizeIic(benchmark::State& state) { synthesize(state, synth::Blend::Iic); }

@@ -22,6 +22,23 @@ MatrixX3d SampleBasis::body(Eigen::Index j) const {
   return decode(coefficients.matrix().row(j).transpose());
 }
 
+MatrixX3d SampleBasis::blend(const std::vector<Eigen::Index>& samples, const std::vector<double>& weights) const {
+  if (samples.size() != weights.size())
+    throw InvalidInputError("a blend needs one weight per sample (" + std::to_string(samples.size()) + " samples, " +
+                            std::to_string(weights.size()) + " weights)");
+  Eigen::VectorXd code = Eigen::VectorXd::Zero(rank());
+  double weight_sum = 0;
+  for (std::size_t j = 0; j < samples.size(); ++j) {
+    const Eigen::Index s = samples[j];
+    if (s < 0 || s >= sample_count()) throw InvalidInputError("sample " + std::to_string(s) + " does not exist");
+    code += weights[j] * coefficients.matrix().row(s).transpose().cast<double>();
+    weight_sum += weights[j];
+  }
+  const Eigen::VectorXf c = code.cast<float>();
+  const Eigen::VectorXd flat = weight_sum * mean + (basis.matrix().transpose() * c).cast<double>();
+  return Eigen::Map<const MatrixX3d>(flat.data(), vertex_count(), 3);
+}
+
 namespace {
 
 // Largest and RMS vertex distance between the samples and their code of rank r.

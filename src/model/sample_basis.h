@@ -35,6 +35,11 @@ struct SampleBasis {
   MatrixX3d body(Eigen::Index j) const;
   // Positions of the code c (length r).
   MatrixX3d decode(const Eigen::Ref<const Eigen::VectorXf>& c) const;
+  // The linear blend sum_j weights[j] * body(samples[j]), formed in code space: the weighted
+  // codes are summed first, so the basis is read once rather than once per sample (it is the
+  // largest array of a model, tens of MB). InvalidInputError for a sample out of range or
+  // mismatched lengths.
+  MatrixX3d blend(const std::vector<Eigen::Index>& samples, const std::vector<double>& weights) const;
 };
 
 // samples: N by 3 #V positions (row j = body j flattened like `mean`). The rank is the

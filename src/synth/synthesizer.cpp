@@ -6,6 +6,7 @@
 #include <limits>
 #include <set>
 
+#include "core/cpu_clock.h"
 #include "core/error.h"
 #include "iic/blend.h"
 #include "iic/encode.h"
@@ -43,6 +44,7 @@ Synthesizer::Synthesizer(std::shared_ptr<const model::ShapeModel> model, std::si
     for (const auto& id : m.size_items) p.tolerance.push_back(item_tolerance(m, id));
     plans_.push_back(std::move(p));
   }
+  refine_directions_.resize(m.genders.size());
 }
 
 const Synthesizer::ItemPlan& Synthesizer::plan(const model::GenderModel& gm) const {
@@ -51,7 +53,7 @@ const Synthesizer::ItemPlan& Synthesizer::plan(const model::GenderModel& gm) con
 
 Synthesizer::~Synthesizer() = default;
 
-std::shared_ptr<const iic::Coordinates> Synthesizer::encoding(Eigen::Index sample, const MatrixX3d& V) {
+std::shared_ptr<const iic::Coordinates> Synthesizer::encoding(Eigen::Index sample) {
   for (std::size_t i = 0; i < encodings_.size(); ++i)
     if (encodings_[i].sample == sample) {
       // Most recently used last; the list is a couple of dozen entries, so rotating is cheap.
@@ -60,7 +62,8 @@ std::shared_ptr<const iic::Coordinates> Synthesizer::encoding(Eigen::Index sampl
       ++encoding_hits_;
       return encodings_.back().coords;
     }
-  auto coords = std::make_shared<const iic::Coordinates>(iic::encode(topology_->topology(), V));
+  // Only a miss needs the sample's positions: decoding them reads the whole basis.
+  auto coords = std::make_shared<const iic::Coordinates>(iic::encode(topology_->topology(), model_->samples.body(sample)));
   if (cached_encodings_ == 0) return coords;
   // Callers hold shared pointers, so dropping an entry never frees an encoding in use.
   if (encodings_.size() >= cached_encodings_) encodings_.erase(encodings_.begin());
@@ -127,23 +130,22 @@ int Synthesizer::choose_local_space(const model::GenderModel& gm, const Checked&
 MatrixX3d Synthesizer::blend_and_decode(const model::GenderModel& gm, const std::vector<int>& members,
                                         const Eigen::VectorXd& weights, Blend blend) {
   // Members of zero weight (the simplex projection leaves several) take no part.
-  std::vector<std::shared_ptr<const iic::Coordinates>> coords;
-  coords.reserve(members.size());
+  std::vector<Eigen::Index> samples;
   std::vector<double> w;
-  MatrixX3d linear = MatrixX3d::Zero(model_->samples.vertex_count(), 3);
   for (std::size_t j = 0; j < members.size(); ++j) {
     const double wj = weights[static_cast<Eigen::Index>(j)];
     if (wj == 0.0) continue;
-    const auto sample = gm.samples[static_cast<std::size_t>(members[j])];
-    const MatrixX3d V = model_->samples.body(sample);
-    linear += wj * V;
+    samples.push_back(gm.samples[static_cast<std::size_t>(members[j])]);
     w.push_back(wj);
-    if (blend == Blend::Iic) coords.push_back(encoding(sample, V));
   }
+  MatrixX3d linear = model_->samples.blend(samples, w);
   if (blend == Blend::Linear) {
     linear.col(1).array() -= linear.col(1).minCoeff();
     return linear;
   }
+  std::vector<std::shared_ptr<const iic::Coordinates>> coords;
+  coords.reserve(samples.size());
+  for (const Eigen::Index sample : samples) coords.push_back(encoding(sample));
   std::vector<const iic::Coordinates*> ptrs;
   for (const auto& c : coords) ptrs.push_back(c.get());
   const iic::Coordinates blended = iic::blend(ptrs, w);
@@ -264,8 +266,15 @@ double refine_step_bound(const model::GenderModel& gm, const Eigen::VectorXd& Y,
 
 }  // namespace
 
+const Eigen::MatrixXf& Synthesizer::refine_directions(const model::GenderModel& gm) {
+  Eigen::MatrixXf& D = refine_directions_[static_cast<std::size_t>(&gm - model_->genders.data())];
+  // basis^T (L J^T): 3 #V by q, 1/16 of the basis' size at q = 25 items.
+  if (D.size() == 0) D = model_->samples.basis.matrix().transpose() * gm.refine.LJt.cast<float>();
+  return D;
+}
+
 int Synthesizer::refine(const model::GenderModel& gm, const Checked& in, const Eigen::VectorXd& sizes,
-                        const Request& request, MatrixX3d& V) const {
+                        const Request& request, MatrixX3d& V) {
   const model::ShapeModel& m = *model_;
   const ItemPlan& p = plan(gm);
   std::vector<bool> given(m.size_items.size(), false);
@@ -299,9 +308,8 @@ int Synthesizer::refine(const model::GenderModel& gm, const Checked& in, const E
     if (!(t > 1e-3)) break;  // the change has reached its bound
     Y += t * step;
     // Apply: the code change L J^T (t step) mapped to vertices by the sample basis.
-    const Eigen::VectorXf delta = (gm.refine.LJt * (t * step)).cast<float>();
     before_step = V;
-    const Eigen::VectorXf change = model_->samples.basis.matrix().transpose() * delta;  // 3 #V: x0 y0 z0 x1 ...
+    const Eigen::VectorXf change = refine_directions(gm) * (t * step).cast<float>();  // 3 #V: x0 y0 z0 x1 ...
     V += Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(change.data(), V.rows(), 3)
              .cast<double>();
     V.col(1).array() -= V.col(1).minCoeff();
@@ -334,29 +342,46 @@ std::vector<ItemOutcome> Synthesizer::report(const model::GenderModel& gm, const
 }
 
 Result Synthesizer::synthesize(const Request& request) {
+  Result out;
+  StageSeconds& cpu = out.stage_cpu;
+  double clock = thread_cpu_seconds();
+  auto lap = [&clock](double& stage) {
+    const double now = thread_cpu_seconds();
+    stage = now - clock;
+    clock = now;
+  };
   const model::GenderModel& gm = model_->gender(request.gender);
   const Checked in = check(request);
-  Result out;
   out.gender = request.gender;
+  lap(cpu.check);
   out.local_space = choose_local_space(gm, in);
+  lap(cpu.local_space);
   out.sizes = complete(gm, in, out.local_space, request.completion);
+  lap(cpu.completion);
   LocalWeights lw = local_weights(gm, out.local_space, out.sizes);
   out.parameter = std::move(lw.parameter);
   out.samples = std::move(lw.samples);
   out.weights = std::move(lw.weights);
   out.weights_projected = lw.projected;
+  lap(cpu.weights);
   out.V = blend_and_decode(gm, out.samples, out.weights, request.blend);
+  lap(cpu.blend_and_decode);
   out.refine_iterations = refine(gm, in, out.sizes, request, out.V);
+  lap(cpu.refine);
   out.items = report(gm, in, out.sizes, out.V);
+  lap(cpu.report);
   return out;
 }
 
 MatrixX3d Synthesizer::linear_blend(const Result& result) const {
   const model::GenderModel& gm = model_->gender(result.gender);
-  MatrixX3d V = MatrixX3d::Zero(model_->samples.vertex_count(), 3);
-  for (std::size_t j = 0; j < result.samples.size(); ++j)
-    V += result.weights[static_cast<Eigen::Index>(j)] *
-         model_->samples.body(gm.samples[static_cast<std::size_t>(result.samples[j])]);
+  std::vector<Eigen::Index> samples;
+  std::vector<double> w;
+  for (std::size_t j = 0; j < result.samples.size(); ++j) {
+    samples.push_back(gm.samples[static_cast<std::size_t>(result.samples[j])]);
+    w.push_back(result.weights[static_cast<Eigen::Index>(j)]);
+  }
+  MatrixX3d V = model_->samples.blend(samples, w);
   V.col(1).array() -= V.col(1).minCoeff();
   return V;
 }

@@ -56,6 +56,13 @@ struct ItemOutcome {
   std::string message;
 };
 
+// CPU seconds of the calling thread spent in each stage of synthesize() (Synthesizer's stages
+// 1-7 below), so that a slow body shows where its time went.
+struct StageSeconds {
+  double check = 0, local_space = 0, completion = 0, weights = 0, blend_and_decode = 0, refine = 0, report = 0;
+  double total() const { return check + local_space + completion + weights + blend_and_decode + refine + report; }
+};
+
 struct Result {
   model::Gender gender = model::Gender::Female;
   MatrixX3d V;                          // #V by 3, mm, Y up, floor at y = 0, facing +Z
@@ -67,6 +74,7 @@ struct Result {
   Eigen::VectorXd parameter;            // shape parameter s
   Eigen::VectorXd sizes;                // completed body sizes (model size item order)
   int refine_iterations = 0;
+  StageSeconds stage_cpu;
 };
 
 class Synthesizer {
@@ -124,7 +132,7 @@ class Synthesizer {
   // 6. The adjustment of the body onto the sizes (the refinement of the sample code, see
   // synthesizer.cpp); returns the steps taken.
   int refine(const model::GenderModel& gm, const Checked& in, const Eigen::VectorXd& sizes, const Request& request,
-             MatrixX3d& V) const;
+             MatrixX3d& V);
   // 7. Every item of the model measured on V, beside what was asked and aimed at.
   std::vector<ItemOutcome> report(const model::GenderModel& gm, const Checked& in, const Eigen::VectorXd& sizes,
                                   const MatrixX3d& V) const;
@@ -137,9 +145,13 @@ class Synthesizer {
     std::vector<double> tolerance;  // per size item
   };
   const ItemPlan& plan(const model::GenderModel& gm) const;
-  // The IIC encoding of sample body V (index `sample` into the model's samples), from the
-  // cache or encoded now and cached, the least recently used one making room.
-  std::shared_ptr<const iic::Coordinates> encoding(Eigen::Index sample, const MatrixX3d& V);
+  // The vertex change of a unit item-space step of the refinement, basis^T L J^T (3 #V by q,
+  // x0 y0 z0 x1 ...), built on the gender's first refinement: a step then reads this matrix
+  // instead of the whole sample basis (measured: docs/synthesis.md).
+  const Eigen::MatrixXf& refine_directions(const model::GenderModel& gm);
+  // The IIC encoding of sample `sample` (index into the model's samples), from the cache or
+  // encoded now and cached, the least recently used one making room.
+  std::shared_ptr<const iic::Coordinates> encoding(Eigen::Index sample);
 
   struct CachedEncoding {
     Eigen::Index sample;
@@ -151,6 +163,7 @@ class Synthesizer {
   std::vector<CachedEncoding> encodings_;  // least recently used first
   std::size_t encoding_hits_ = 0;
   std::vector<ItemPlan> plans_;  // by model::Gender
+  std::vector<Eigen::MatrixXf> refine_directions_;  // by model::Gender; empty until first used
   std::shared_ptr<const iic::IicTopology> topology_;
   iic::Decoder decoder_;
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 #include "core/error.h"
 #include "support/test_data.h"
@@ -65,6 +66,22 @@ TEST(SampleBasis, MaxRankCapsAndReportsTheErrorReached) {
   const SampleBasis b = build_sample_basis(family(40), {1e-6, 3});
   EXPECT_EQ(b.rank(), 3);
   EXPECT_GT(b.max_error_mm, 1e-6);
+}
+
+// The blend is formed in code space (one pass over the basis); it must be the weighted sum of
+// the decoded bodies, including weights that do not sum to one.
+TEST(SampleBasis, BlendIsTheWeightedSumOfTheBodies) {
+  const SampleBasis b = build_sample_basis(family(20), {0.01, 50, false});
+  const std::vector<Eigen::Index> samples = {3, 11, 19};
+  for (const std::vector<double>& w : {std::vector<double>{0.2, 0.5, 0.3}, std::vector<double>{1.5, -0.25, 0.75}}) {
+    MatrixX3d expected = MatrixX3d::Zero(b.vertex_count(), 3);
+    for (std::size_t j = 0; j < samples.size(); ++j) expected += w[j] * b.body(samples[j]);
+    EXPECT_LT((b.blend(samples, w) - expected).cwiseAbs().maxCoeff(), 1e-3);
+  }
+  EXPECT_LT((b.blend({7}, {1.0}) - b.body(7)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_THROW(b.blend({3, 11}, {1.0}), InvalidInputError);
+  EXPECT_THROW(b.blend({20}, {1.0}), InvalidInputError);
+  EXPECT_THROW(b.blend({-1}, {1.0}), InvalidInputError);
 }
 
 TEST(SampleBasis, RejectsBadInput) {

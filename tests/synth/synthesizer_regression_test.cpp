@@ -1,8 +1,13 @@
-// The staged synthesizer gives the bodies the one-function synthesizer gave (issue 15 item 5:
-// bit-identical or within 1e-9 mm): four requests covering both completions, both blends and
-// the refinement on the committed default model, each body summarized by random projections of
-// its coordinates recorded from the code before the split (17 significant digits). A change of
-// any coordinate beyond ~1e-9 mm moves a projection beyond its tolerance.
+// The staged synthesizer gives the bodies the one-function synthesizer gave (issue 15 item 5):
+// four requests covering both completions, both blends and the refinement on the committed
+// default model, each body summarized by random projections of its coordinates recorded from
+// the code before the split (17 significant digits). The split itself was bit-identical (1e-9 mm).
+// Since issue 20 the refinement maps its steps to vertices through a precomputed float product
+// basis^T L J^T instead of the basis times each step's code change (float rounding in another
+// order), and the linear blend is formed in code space. Both change a coordinate by float
+// rounding only: about 1e-6 of the refinement's change (tens of mm), while the samples
+// themselves are float32 (6e-5 mm at 1 m). So a projection may move by at most 2e-5 mm per unit
+// weight; a real change of the pipeline moves it by orders of magnitude more.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,6 +74,8 @@ const double kRecorded[4][kProjections] = {
     {-104861.84096988062, -138968.05989816244, 31752.965054494955, -16849.951089929345},
 };
 
+constexpr double kFloatRounding = 2e-5;  // mm per coordinate, see the top of the file
+
 TEST(SynthesizerRegression, BodiesMatchTheOneFunctionSynthesizer) {
   synth::Synthesizer s(default_model());
   const auto reqs = requests();
@@ -77,7 +84,7 @@ TEST(SynthesizerRegression, BodiesMatchTheOneFunctionSynthesizer) {
     double scale = 0;
     const auto p = fingerprint(res.V, scale);
     for (int k = 0; k < kProjections; ++k)
-      EXPECT_NEAR(p[static_cast<std::size_t>(k)], kRecorded[r][k], 1e-9 * scale) << "request " << r << " projection " << k;
+      EXPECT_NEAR(p[static_cast<std::size_t>(k)], kRecorded[r][k], kFloatRounding * scale) << "request " << r << " projection " << k;
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/cpu_clock.h"
 #include "core/error.h"
 #include "model/model_file.h"
 #include "model/model_store.h"
@@ -151,6 +152,21 @@ TEST(SynthesizerStages, RefinementMovesRequestedItemsTowardTheirValues) {
   const double after = gm.tape->measure(V, {hip}).results[0].value;
   EXPECT_LT(std::abs(after - 1010), std::abs(before - 1010));
   EXPECT_NEAR(V.col(1).minCoeff(), 0.0, 1e-9);
+}
+
+// synthesize() times its stages on the thread's CPU clock; the split must account for the call.
+TEST(SynthesizerStages, StageTimesSplitTheCallsCpuTime) {
+  Synthesizer s(default_model());
+  const double before = thread_cpu_seconds();
+  const synth::Result r = s.synthesize(woman());
+  const double spent = thread_cpu_seconds() - before;
+  const synth::StageSeconds& t = r.stage_cpu;
+  for (double stage : {t.check, t.local_space, t.completion, t.weights, t.blend_and_decode, t.refine, t.report})
+    EXPECT_GE(stage, 0.0);
+  EXPECT_GT(t.blend_and_decode, 0.0);  // an IIC decode takes milliseconds
+  EXPECT_GT(t.report, 0.0);            // so does measuring every item
+  EXPECT_LE(t.total(), spent + 1e-6);
+  EXPECT_GT(t.total(), 0.9 * spent);   // nothing of substance happens outside the stages
 }
 
 TEST(SynthesizerStages, ReportHasEveryItemWithWhatWasAskedAndMeasured) {

@@ -1,0 +1,15 @@
+// CPU time of the calling thread, for per-stage timings that a loaded machine does not inflate
+// the way wall time is (the other core's work does not count).
+#pragma once
+
+#include <ctime>
+
+namespace mnk {
+
+inline double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace mnk
