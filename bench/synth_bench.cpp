@@ -65,10 +65,11 @@ void synthesize(benchmark::State& state, synth::Blend blend,
   for (int k = 0; k < 3; ++k) s.synthesize(request(k, blend));
   const std::size_t hits_before = s.encoding_cache_hits();
   synth::StageSeconds sum;
-  int k = 0;
+  int k = 0, refine_steps = 0;
   for (auto _ : state) {
     const synth::Result r = s.synthesize(request(k++, blend));
     benchmark::DoNotOptimize(r.V.data());
+    refine_steps += r.refine_iterations;
     const synth::StageSeconds& t = r.stage_cpu;
     sum.check += t.check, sum.local_space += t.local_space, sum.completion += t.completion;
     sum.weights += t.weights, sum.blend_and_decode += t.blend_and_decode, sum.refine += t.refine;
@@ -83,6 +84,7 @@ void synthesize(benchmark::State& state, synth::Blend blend,
   state.counters["blend_decode_ms"] = sum.blend_and_decode * per_body_ms;
   state.counters["refine_ms"] = sum.refine * per_body_ms;
   state.counters["report_ms"] = sum.report * per_body_ms;
+  state.counters["refine_steps"] = refine_steps * per_body_ms / 1e3;
 }
 
 void BM_SynthesizeIic(benchmark::State& state) { synthesize(state, synth::Blend::Iic); }

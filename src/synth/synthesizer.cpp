@@ -274,7 +274,8 @@ const Eigen::MatrixXf& Synthesizer::refine_directions(const model::GenderModel& 
 }
 
 int Synthesizer::refine(const model::GenderModel& gm, const Checked& in, const Eigen::VectorXd& sizes,
-                        const Request& request, MatrixX3d& V) {
+                        const Request& request, MatrixX3d& V, measure::MeasureResult* final_reading) {
+  if (final_reading) *final_reading = measure::MeasureResult{};
   const model::ShapeModel& m = *model_;
   const ItemPlan& p = plan(gm);
   std::vector<bool> given(m.size_items.size(), false);
@@ -286,7 +287,11 @@ int Synthesizer::refine(const model::GenderModel& gm, const Checked& in, const E
   MatrixX3d before_step;
   int steps = 0;
   for (int it = 0; it < request.refine_iterations; ++it) {
-    const measure::MeasureResult mr = gm.tape->measure(V, p.tape_items);
+    measure::MeasureResult mr = gm.tape->measure(V, p.tape_items);
+    // Every exit below but the undone step leaves V as just measured: the report reuses the reading.
+    auto keep_reading = [&] {
+      if (final_reading) *final_reading = std::move(mr);
+    };
     bool lost = false;
     for (std::size_t q = 0; q < p.tape_items.size(); ++q)
       if (given[q + 1] && mr.results[q].status != measure::ItemStatus::Ok) lost = true;
@@ -294,18 +299,25 @@ int Synthesizer::refine(const model::GenderModel& gm, const Checked& in, const E
       if (it > 0) {
         V = before_step;
         steps = it - 1;
+      } else {
+        keep_reading();
       }
       break;  // the final measurement reports what the tape cannot take
     }
     const RefineTargets targets = refine_targets(mr, given, p.tolerance, sizes, cond_sd, request.refine_tolerance);
-    if (targets.done && it > 0) break;
-    if (targets.active.empty()) break;
+    if ((targets.done && it > 0) || targets.active.empty()) {
+      keep_reading();
+      break;
+    }
     // The requested items come first: when the full step would leave the bound, the step
     // serves the requested items alone, and is shortened to the bound if even that leaves it.
     Eigen::VectorXd step = refine_step(gm, targets, given, q_all, false);
     if (length(Y + step) > kMaxChange) step = refine_step(gm, targets, given, q_all, true);
     const double t = refine_step_bound(gm, Y, step);
-    if (!(t > 1e-3)) break;  // the change has reached its bound
+    if (!(t > 1e-3)) {  // the change has reached its bound
+      keep_reading();
+      break;
+    }
     Y += t * step;
     // Apply: the code change L J^T (t step) mapped to vertices by the sample basis.
     before_step = V;
@@ -319,9 +331,22 @@ int Synthesizer::refine(const model::GenderModel& gm, const Checked& in, const E
 }
 
 std::vector<ItemOutcome> Synthesizer::report(const model::GenderModel& gm, const Checked& in,
-                                             const Eigen::VectorXd& sizes, const MatrixX3d& V) const {
+                                             const Eigen::VectorXd& sizes, const MatrixX3d& V,
+                                             const measure::MeasureResult* known) const {
   const model::ShapeModel& m = *model_;
-  const measure::MeasureResult all = gm.tape->measure(V);
+  // Measure what `known` lacks; an item's value depends on V alone, so reused values are the
+  // ones a new measurement would give.
+  std::vector<const measure::ItemResult*> result_of(m.items.size(), nullptr);
+  if (known)
+    for (std::size_t j = 0; j < known->items.size(); ++j) {
+      const auto t = static_cast<std::size_t>(known->items[j]);
+      if (t < result_of.size()) result_of[t] = &known->results[j];
+    }
+  std::vector<int> missing;
+  for (std::size_t t = 0; t < m.items.size(); ++t)
+    if (!result_of[t]) missing.push_back(static_cast<int>(t));
+  const measure::MeasureResult measured = missing.empty() ? measure::MeasureResult{} : gm.tape->measure(V, missing);
+  for (std::size_t j = 0; j < missing.size(); ++j) result_of[static_cast<std::size_t>(missing[j])] = &measured.results[j];
   std::vector<ItemOutcome> out;
   for (std::size_t t = 0; t < m.items.size(); ++t) {
     ItemOutcome o;
@@ -332,7 +357,7 @@ std::vector<ItemOutcome> Synthesizer::report(const model::GenderModel& gm, const
     if (k >= 0) o.target = sizes[k];
     for (std::size_t j = 0; j < in.given.size(); ++j)
       if (in.given[j] == k) o.requested = true, o.requested_value = in.values[static_cast<Eigen::Index>(j)];
-    const auto& res = all.results[t];
+    const auto& res = *result_of[t];
     o.achieved = res.value;
     o.status = res.status;
     o.message = res.message;
@@ -366,9 +391,10 @@ Result Synthesizer::synthesize(const Request& request) {
   lap(cpu.weights);
   out.V = blend_and_decode(gm, out.samples, out.weights, request.blend);
   lap(cpu.blend_and_decode);
-  out.refine_iterations = refine(gm, in, out.sizes, request, out.V);
+  measure::MeasureResult reading;
+  out.refine_iterations = refine(gm, in, out.sizes, request, out.V, &reading);
   lap(cpu.refine);
-  out.items = report(gm, in, out.sizes, out.V);
+  out.items = report(gm, in, out.sizes, out.V, &reading);
   lap(cpu.report);
   return out;
 }

@@ -130,12 +130,16 @@ class Synthesizer {
   MatrixX3d blend_and_decode(const model::GenderModel& gm, const std::vector<int>& members,
                              const Eigen::VectorXd& weights, Blend blend);
   // 6. The adjustment of the body onto the sizes (the refinement of the sample code, see
-  // synthesizer.cpp); returns the steps taken.
+  // synthesizer.cpp); returns the steps taken. `final_reading` (optional) receives the tape's
+  // reading of the returned V over the size items when the refinement's last measurement was
+  // of that V, and an empty result otherwise (when a step was taken or undone after it).
   int refine(const model::GenderModel& gm, const Checked& in, const Eigen::VectorXd& sizes, const Request& request,
-             MatrixX3d& V);
-  // 7. Every item of the model measured on V, beside what was asked and aimed at.
+             MatrixX3d& V, measure::MeasureResult* final_reading = nullptr);
+  // 7. Every item of the model measured on V, beside what was asked and aimed at. Items that
+  // `known` (optional: a reading of this same V, such as refine()'s final one) holds are taken
+  // from it rather than measured again.
   std::vector<ItemOutcome> report(const model::GenderModel& gm, const Checked& in, const Eigen::VectorXd& sizes,
-                                  const MatrixX3d& V) const;
+                                  const MatrixX3d& V, const measure::MeasureResult* known = nullptr) const;
 
  private:
   // Per gender, built once: the tape item of each size item k >= 1 (age, k = 0, has none) and

@@ -154,6 +154,44 @@ TEST(SynthesizerStages, RefinementMovesRequestedItemsTowardTheirValues) {
   EXPECT_NEAR(V.col(1).minCoeff(), 0.0, 1e-9);
 }
 
+// The refinement's final reading is a reading of the body it returns, and a report that reuses
+// it is the report that measures everything again.
+TEST(SynthesizerStages, ReportReusesTheRefinementsFinalReading) {
+  Synthesizer s(default_model());
+  const auto& m = *default_model();
+  const auto& gm = m.gender(model::Gender::Female);
+  int reused = 0;
+  for (synth::Request req : {woman(), synth::Request{}}) {
+    for (int iterations : {0, 1, 3}) {
+      req.refine_iterations = iterations;
+      const auto in = s.check(req);
+      const int local = s.choose_local_space(gm, in);
+      const Eigen::VectorXd sizes = s.complete(gm, in, local, req.completion);
+      const auto lw = s.local_weights(gm, local, sizes);
+      MatrixX3d V = s.blend_and_decode(gm, lw.samples, lw.weights, req.blend);
+      measure::MeasureResult reading;
+      const int steps = s.refine(gm, in, sizes, req, V, &reading);
+      if (steps == iterations) EXPECT_TRUE(reading.items.empty()) << "the last step was not measured";
+      if (!reading.items.empty()) {
+        ++reused;
+        const measure::MeasureResult fresh = gm.tape->measure(V, reading.items);
+        for (std::size_t j = 0; j < fresh.results.size(); ++j) {
+          EXPECT_EQ(reading.results[j].status, fresh.results[j].status);
+          if (fresh.results[j].status == measure::ItemStatus::Ok) EXPECT_EQ(reading.results[j].value, fresh.results[j].value);
+        }
+      }
+      const auto a = s.report(gm, in, sizes, V, &reading);
+      const auto b = s.report(gm, in, sizes, V);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t t = 0; t < a.size(); ++t) {
+        EXPECT_EQ(a[t].status, b[t].status) << a[t].id;
+        if (b[t].status == measure::ItemStatus::Ok) EXPECT_EQ(a[t].achieved, b[t].achieved) << a[t].id;
+      }
+    }
+  }
+  EXPECT_GT(reused, 0);  // some refinement ended on a measured body
+}
+
 // synthesize() times its stages on the thread's CPU clock; the split must account for the call.
 TEST(SynthesizerStages, StageTimesSplitTheCallsCpuTime) {
   Synthesizer s(default_model());
