@@ -92,6 +92,20 @@ void BM_SynthesizeIic(benchmark::State& state) { synthesize(state, synth::Blend:
 void BM_SynthesizeIicUncached(benchmark::State& state) { synthesize(state, synth::Blend::Iic, 0); }
 void BM_SynthesizeLinearBlendBaseline(benchmark::State& state) { synthesize(state, synth::Blend::Linear); }
 
+// Throughput (issue 20 item 5): every benchmark thread runs its own synthesizer on the shared
+// model, as a CAD host or `manikin generate --batch` does; items_per_second is bodies per second
+// of wall time over all threads. Compare Threads(2) with Threads(1) on an otherwise idle machine.
+void BM_SynthesizeIicThroughput(benchmark::State& state) {
+  synth::Synthesizer s(shared_model());
+  for (int k = 0; k < 3; ++k) s.synthesize(request(k, synth::Blend::Iic));
+  int k = 0;
+  for (auto _ : state) {
+    const synth::Result r = s.synthesize(request(k++, synth::Blend::Iic));
+    benchmark::DoNotOptimize(r.V.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_OpenModel(benchmark::State& state) {
   const double before = bench::vm_rss_mb();
   double after = 0;
@@ -109,6 +123,7 @@ BENCHMARK(BM_OpenModel)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_SynthesizeIic)->Unit(benchmark::kMillisecond)->Iterations(12);
 BENCHMARK(BM_SynthesizeIicUncached)->Unit(benchmark::kMillisecond)->Iterations(12);
 BENCHMARK(BM_SynthesizeLinearBlendBaseline)->Unit(benchmark::kMillisecond)->Iterations(12);
+BENCHMARK(BM_SynthesizeIicThroughput)->Unit(benchmark::kMillisecond)->Iterations(24)->Threads(1)->Threads(2)->UseRealTime();
 
 }  // namespace
 
