@@ -67,28 +67,33 @@ namespace {
 // Polar factor of X by Newton's iteration X <- (X + X^-T) / 2, with X^-T = [b x c, c x a, a x b]
 // / det for the columns a, b, c of X. False (Q untouched) when the SVD must decide instead: det
 // <= 1e-12 scale^3 (so sigma_min = det / (sigma_1 sigma_2) may be <= 1e-12 scale, the rank
-// test), or no convergence in kMaxSteps. Once a step moves X by less than 1e-8, one more step
-// leaves an error of about (1e-8)^2: the polar factor to rounding, as the SVD gives it.
+// test), or no convergence in kMaxSteps. The first step is scaled (X <- (g X + X^-T / g) / 2,
+// g = (|X^-1|_F / |X|_F)^1/2, Higham's Frobenius scaling), which removes a uniform scale of the
+// frame at once: the least-squares frames of a decode are near-rotations times a scale. Near the
+// polar factor Q, P = Q (I + E) with E symmetric goes to Q (I + E^2 / 2): a step that moves P by
+// d leaves an error of about d^2 / 2, so once a step moves it by less than kConverged = 1e-8
+// the result is the polar factor to rounding (< 1e-16), as the SVD gives it.
 bool polar_rotation(const Eigen::Matrix3d& X, double scale, Eigen::Matrix3d& Q) {
   constexpr int kMaxSteps = 20;
+  constexpr double kConverged = 1e-8;
   Eigen::Matrix3d P = X;
-  bool last = false;
   for (int step = 0; step < kMaxSteps; ++step) {
     const Eigen::Vector3d a = P.col(0), b = P.col(1), c = P.col(2);
     const Eigen::Vector3d bc = b.cross(c);
     const double det = a.dot(bc);
     if (!(det > 1e-12 * scale * scale * scale)) return false;
-    Eigen::Matrix3d next;
-    next.col(0) = 0.5 * (a + bc / det);
-    next.col(1) = 0.5 * (b + c.cross(a) / det);
-    next.col(2) = 0.5 * (c + a.cross(b) / det);
+    Eigen::Matrix3d inverse_transpose;
+    inverse_transpose.col(0) = bc / det;
+    inverse_transpose.col(1) = c.cross(a) / det;
+    inverse_transpose.col(2) = a.cross(b) / det;
+    const double g = step == 0 ? std::sqrt(std::sqrt(inverse_transpose.squaredNorm() / P.squaredNorm())) : 1.0;
+    const Eigen::Matrix3d next = 0.5 * (g * P + inverse_transpose / g);
     const double moved = (next - P).cwiseAbs().maxCoeff();
     P = next;
-    if (last) {
+    if (moved < kConverged) {
       Q = P;
       return true;
     }
-    last = moved < 1e-8;
   }
   return false;
 }
