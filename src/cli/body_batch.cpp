@@ -27,10 +27,11 @@ namespace {
 
 // One job's body: writes its mesh, fills the achieved values by item id.
 std::string make_one(mnk_synth* synth, const BodyJob& job, const std::vector<std::string>& ids, bool keep,
-                     const BodyWriter& writer, const PoseRequest* pose, const mnk_poser* poser, BodyOutcome& out) {
+                     const BodyWriter& writer, const PoseRequest* pose, const mnk_poser* poser,
+                     const mnk_synth_request& base, BodyOutcome& out) {
   std::vector<mnk_synth_item> items;
   for (std::size_t k = 0; k < job.ids.size(); ++k) items.push_back({job.ids[k].c_str(), job.values[k]});
-  mnk_synth_request req = MNK_SYNTH_REQUEST_INIT;
+  mnk_synth_request req = base;
   req.gender = job.gender;
   req.items = items.data();
   req.item_count = items.size();
@@ -89,7 +90,9 @@ void thread_schedstat(double& cpu, double& waiting) {
 std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<BodyJob>& jobs, unsigned threads,
                                      bool keep_meshes, const char* stage, const BodyWriter& writer,
                                      const PoseRequest* pose, const mnk_poser* poser,
-                                     std::vector<ThreadTiming>* timing) {
+                                     std::vector<ThreadTiming>* timing, const mnk_synth_request* base) {
+  mnk_synth_request knobs = MNK_SYNTH_REQUEST_INIT;
+  if (base) knobs = *base;
   std::vector<std::string> ids;
   for (std::size_t k = 0; k < mnk_model_item_count(model); ++k) {
     char id[128] = "";
@@ -114,7 +117,7 @@ std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<B
     const bool ok = mnk_synth_new(&synth, model) == MNK_OK;
     const std::string failure = ok ? "" : mnk_error_last()->message;
     for (std::size_t j; (j = next++) < jobs.size();) {
-      out[j].error = ok ? make_one(synth, jobs[j], ids, keep_meshes, writer, pose, poser, out[j]) : failure;
+      out[j].error = ok ? make_one(synth, jobs[j], ids, keep_meshes, writer, pose, poser, knobs, out[j]) : failure;
       const std::size_t d = ++done;
       std::lock_guard<std::mutex> lock(bar_mutex);
       draw_progress(stage, d, jobs.size(), &bar);

@@ -56,11 +56,14 @@ struct ThreadTiming {
 // Makes every job's body on `threads` threads (0 = all cores); `stage` names the progress bar.
 // Writes each through `writer` (prepared for the jobs' format by the caller); `pose`, when given
 // with a posture, poses every body first (the file and the kept mesh are posed) and, seated,
-// reports the seat (the writer's template must be loaded).
+// reports the seat (the writer's template must be loaded). `base`, when given, holds the
+// request's other knobs (completion, blend, refinement) for every job; each job sets its gender,
+// items and extrapolation.
 std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<BodyJob>& jobs, unsigned threads,
                                      bool keep_meshes, const char* stage, const BodyWriter& writer,
                                      const PoseRequest* pose = nullptr, const mnk_poser* poser = nullptr,
-                                     std::vector<ThreadTiming>* timing = nullptr);
+                                     std::vector<ThreadTiming>* timing = nullptr,
+                                     const mnk_synth_request* base = nullptr);
 
 // The meshes side by side (gap mm apart) as one PNG `height` pixels high in `view`
 // (MNK_VIEW_FRONT: along x; MNK_VIEW_SIDE: along -z), the first leftmost. false (message printed)

@@ -1,4 +1,5 @@
-// `manikin generate --batch PEOPLE.csv --out-dir DIR`: one body per CSV row (in body_output.h's formats).
+// `manikin generate --batch PEOPLE.csv --out-dir DIR [--threads N]`: one body per CSV row (in body_output.h's
+// formats), on N threads (body_batch.h; default all cores).
 // The CSV (RFC 4180, read by mnk_table_read): a header with a `gender` column and size item
 // columns (ids with underscores or dashes), then one row per person; an empty cell leaves that
 // item out, spaces around a cell are ignored. A bad row (no gender, a value in a column that is no
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "body_batch.h"
 #include "body_output.h"
 #include "cli_common.h"
 #include "generate_support.h"
@@ -47,29 +49,6 @@ struct Column {
   bool known = false;  // gender or a size item of the model
 };
 
-// One row's body: writes the mesh and returns "" or the reason it failed; fills `achieved`
-// (per summary column, NaN when not measured).
-std::string make_body(mnk_synth* synth, const mnk_synth_request& req, const std::string& file, const BodyWriter& writer,
-                      const std::vector<std::string>& columns, std::vector<double>& achieved) {
-  mnk_body* body = nullptr;
-  mnk_mesh* mesh = nullptr;
-  std::string error;
-  if (mnk_synth_generate(&body, synth, &req) != MNK_OK ||
-      mnk_body_mesh(&mesh, body) != MNK_OK || writer.write(file, mesh, {body, nullptr, "", ""}) != MNK_OK) {
-    error = mnk_error_last()->message;
-  } else {
-    for (size_t k = 0; k < mnk_body_item_count(body); ++k) {
-      mnk_body_item_info info = MNK_BODY_ITEM_INFO_INIT;
-      mnk_body_item(body, k, &info);
-      const auto it = std::find(columns.begin(), columns.end(), info.id);
-      if (it != columns.end()) achieved[static_cast<std::size_t>(it - columns.begin())] = info.achieved;
-    }
-  }
-  mnk_mesh_free(mesh);
-  mnk_body_free(body);
-  return error;
-}
-
 // The request of data row `r` (table record r + 1), or the reason it cannot be made.
 std::string row_request(const mnk_table* table, size_t record, const std::vector<Column>& header, int& gender,
                         std::vector<mnk_synth_item>& items) {
@@ -101,7 +80,7 @@ std::string row_request(const mnk_table* table, size_t record, const std::vector
 }  // namespace
 
 int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::string& csv, const std::string& dir,
-                   const std::string& ext, BodyWriter& writer) {
+                   const std::string& ext, unsigned threads, BodyWriter& writer) {
   if (!writer.prepare("." + ext)) return kFailure;
   mnk_table* raw = nullptr;
   if (mnk_table_read(&raw, csv.c_str()) != MNK_OK) return report_failure("cannot read the people file");
@@ -133,44 +112,52 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
   for (const auto& c : columns) summary += "," + c;
   summary += ",error\n";
 
-  mnk_synth* synth = nullptr;
-  if (mnk_synth_new(&synth, model) != MNK_OK) return report_failure("cannot make a synthesizer");
-  ProgressBar bar;
-  bar.unit = "bodies";
+  // Every row's request first, then the bodies of the good rows on `threads` threads (one
+  // synthesizer each), then the summary in row order.
+  std::vector<std::string> errors(rows), genders(rows);
+  std::vector<BodyJob> jobs;
+  std::vector<std::size_t> job_row;
+  for (std::size_t r = 0; r < rows; ++r) {
+    int gender = -1;
+    std::vector<mnk_synth_item> items;
+    errors[r] = row_request(raw, r + 1, header, gender, items);
+    if (gender >= 0) genders[r] = gender_string(gender);
+    if (!errors[r].empty()) continue;
+    BodyJob job;
+    job.gender = gender;
+    for (const mnk_synth_item& item : items) job.ids.push_back(item.id), job.values.push_back(item.value);
+    job.file = (std::filesystem::path(dir) / (std::to_string(r + 1) + "." + ext)).string();
+    job.extrapolation = base.extrapolation;
+    jobs.push_back(std::move(job));
+    job_row.push_back(r);
+  }
+  const std::vector<BodyOutcome> made = make_bodies(model, jobs, threads, false, "generate", writer, nullptr, nullptr,
+                                                    nullptr, &base);
+  std::vector<std::vector<double>> achieved(rows, std::vector<double>(columns.size(), NAN));
+  for (std::size_t j = 0; j < made.size(); ++j) {
+    const std::size_t r = job_row[j];
+    errors[r] = made[j].error;
+    if (!made[j].error.empty()) continue;
+    // make_bodies gives them by model item (`ids`' order); the columns are ids[1..] (no age).
+    for (std::size_t c = 0; c < columns.size(); ++c) achieved[r][c] = made[j].achieved[c + 1];
+  }
   std::size_t failed = 0;
-  draw_progress("generate", 0, rows, &bar);  // the rate counts from here
   for (std::size_t r = 0; r < rows; ++r) {
     const std::string row = std::to_string(r + 1);
     const std::string line = std::to_string(mnk_table_line(raw, r + 1));
     const std::string file = (std::filesystem::path(dir) / (row + "." + ext)).string();
-    int gender = -1;
-    std::vector<mnk_synth_item> items;
-    std::vector<double> achieved(columns.size(), NAN);
-    std::string error = row_request(raw, r + 1, header, gender, items);
-    if (error.empty()) {
-      mnk_synth_request req = base;
-      req.gender = gender;
-      req.items = items.data();
-      req.item_count = items.size();
-      error = make_body(synth, req, file, writer, columns, achieved);
-    }
-    summary += row + "," + line + "," + (gender < 0 ? "" : gender_string(gender)) + "," +
-               (error.empty() ? csv_field(file) : "");
-    for (double a : achieved) {
+    summary += row + "," + line + "," + genders[r] + "," + (errors[r].empty() ? csv_field(file) : "");
+    for (double a : achieved[r]) {
       char buf[32] = "";
       if (!std::isnan(a)) std::snprintf(buf, sizeof buf, "%.2f", a);
       summary += std::string(",") + buf;
     }
-    summary += "," + csv_field(error) + "\n";
-    if (!error.empty()) {
+    summary += "," + csv_field(errors[r]) + "\n";
+    if (!errors[r].empty()) {
       ++failed;
-      end_progress(bar);
-      std::fprintf(stderr, "manikin: %s row %s (line %s): %s\n", csv.c_str(), row.c_str(), line.c_str(), error.c_str());
+      std::fprintf(stderr, "manikin: %s row %s (line %s): %s\n", csv.c_str(), row.c_str(), line.c_str(), errors[r].c_str());
     }
-    draw_progress("generate", r + 1, rows, &bar);
   }
-  end_progress(bar);
-  mnk_synth_free(synth);
   const std::string summary_path = (std::filesystem::path(dir) / "summary.csv").string();
   if (!write_report(summary_path, summary)) return kFailure;
   std::printf("%zu of %zu bodies written to %s; achieved values in %s\n", rows - failed, rows, dir.c_str(),

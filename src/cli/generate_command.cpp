@@ -21,7 +21,7 @@
 namespace cli {
 
 int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::string& csv, const std::string& dir,
-                   const std::string& ext, BodyWriter& writer);
+                   const std::string& ext, unsigned threads, BodyWriter& writer);
 
 namespace {
 
@@ -86,6 +86,7 @@ int generate_one(mnk_model* model, const std::string& path, mnk_synth_request re
 
 int generate_command(const Args& args) {
   std::string model_option, output, batch, out_dir, format, shared;
+  unsigned threads = 0;  // --threads: 0 = all cores
   PoseRequest pose;
   bool json = false, list = false;
   mnk_synth_request req = MNK_SYNTH_REQUEST_INIT;
@@ -98,7 +99,8 @@ int generate_command(const Args& args) {
       "format of BODY's extension (mm, Y up), and the requested, target and achieved value of\n"
       "every item is printed (--json for machines). --batch reads a CSV with a 'gender' column\n"
       "and item columns (an empty cell leaves the item out) and writes DIR/<row>.<format> per\n"
-      "row plus DIR/summary.csv of the achieved values and of each refused row's reason.\n"
+      "row plus DIR/summary.csv of the achieved values and of each refused row's reason, on\n"
+      "--threads threads (default all cores).\n"
       "BODY.glb / BODY.gltf hold the skeleton, skin, landmarks and items too. --posture poses the\n"
       "body (seated: the H-point, eye point and seat angles are printed; --h-point places it).");
   app.add_option("--model", model_option, "the model file (default: $MANIKIN_MODEL, then the built-in model)");
@@ -120,11 +122,13 @@ int generate_command(const Args& args) {
   auto* dir_opt = app.add_option("--out-dir", out_dir, "the folder of the batch bodies and summary.csv")->type_name("DIR");
   auto* format_opt = app.add_option("--format", format, "the batch bodies' format (default stl)")
                          ->check(CLI::IsMember({"stl", "ply", "obj", "off", "glb", "gltf"}));
+  auto* threads_opt = app.add_option("--threads", threads, "threads for the batch bodies (default 0: all cores)");
   add_pose_options(app, pose);
   add_shared_dir_option(app, shared);
   batch_opt->needs(dir_opt)->excludes(gender)->excludes(output_opt)->excludes(json_opt);
   dir_opt->needs(batch_opt);
   format_opt->needs(batch_opt);
+  threads_opt->needs(batch_opt);
   list_opt->excludes(batch_opt);
   app.footer("Size items: --ITEM VALUE for every item of 'manikin generate --list' (e.g. --stature 1640).");
   // The size items are options too, but the model that names them is known only after parsing:
@@ -173,7 +177,7 @@ int generate_command(const Args& args) {
     result = list_items(model);
   } else if (!batch.empty()) {
     BodyWriter writer(shared_dir(shared));
-    result = generate_batch(model, req, batch, out_dir, format.empty() ? "stl" : format, writer);
+    result = generate_batch(model, req, batch, out_dir, format.empty() ? "stl" : format, threads, writer);
   } else {
     BodyWriter writer(shared_dir(shared));
     result = generate_one(model, path, req, output, json, pose, writer);

@@ -22,6 +22,39 @@ MatrixX3d SampleBasis::body(Eigen::Index j) const {
   return decode(coefficients.matrix().row(j).transpose());
 }
 
+std::vector<MatrixX3d> SampleBasis::bodies(const std::vector<Eigen::Index>& samples) const {
+  Eigen::MatrixXf codes(rank(), static_cast<Eigen::Index>(samples.size()));
+  for (std::size_t j = 0; j < samples.size(); ++j) {
+    const Eigen::Index s = samples[j];
+    if (s < 0 || s >= sample_count()) throw InvalidInputError("sample " + std::to_string(s) + " does not exist");
+    codes.col(static_cast<Eigen::Index>(j)) = coefficients.matrix().row(s).transpose();
+  }
+  // The basis is the largest array of a model: read once for all samples, where decoding them
+  // one by one would read it once each. Each coordinate is accumulated over the basis rows in
+  // their order whatever the other samples are, so a sample's body does not depend on the batch
+  // it was decoded in (a matrix product's blocking, which depends on the sizes, would: the
+  // synthesizer's cached and fresh encodings must give the same body bit for bit). The columns
+  // are taken in chunks whose accumulators stay in cache.
+  constexpr Eigen::Index kChunk = 4096;
+  const RowMatrixXf& B = basis.matrix();
+  const Eigen::Index cols = B.cols(), n = codes.cols();
+  Eigen::MatrixXf flat = Eigen::MatrixXf::Zero(cols, n);
+  for (Eigen::Index c0 = 0; c0 < cols; c0 += kChunk) {
+    const Eigen::Index width = std::min(kChunk, cols - c0);
+    for (Eigen::Index i = 0; i < B.rows(); ++i) {
+      const auto row = B.row(i).segment(c0, width).transpose();
+      for (Eigen::Index j = 0; j < n; ++j) flat.col(j).segment(c0, width) += codes(i, j) * row;
+    }
+  }
+  std::vector<MatrixX3d> out;
+  out.reserve(samples.size());
+  for (Eigen::Index j = 0; j < flat.cols(); ++j) {
+    const Eigen::VectorXd body = mean + flat.col(j).cast<double>();
+    out.emplace_back(Eigen::Map<const MatrixX3d>(body.data(), vertex_count(), 3));
+  }
+  return out;
+}
+
 MatrixX3d SampleBasis::blend(const std::vector<Eigen::Index>& samples, const std::vector<double>& weights) const {
   if (samples.size() != weights.size())
     throw InvalidInputError("a blend needs one weight per sample (" + std::to_string(samples.size()) + " samples, " +

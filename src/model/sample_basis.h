@@ -33,6 +33,9 @@ struct SampleBasis {
   Eigen::Index vertex_count() const { return mean.size() / 3; }
   // Positions of sample j (#V by 3).
   MatrixX3d body(Eigen::Index j) const;
+  // Positions of several samples at once (one pass over the basis for all of them).
+  // InvalidInputError for a sample out of range.
+  std::vector<MatrixX3d> bodies(const std::vector<Eigen::Index>& samples) const;
   // Positions of the code c (length r).
   MatrixX3d decode(const Eigen::Ref<const Eigen::VectorXf>& c) const;
   // The linear blend sum_j weights[j] * body(samples[j]), formed in code space: the weighted

@@ -53,22 +53,34 @@ const Synthesizer::ItemPlan& Synthesizer::plan(const model::GenderModel& gm) con
 
 Synthesizer::~Synthesizer() = default;
 
-std::shared_ptr<const iic::Coordinates> Synthesizer::encoding(Eigen::Index sample) {
-  for (std::size_t i = 0; i < encodings_.size(); ++i)
-    if (encodings_[i].sample == sample) {
-      // Most recently used last; the list is a couple of dozen entries, so rotating is cheap.
-      std::rotate(encodings_.begin() + static_cast<std::ptrdiff_t>(i), encodings_.begin() + static_cast<std::ptrdiff_t>(i) + 1,
-                  encodings_.end());
-      ++encoding_hits_;
-      return encodings_.back().coords;
+std::vector<std::shared_ptr<const iic::Coordinates>> Synthesizer::encodings(const std::vector<Eigen::Index>& samples) {
+  std::vector<std::shared_ptr<const iic::Coordinates>> out(samples.size());
+  std::vector<Eigen::Index> missing;
+  std::vector<std::size_t> missing_at;
+  for (std::size_t j = 0; j < samples.size(); ++j) {
+    auto it = std::find_if(encodings_.begin(), encodings_.end(), [&](const CachedEncoding& e) { return e.sample == samples[j]; });
+    if (it == encodings_.end()) {
+      missing.push_back(samples[j]);
+      missing_at.push_back(j);
+      continue;
     }
-  // Only a miss needs the sample's positions: decoding them reads the whole basis.
-  auto coords = std::make_shared<const iic::Coordinates>(iic::encode(topology_->topology(), model_->samples.body(sample)));
-  if (cached_encodings_ == 0) return coords;
-  // Callers hold shared pointers, so dropping an entry never frees an encoding in use.
-  if (encodings_.size() >= cached_encodings_) encodings_.erase(encodings_.begin());
-  encodings_.push_back({sample, coords});
-  return coords;
+    // Most recently used last; the list is a couple of dozen entries, so rotating is cheap.
+    std::rotate(it, it + 1, encodings_.end());
+    ++encoding_hits_;
+    out[j] = encodings_.back().coords;
+  }
+  if (missing.empty()) return out;
+  // Only the misses need their positions, decoded together (one pass over the basis).
+  const std::vector<MatrixX3d> bodies = model_->samples.bodies(missing);
+  for (std::size_t i = 0; i < missing.size(); ++i) {
+    auto coords = std::make_shared<const iic::Coordinates>(iic::encode(topology_->topology(), bodies[i]));
+    out[missing_at[i]] = coords;
+    if (cached_encodings_ == 0) continue;
+    // Callers hold shared pointers, so dropping an entry never frees an encoding in use.
+    if (encodings_.size() >= cached_encodings_) encodings_.erase(encodings_.begin());
+    encodings_.push_back({missing[i], std::move(coords)});
+  }
+  return out;
 }
 
 Synthesizer::Checked Synthesizer::check(const Request& request) const {
@@ -143,9 +155,7 @@ MatrixX3d Synthesizer::blend_and_decode(const model::GenderModel& gm, const std:
     linear.col(1).array() -= linear.col(1).minCoeff();
     return linear;
   }
-  std::vector<std::shared_ptr<const iic::Coordinates>> coords;
-  coords.reserve(samples.size());
-  for (const Eigen::Index sample : samples) coords.push_back(encoding(sample));
+  const std::vector<std::shared_ptr<const iic::Coordinates>> coords = encodings(samples);
   std::vector<const iic::Coordinates*> ptrs;
   for (const auto& c : coords) ptrs.push_back(c.get());
   const iic::Coordinates blended = iic::blend(ptrs, w);

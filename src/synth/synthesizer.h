@@ -153,9 +153,9 @@ class Synthesizer {
   // x0 y0 z0 x1 ...), built on the gender's first refinement: a step then reads this matrix
   // instead of the whole sample basis (measured: docs/synthesis.md).
   const Eigen::MatrixXf& refine_directions(const model::GenderModel& gm);
-  // The IIC encoding of sample `sample` (index into the model's samples), from the cache or
-  // encoded now and cached, the least recently used one making room.
-  std::shared_ptr<const iic::Coordinates> encoding(Eigen::Index sample);
+  // The IIC encodings of `samples` (indices into the model's samples), from the cache or encoded
+  // now and cached, the least recently used ones making room.
+  std::vector<std::shared_ptr<const iic::Coordinates>> encodings(const std::vector<Eigen::Index>& samples);
 
   struct CachedEncoding {
     Eigen::Index sample;

@@ -2,7 +2,8 @@
 # tests/capi/shape_model_fixture.cpp, for one CASE:
 #   generate_stl    a body of the requested stature: STL written and closed, the item table printed
 #   generate_json   --json: every item with requested, target and achieved values
-#   generate_batch  a CSV of three people (one out of range): two bodies, the summary, exit 1
+#   generate_batch  a CSV of three people (one out of range): two bodies, the summary, exit 1;
+#                   the same bodies on one thread
 #   generate_bad_rows every kind of bad row (no gender, a value in an unknown column, text in a
 #                   number, out of range, a cell too many) beside good ones: the good bodies, each
 #                   bad row's line and reason in summary.csv, exit 1; broken quoting names its place
@@ -125,6 +126,16 @@ elseif(CASE STREQUAL "generate_batch")
   expect_match("${third}" "^3,4,female,,.*,\"?[^\"]*stature = 3000 is outside" "the refused row's reason")
   run(0 "${MANIKIN}" info "${WORK}/out/2.ply")
   expect_match("${out}" "watertight +yes\n" "a batch body is closed")
+  # The bodies do not depend on the thread count (one synthesizer per thread).
+  run(1 "${MANIKIN}" generate --model "${MODEL}" --batch "${WORK}/people.csv" --out-dir "${WORK}/out1" --format ply
+      --threads 1)
+  foreach(f 1.ply 2.ply)
+    file(SHA256 "${WORK}/out/${f}" threaded)
+    file(SHA256 "${WORK}/out1/${f}" single)
+    if(NOT threaded STREQUAL single)
+      message(FATAL_ERROR "generate --batch: ${f} differs between --threads 1 and the default")
+    endif()
+  endforeach()
 
 elseif(CASE STREQUAL "generate_bad_rows")
   # Every kind of bad row beside good ones: the good bodies are written, each bad row is listed
@@ -210,6 +221,8 @@ elseif(CASE STREQUAL "generate_errors")
   expect_match("${err}" "--batch takes the items from the CSV, not '--stature'" "item flags with --batch")
   run(2 "${MANIKIN}" generate --model "${MODEL}" --gender female --format ply)
   expect_match("${err}" "--format requires --batch" "--format without --batch")
+  run(2 "${MANIKIN}" generate --model "${MODEL}" --gender female --threads 2)
+  expect_match("${err}" "--threads requires --batch" "--threads without --batch")
   run(1 "${MANIKIN}" build --population "${WORK}/no-such.mnkp" -o "${WORK}/m.mnk")
   expect_match("${err}" "cannot build .*m.mnk: .*no-such.mnkp" "a missing population is named")
   run(0 "${MANIKIN}" generate --help)

@@ -84,6 +84,19 @@ TEST(SampleBasis, BlendIsTheWeightedSumOfTheBodies) {
   EXPECT_THROW(b.blend({-1}, {1.0}), InvalidInputError);
 }
 
+// Several bodies decoded in one pass over the basis: each is its sample's body, and bit for bit
+// the same whatever else is in the batch (the synthesizer's encoding cache relies on it).
+TEST(SampleBasis, BodiesInOnePassAreTheBodiesWhateverTheBatch) {
+  const SampleBasis b = build_sample_basis(family(20), {0.01, 50, false});
+  const std::vector<MatrixX3d> three = b.bodies({4, 9, 15});
+  ASSERT_EQ(three.size(), 3u);
+  EXPECT_LT((three[1] - b.body(9)).cwiseAbs().maxCoeff(), 1e-3);
+  const std::vector<MatrixX3d> alone = b.bodies({9});
+  EXPECT_EQ((alone[0] - three[1]).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_TRUE(b.bodies({}).empty());
+  EXPECT_THROW(b.bodies({3, 20}), InvalidInputError);
+}
+
 TEST(SampleBasis, RejectsBadInput) {
   EXPECT_THROW(build_sample_basis(RowMatrixXf::Zero(1, 9)), InvalidInputError);
   EXPECT_THROW(build_sample_basis(RowMatrixXf::Zero(3, 8)), InvalidInputError);
