@@ -57,7 +57,7 @@ asan_skip=(
 # PopulationBuilder.AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread (2 steps); the full
 # PopulationBuilder.TheProtocolAdjustmentBringsTheBodiesNearerTheirPeople (25 steps, its
 # assertions about accuracy, 1,198 s under TSan) runs in the Release stage.
-tsan_tests='capi\.capi_synth_test|capi\.capi_model_test|capi\.capi_conventions_test|PopulationBuilder\.(BuildsResumesAndStops|AnUnfittableSubjectIsLeftOutAndListedAndTheBuildGoesOn|AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread)$|IicDecode\.DecodersSharingATopologyRunInParallel|ModelFile\.LazyVerificationIsThreadSafe|LazyFloatMatrix\.ConcurrentFirstUsesDecodeOnce|GaussianCompletion\.ConcurrentFirstUsesGiveTheSerialValues|SymmetricEigs\.SolvesFromSeveralThreadsAgree|Robustness\.ConcurrentMeasurementsAreIdenticalAndDeterministic|capi\.shape_model_fixture'
+tsan_tests='capi\.capi_synth_test|capi\.capi_model_test|capi\.capi_conventions_test|PopulationBuilder\.(BuildsResumesAndStops|AnUnfittableSubjectIsLeftOutAndListedAndTheBuildGoesOn|AnAdjustedBuildOnTwoThreadsEqualsOneOnOneThread)$|IicDecode\.DecodersSharingATopologyRunInParallel|ModelFile\.LazyVerificationIsThreadSafe|LazyFloatMatrix\.ConcurrentFirstUsesDecodeOnce|GaussianCompletion\.ConcurrentFirstUsesGiveTheSerialValues|RetryableOnce\.|SymmetricEigs\.SolvesFromSeveralThreadsAgree|Robustness\.ConcurrentMeasurementsAreIdenticalAndDeterministic|capi\.shape_model_fixture'
 tsan_targets=(threaded_tests capi_synth_test capi_model_test capi_conventions_test shape_model_fixture model_fixture)
 
 # The small shape model's population (the fixture capi.shape_model_file): read from the Release

@@ -68,7 +68,8 @@ endif()
 if(MANIKIN_SANITIZE_THREAD)
   manikin_add_gtest(threaded_tests model/model_file_test.cpp model/model_test_util.cpp model/model_reseal.cpp
                     model/lazy_float_matrix_test.cpp linalg/symmetric_eigs_test.cpp iic/decode_test.cpp measure/robustness_test.cpp
-                    population/population_builder_test.cpp synth/gaussian_completion_test.cpp)
+                    population/population_builder_test.cpp synth/gaussian_completion_test.cpp
+                    core/retryable_once_test.cpp)
   target_compile_definitions(threaded_tests PRIVATE MANIKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(threaded_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/iic)
   add_subdirectory(model)  # model_fixture: the small model file the C API tests read
@@ -76,6 +77,7 @@ if(MANIKIN_SANITIZE_THREAD)
   return()
 endif()
 
+add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(io)
 add_subdirectory(linalg)

@@ -3,12 +3,11 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <mutex>
 #include <string>
 
 #include "core/error.h"
+#include "core/retryable_once.h"
 
 namespace mnk::manifold {
 
@@ -33,20 +32,13 @@ struct PointIndex::Impl {
   RowsAdaptor adaptor;
   // Built by the first query, not by the constructor: a model holds four indices, and opening
   // it should not build trees a synthesis may never search (issue 20). The tree is the same
-  // whenever it is built; queries from several threads wait for the one that builds it. A
-  // mutex, not std::call_once: a build that throws (std::bad_alloc) must leave the next query
-  // free to try again (src/fit/body_fitter.cpp has the same rule).
-  std::mutex build_mutex;
-  std::atomic<const Tree*> built{nullptr};
-  std::unique_ptr<Tree> tree;
+  // whenever it is built.
+  RetryableOnce<Tree> tree;
 
   const Tree& get() {
-    if (const Tree* t = built.load(std::memory_order_acquire)) return *t;
-    std::lock_guard<std::mutex> lock(build_mutex);
-    if (!tree)
-      tree = std::make_unique<Tree>(static_cast<int>(points.cols()), adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    built.store(tree.get(), std::memory_order_release);
-    return *tree;
+    return tree.get([&] {
+      return std::make_unique<Tree>(static_cast<int>(points.cols()), adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    });
   }
 };
 

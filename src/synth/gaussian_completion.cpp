@@ -47,9 +47,7 @@ GaussianCompletion::GaussianCompletion(SharedMatrix<Eigen::Matrix<double, Eigen:
 }
 
 const GaussianCompletion::Moments& GaussianCompletion::moments() const {
-  if (const Moments* m = ready_.load(std::memory_order_acquire)) return *m;
-  std::lock_guard<std::mutex> lock(moments_mutex_);
-  if (!moments_) {
+  return moments_.get([&] {
     // Column-major, as the values were always summed: the same bits as before it was lazy.
     const Eigen::MatrixXd U = U_;
     auto m = std::make_unique<Moments>();
@@ -60,10 +58,8 @@ const GaussianCompletion::Moments& GaussianCompletion::moments() const {
       if (!(m->cov(i, i) > 0)) throw InvalidInputError("item " + std::to_string(i) + " has no variance");
       m->cov(i, i) *= 1.0 + ridge_;
     }
-    moments_ = std::move(m);
-    ready_.store(moments_.get(), std::memory_order_release);
-  }
-  return *moments_;
+    return m;
+  });
 }
 
 Eigen::VectorXd GaussianCompletion::complete(const std::vector<int>& given, const Eigen::VectorXd& values) const {

@@ -4,11 +4,10 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <atomic>
 #include <memory>
-#include <mutex>
 #include <vector>
 
+#include "core/retryable_once.h"
 #include "manifold/shared_matrix.h"
 
 namespace mnk::synth {
@@ -16,7 +15,7 @@ namespace mnk::synth {
 // The mean and covariance are computed at the first use, not by the constructor: a loaded
 // model holds one completion per gender, and their N x p temporaries cost 4-5 ms of first page
 // touches each when a model is opened (issue 20), although a body needs one gender's.
-// Thread-safe: the first use computes under a mutex, later ones read.
+// Thread-safe: the first use computes while other threads wait, later ones read.
 class GaussianCompletion {
  public:
   // U: N by p population values (one row per person, one column per item), finite, N > p,
@@ -43,15 +42,12 @@ class GaussianCompletion {
     Eigen::VectorXd mean;
     Eigen::MatrixXd cov;
   };
-  // Computed by the first call (std::bad_alloc leaves the next call to try again: a mutex, not
-  // std::call_once, as in src/fit/body_fitter.cpp).
+  // Computed by the first call (a failure leaves the next call to try again).
   const Moments& moments() const;
 
   SharedMatrix<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> U_;
   double ridge_;
-  mutable std::mutex moments_mutex_;
-  mutable std::unique_ptr<const Moments> moments_;
-  mutable std::atomic<const Moments*> ready_{nullptr};
+  RetryableOnce<Moments> moments_;
 };
 
 }  // namespace mnk::synth

@@ -1,0 +1,1 @@
+manikin_add_gtest(core_tests retryable_once_test.cpp)
