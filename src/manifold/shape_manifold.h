@@ -13,7 +13,7 @@
 #include "manifold/intrinsic_dimension.h"
 #include "manifold/local_space.h"
 #include "manifold/point_index.h"
-#include "manifold/shared_matrix.h"
+#include "core/shared_matrix.h"
 
 namespace mnk::manifold {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "manifold/shape_manifold.h"
-#include "manifold/shared_matrix.h"
+#include "core/shared_matrix.h"
 #include "measure/items.h"
 #include "measure/landmarks.h"
 #include "measure/tape.h"

@@ -13,7 +13,7 @@
 
 #include "manifold/dense_types.h"
 #include "manifold/point_index.h"
-#include "manifold/shared_matrix.h"
+#include "core/shared_matrix.h"
 #include "reparam/local_rbf.h"
 
 namespace mnk::reparam {

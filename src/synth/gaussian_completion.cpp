@@ -33,7 +33,7 @@ Eigen::MatrixXd gather(const Eigen::MatrixXd& S, const std::vector<int>& rows, c
 
 }  // namespace
 
-GaussianCompletion::GaussianCompletion(SharedMatrix<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> U,
+GaussianCompletion::GaussianCompletion(SharedMatrix<Values> U,
                                        double ridge)
     : U_(std::move(U)), ridge_(ridge) {
   if (U_.rows() <= U_.cols())

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/retryable_once.h"
-#include "manifold/shared_matrix.h"
+#include "core/shared_matrix.h"
 
 namespace mnk::synth {
 
@@ -18,11 +18,13 @@ namespace mnk::synth {
 // Thread-safe: the first use computes while other threads wait, later ones read.
 class GaussianCompletion {
  public:
+  using Values = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
   // U: N by p population values (one row per person, one column per item), finite, N > p,
   // no item constant; InvalidInputError otherwise. Shared, not copied (a loaded model's are in
   // place in its file). ridge: added to the covariance diagonal in units of each item's
   // variance (keeps S_gg invertible when given items are nearly collinear); 0 gives plain OLS.
-  explicit GaussianCompletion(SharedMatrix<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> U,
+  explicit GaussianCompletion(SharedMatrix<Values> U,
                               double ridge = 1e-9);
 
   Eigen::Index item_count() const { return U_.cols(); }
@@ -45,7 +47,7 @@ class GaussianCompletion {
   // Computed by the first call (a failure leaves the next call to try again).
   const Moments& moments() const;
 
-  SharedMatrix<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> U_;
+  SharedMatrix<Values> U_;
   double ridge_;
   RetryableOnce<Moments> moments_;
 };

@@ -1,1 +1,1 @@
-manikin_add_gtest(manifold_tests knn_test.cpp alignment_test.cpp shape_manifold_test.cpp manifold_capi_test.cpp shared_matrix_test.cpp)
+manikin_add_gtest(manifold_tests knn_test.cpp alignment_test.cpp shape_manifold_test.cpp manifold_capi_test.cpp)

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "manifold/dense_types.h"
-#include "manifold/shared_matrix.h"
+#include "core/shared_matrix.h"
 
 namespace {
 
