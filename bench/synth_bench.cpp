@@ -57,8 +57,13 @@ synth::Request request(int k, synth::Blend blend) {
 }
 
 void synthesize(benchmark::State& state, synth::Blend blend,
-                std::size_t cached_encodings = synth::Synthesizer::kDefaultCachedEncodings) {
+                std::size_t cached_encodings = synth::Synthesizer::kDefaultCachedEncodings, int refine_iterations = -1) {
   synth::Synthesizer s(shared_model(), cached_encodings);
+  auto request = [&](int k, synth::Blend b) {
+    synth::Request r = ::request(k, b);
+    if (refine_iterations >= 0) r.refine_iterations = refine_iterations;
+    return r;
+  };
   // One body per request before the clock starts: the timed bodies are those of a running
   // session, whose synthesizer has built its lazy parts (and, with the cache, holds the members'
   // encodings). A fresh process's first body is bench/model_open_bench's figure.
@@ -90,6 +95,11 @@ void synthesize(benchmark::State& state, synth::Blend blend,
 void BM_SynthesizeIic(benchmark::State& state) { synthesize(state, synth::Blend::Iic); }
 // Every member encoded afresh for every body (no encoding cache): the cost of the encodings.
 void BM_SynthesizeIicUncached(benchmark::State& state) { synthesize(state, synth::Blend::Iic, 0); }
+// Without the adjustment (the refinement, stage 6): the in-run baseline of the adjustment's cost
+// (issue 15: <= 20 ms for a typical request).
+void BM_SynthesizeIicUnadjusted(benchmark::State& state) {
+  synthesize(state, synth::Blend::Iic, synth::Synthesizer::kDefaultCachedEncodings, 0);
+}
 void BM_SynthesizeLinearBlendBaseline(benchmark::State& state) { synthesize(state, synth::Blend::Linear); }
 
 // Throughput (issue 20 item 5): every benchmark thread runs its own synthesizer on the shared
@@ -122,6 +132,7 @@ void BM_OpenModel(benchmark::State& state) {
 BENCHMARK(BM_OpenModel)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_SynthesizeIic)->Unit(benchmark::kMillisecond)->Iterations(12);
 BENCHMARK(BM_SynthesizeIicUncached)->Unit(benchmark::kMillisecond)->Iterations(12);
+BENCHMARK(BM_SynthesizeIicUnadjusted)->Unit(benchmark::kMillisecond)->Iterations(12);
 BENCHMARK(BM_SynthesizeLinearBlendBaseline)->Unit(benchmark::kMillisecond)->Iterations(12);
 BENCHMARK(BM_SynthesizeIicThroughput)->Unit(benchmark::kMillisecond)->Iterations(24)->Threads(1)->Threads(2)->UseRealTime();
 
