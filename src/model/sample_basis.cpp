@@ -36,7 +36,7 @@ std::vector<MatrixX3d> SampleBasis::bodies(const std::vector<Eigen::Index>& samp
   // synthesizer's cached and fresh encodings must give the same body bit for bit). The columns
   // are taken in chunks whose accumulators stay in cache.
   constexpr Eigen::Index kChunk = 4096;
-  const RowMatrixXf& B = basis.matrix();
+  const LazyFloatMatrix::ConstMap B = basis.matrix();  // a view: a const RowMatrixXf& would copy the 64 MB
   const Eigen::Index cols = B.cols(), n = codes.cols();
   Eigen::MatrixXf flat = Eigen::MatrixXf::Zero(cols, n);
   for (Eigen::Index c0 = 0; c0 < cols; c0 += kChunk) {
