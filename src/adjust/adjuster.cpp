@@ -265,20 +265,20 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
     for (Eigen::Index a = 0; a < na; ++a) order[static_cast<std::size_t>(a)] = a;
     std::stable_sort(order.begin(), order.end(),
                      [&](Eigen::Index x, Eigen::Index y) { return last_terms[x] > last_terms[y]; });
-    std::vector<char> measured(order.size(), 0);
+    std::vector<char> taken(order.size(), 0);  // per entry of order
     double partial = 0;
     // The margin keeps the decision the full sum's whatever the order of the additions.
     const double bar = f0 * (1 + 1e-12);
     for (std::size_t first = 0; first < order.size(); ++first) {
-      if (measured[first]) continue;
+      if (taken[first]) continue;
       const std::size_t tier_end = first < static_cast<std::size_t>(kProbeItems) ? std::min<std::size_t>(kProbeItems, order.size()) : order.size();
       const std::string& posture = items[static_cast<std::size_t>(active_items[static_cast<std::size_t>(order[first])])].posture;
       std::vector<int> group;
       std::vector<Eigen::Index> at;
       for (std::size_t k = first; k < tier_end; ++k) {
         const int i = active_items[static_cast<std::size_t>(order[k])];
-        if (measured[k] || items[static_cast<std::size_t>(i)].posture != posture) continue;
-        measured[k] = 1;
+        if (taken[k] || items[static_cast<std::size_t>(i)].posture != posture) continue;
+        taken[k] = 1;
         group.push_back(i);
         at.push_back(order[k]);
       }

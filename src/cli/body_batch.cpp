@@ -136,6 +136,20 @@ std::vector<BodyOutcome> make_bodies(const mnk_model* model, const std::vector<B
   return out;
 }
 
+void print_thread_timing(const std::vector<ThreadTiming>& times, std::size_t bodies) {
+  double cpu = 0, free_cores = 0;
+  for (std::size_t t = 0; t < times.size(); ++t) {
+    const ThreadTiming& x = times[t];
+    std::printf("thread %zu: wall %.2f s = cpu %.2f + waiting for a core %.2f + blocked %.2f\n", t + 1, x.wall, x.cpu,
+                x.waiting, x.blocked());
+    cpu += x.cpu;
+    free_cores = std::max(free_cores, x.cpu + x.blocked());
+  }
+  const auto n = static_cast<double>(bodies);
+  std::printf("CPU %.2f s (%.3f s per body); on free cores: %.2f s (%.2f bodies/s)\n", cpu, cpu / n, free_cores,
+              n / free_cores);
+}
+
 bool write_contact_sheet(const std::vector<mnk_mesh*>& meshes, const std::string& path, double gap, int view,
                          int height) {
   std::vector<double> V;

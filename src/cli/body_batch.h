@@ -53,6 +53,11 @@ struct ThreadTiming {
   double blocked() const { return std::max(0.0, wall - cpu - waiting); }  // I/O, locks
 };
 
+// Prints each thread's wall time split into CPU, waiting for a core and blocked, the CPU per
+// body, and the rate the same threads would reach on free cores (each would take its CPU plus
+// its blocked time; the slowest sets the pace), for `bodies` bodies.
+void print_thread_timing(const std::vector<ThreadTiming>& times, std::size_t bodies);
+
 // Makes every job's body on `threads` threads (0 = all cores); `stage` names the progress bar.
 // Writes each through `writer` (prepared for the jobs' format by the caller); `pose`, when given
 // with a posture, poses every body first (the file and the kept mesh are posed) and, seated,

@@ -1,4 +1,4 @@
-// `manikin generate --batch PEOPLE.csv --out-dir DIR [--threads N]`: one body per CSV row (in body_output.h's
+// `manikin generate --batch PEOPLE.csv --out-dir DIR [--threads N] [--timing]`: one body per CSV row (in body_output.h's
 // formats), on N threads (body_batch.h; default all cores).
 // The CSV (RFC 4180, read by mnk_table_read): a header with a `gender` column and size item
 // columns (ids with underscores or dashes), then one row per person; an empty cell leaves that
@@ -6,6 +6,7 @@
 // size item, text in a number, a value the model refuses) is listed in DIR/summary.csv with its
 // line and reason; every good row still gets its body, and the exit status is 1 if any row failed.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -80,7 +81,7 @@ std::string row_request(const mnk_table* table, size_t record, const std::vector
 }  // namespace
 
 int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::string& csv, const std::string& dir,
-                   const std::string& ext, unsigned threads, BodyWriter& writer) {
+                   const std::string& ext, unsigned threads, bool timing, BodyWriter& writer) {
   if (!writer.prepare("." + ext)) return kFailure;
   mnk_table* raw = nullptr;
   if (mnk_table_read(&raw, csv.c_str()) != MNK_OK) return report_failure("cannot read the people file");
@@ -131,8 +132,11 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
     jobs.push_back(std::move(job));
     job_row.push_back(r);
   }
+  std::vector<ThreadTiming> times;
+  const auto start = std::chrono::steady_clock::now();
   const std::vector<BodyOutcome> made = make_bodies(model, jobs, threads, false, "generate", writer, nullptr, nullptr,
-                                                    nullptr, &base);
+                                                    &times, &base);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::vector<std::vector<double>> achieved(rows, std::vector<double>(columns.size(), NAN));
   for (std::size_t j = 0; j < made.size(); ++j) {
     const std::size_t r = job_row[j];
@@ -160,8 +164,9 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
   }
   const std::string summary_path = (std::filesystem::path(dir) / "summary.csv").string();
   if (!write_report(summary_path, summary)) return kFailure;
-  std::printf("%zu of %zu bodies written to %s; achieved values in %s\n", rows - failed, rows, dir.c_str(),
-              summary_path.c_str());
+  std::printf("%zu of %zu bodies written to %s in %.1f s (%.2f bodies/s); achieved values in %s\n", rows - failed, rows,
+              dir.c_str(), seconds, static_cast<double>(jobs.size()) / seconds, summary_path.c_str());
+  if (timing && !jobs.empty()) print_thread_timing(times, jobs.size());
   if (failed)
     std::printf("%zu row%s failed: see the error column of %s\n", failed, failed == 1 ? "" : "s", summary_path.c_str());
   return failed ? kFailure : kOk;

@@ -21,7 +21,7 @@
 namespace cli {
 
 int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::string& csv, const std::string& dir,
-                   const std::string& ext, unsigned threads, BodyWriter& writer);
+                   const std::string& ext, unsigned threads, bool timing, BodyWriter& writer);
 
 namespace {
 
@@ -88,7 +88,7 @@ int generate_command(const Args& args) {
   std::string model_option, output, batch, out_dir, format, shared;
   unsigned threads = 0;  // --threads: 0 = all cores
   PoseRequest pose;
-  bool json = false, list = false;
+  bool json = false, list = false, timing = false;
   mnk_synth_request req = MNK_SYNTH_REQUEST_INIT;
   CLI::App app = command_app(
       "generate",
@@ -123,12 +123,15 @@ int generate_command(const Args& args) {
   auto* format_opt = app.add_option("--format", format, "the batch bodies' format (default stl)")
                          ->check(CLI::IsMember({"stl", "ply", "obj", "off", "glb", "gltf"}));
   auto* threads_opt = app.add_option("--threads", threads, "threads for the batch bodies (default 0: all cores)");
+  auto* timing_opt =
+      app.add_flag("--timing", timing, "print where each batch thread's time went (CPU, waiting for a core, blocked)");
   add_pose_options(app, pose);
   add_shared_dir_option(app, shared);
   batch_opt->needs(dir_opt)->excludes(gender)->excludes(output_opt)->excludes(json_opt);
   dir_opt->needs(batch_opt);
   format_opt->needs(batch_opt);
   threads_opt->needs(batch_opt);
+  timing_opt->needs(batch_opt);
   list_opt->excludes(batch_opt);
   app.footer("Size items: --ITEM VALUE for every item of 'manikin generate --list' (e.g. --stature 1640).");
   // The size items are options too, but the model that names them is known only after parsing:
@@ -177,7 +180,7 @@ int generate_command(const Args& args) {
     result = list_items(model);
   } else if (!batch.empty()) {
     BodyWriter writer(shared_dir(shared));
-    result = generate_batch(model, req, batch, out_dir, format.empty() ? "stl" : format, threads, writer);
+    result = generate_batch(model, req, batch, out_dir, format.empty() ? "stl" : format, threads, timing, writer);
   } else {
     BodyWriter writer(shared_dir(shared));
     result = generate_one(model, path, req, output, json, pose, writer);

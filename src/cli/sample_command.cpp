@@ -225,19 +225,7 @@ int sample_command(const Args& args) {
   if (!write_report((dir / "summary.csv").string(), summary.str())) return kFailure;
   std::printf("%zu of %zu bodies written to %s in %.1f s (%.2f bodies/s); achieved items in %s\n", n - failed, n,
               batch.out_dir.c_str(), seconds, static_cast<double>(n) / seconds, (dir / "summary.csv").string().c_str());
-  if (timing) {
-    // On free cores each thread would take its CPU plus its blocked time: the stage its slowest.
-    double cpu = 0, free_cores = 0;
-    for (std::size_t t = 0; t < times.size(); ++t) {
-      const ThreadTiming& x = times[t];
-      std::printf("thread %zu: wall %.2f s = cpu %.2f + waiting for a core %.2f + blocked %.2f\n", t + 1, x.wall, x.cpu,
-                  x.waiting, x.blocked());
-      cpu += x.cpu;
-      free_cores = std::max(free_cores, x.cpu + x.blocked());
-    }
-    std::printf("CPU %.2f s (%.3f s per body); on free cores: %.2f s (%.2f bodies/s)\n", cpu, cpu / static_cast<double>(n),
-                free_cores, static_cast<double>(n) / free_cores);
-  }
+  if (timing) print_thread_timing(times, n);
   return failed ? kFailure : kOk;
 }
 

@@ -11,7 +11,9 @@
 
 namespace mnk::manifold {
 
-namespace {
+// A named namespace, not an anonymous one: PointIndex::Impl (declared in the header) holds these
+// types, and a class with external linkage should not hold types without it (-Wsubobject-linkage).
+namespace point_index_detail {
 
 // nanoflann's dataset interface over a row-major matrix.
 struct RowsAdaptor {
@@ -25,7 +27,10 @@ struct RowsAdaptor {
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, RowsAdaptor>,
                                                  RowsAdaptor, -1, uint32_t>;
 
-}  // namespace
+}  // namespace point_index_detail
+
+using point_index_detail::RowsAdaptor;
+using point_index_detail::Tree;
 
 struct PointIndex::Impl {
   SharedMatrix<RowMatrix> points;
