@@ -7,66 +7,14 @@
 
 #include "core/error.h"
 #include "linalg/symmetric_eigs.h"
+#include "spectrum/ritz_merge.h"
 
 namespace mnk::spectrum {
 
 namespace {
 
-// Relative distance under which two Ritz values (of one run or of two) count as one cluster:
-// one eigenvalue seen twice, or copies of a multiplet.
-constexpr double kMatchTol = 1e-7;
 // ARPACK tolerance of the runs that repair a window which missed copies of a multiplet.
 constexpr double kRepairTol = 1e-9;
-
-// Eigenvalues of A found so far, ascending, with orthonormal eigenvectors when kept.
-struct Found {
-  std::vector<double> values;
-  std::vector<double> reach;  // per value: its distance from the shift of the run that found it
-  std::vector<Eigen::VectorXd> vectors;
-};
-
-// The union of two Lanczos runs' results. Converged Ritz pairs (orthonormal vectors, small
-// residuals) never invent values, so m Ritz values in a cluster prove m eigenvalues there, but a
-// run may miss copies of an exact multiplet: from one start vector, exact arithmetic finds one
-// vector per eigenspace, and the other copies grow only from rounding. So each cluster is taken
-// whole from the run that found more copies of it; one run then supplies all the vectors of an
-// eigenspace, which stay orthogonal. On ties the run whose shift lies nearer wins: shift-invert
-// Ritz values converge fastest near the shift, those at a window's edge are the least accurate.
-// Values below `floor` compare absolutely.
-Found merge_runs(const Found& a, const Found& b, double floor, bool with_vectors) {
-  struct Item {
-    double v;
-    int src, idx;
-  };
-  std::vector<Item> all;
-  all.reserve(a.values.size() + b.values.size());
-  for (std::size_t i = 0; i < a.values.size(); ++i) all.push_back({a.values[i], 0, static_cast<int>(i)});
-  for (std::size_t i = 0; i < b.values.size(); ++i) all.push_back({b.values[i], 1, static_cast<int>(i)});
-  std::stable_sort(all.begin(), all.end(), [](const Item& x, const Item& y) { return x.v < y.v; });
-  Found out;
-  for (std::size_t first = 0; first < all.size();) {
-    std::size_t last = first + 1;
-    while (last < all.size() && all[last].v - all[last - 1].v <= kMatchTol * std::max(std::abs(all[last].v), floor))
-      ++last;
-    int count[2] = {0, 0};
-    double reach[2] = {0.0, 0.0};
-    for (std::size_t q = first; q < last; ++q) {
-      const Item& it = all[q];
-      ++count[it.src];
-      reach[it.src] = std::max(reach[it.src], (it.src == 0 ? a : b).reach[static_cast<std::size_t>(it.idx)]);
-    }
-    const int take = count[1] != count[0] ? (count[1] > count[0] ? 1 : 0) : (reach[1] < reach[0] ? 1 : 0);
-    const Found& from = take == 0 ? a : b;
-    for (std::size_t q = first; q < last; ++q)
-      if (all[q].src == take) {
-        out.values.push_back(all[q].v);
-        out.reach.push_back(from.reach[static_cast<std::size_t>(all[q].idx)]);
-        if (with_vectors) out.vectors.push_back(from.vectors[static_cast<std::size_t>(all[q].idx)]);
-      }
-    first = last;
-  }
-  return out;
-}
 
 std::string at_shift(int slice, double sigma) {
   return "spectrum slice " + std::to_string(slice) + " (shift " + std::to_string(sigma) + "): ";
@@ -169,7 +117,7 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
     }
   };
 
-  Found found;                        // ascending; complete below the last accepted shift
+  RitzSet found;  // ascending; complete below the last accepted shift
   const double floor = 1e-6 * scale;    // below it, values compare absolutely (lambda_1 = 0)
   const double sigma0 = -1e-8 * scale;  // below lambda_1 = 0, close enough to make it dominant
   const int s = o.slicing ? o.slice_size : target;
@@ -189,7 +137,7 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
     int ncv = 0;  // ARPACK's default, max(2 nev + 1, nev + 20): measured best for slices
     bool at_sigma = !repair;
     int moves = 0;
-    Found repaired;          // the repair runs of this window together: orthonormal vectors
+    RitzSet repaired;         // the repair runs of this window together: orthonormal vectors
     Eigen::MatrixXd spanned;  // their vectors, deflated from the next repair run
     for (int attempt = 0;; ++attempt) {
       double shift = sigma;
@@ -209,14 +157,14 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
       const double tol = at_sigma ? o.tol : (o.tol > 0 ? std::min(o.tol, kRepairTol) : 0.0);
       linalg::EigsResult r = run_arpack(slice, shift, want, ncv, start, static_cast<unsigned>(attempt), tol,
                                         at_sigma ? Eigen::MatrixXd() : spanned, keep_vectors || !at_sigma);
-      Found run;
+      RitzSet run;
       run.values.assign(r.values.data(), r.values.data() + r.values.size());
       for (double v : run.values) run.reach.push_back(std::abs(v - shift));
       if (keep_vectors || !at_sigma)
         for (Eigen::Index c = 0; c < r.vectors.cols(); ++c) run.vectors.push_back(r.vectors.col(c));
       if (!at_sigma) {
         // Orthogonal to the earlier repairs by construction: their union is one orthonormal set.
-        Found joined = repaired;
+        RitzSet joined = repaired;
         for (std::size_t q = 0; q < run.values.size(); ++q) {
           const auto at = std::upper_bound(joined.values.begin(), joined.values.end(), run.values[q]) - joined.values.begin();
           joined.values.insert(joined.values.begin() + at, run.values[q]);
@@ -289,7 +237,8 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
       // Sylvester's count just above the computed range must equal the number of values in it.
       const auto& v = found.values;
       int j = count;
-      while (j > 1 && v[j] - v[j - 1] <= kMatchTol * std::max(std::abs(v[j]), floor)) --j;
+      const auto& r = found.reach;
+      while (j > 1 && same_cluster(v[j - 1], r[j - 1], v[j], r[j], floor)) --j;
       double tau = 0.5 * (v[j - 1] + v[j]);
       int nu = factor_at(tau);
       if (nu == j) break;
@@ -305,9 +254,10 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
       continue;
     }
     // The bottom window is one-sided (nothing below it to reach back to, no wasted half), and
-    // shift-invert at 0 separates the low eigenvalues well: it takes 5/3 of a slice (measured
-    // on the body: ~2.0 solves per value there against ~2.2 in the interior).
-    const int c = std::min(have == 0 && o.slicing ? s + 2 * s / 3 : s, target - have);
+    // shift-invert at 0 separates the low eigenvalues well: it takes 11/5 of a slice, 70 values
+    // at s = 32 (measured on the body, k = 100: 2 slices and 228 solves against 3 and 273 at
+    // 5/3; 80 and more values make its run restart more often and cost more).
+    const int c = std::min(have == 0 && o.slicing ? s + 6 * s / 5 : s, target - have);
     const double top = have > 0 ? found.values.back() : 0.0;
     const bool warm_ok = warm && slice < static_cast<int>(warm->shifts.size());
     double sigma;

@@ -1,1 +1,1 @@
-manikin_add_gtest(spectrum_tests operators_test.cpp sliced_eigensolver_test.cpp spectrum_test.cpp spectrum_capi_test.cpp proportionality_test.cpp proportionality.cpp spectrum_fixtures.cpp)
+manikin_add_gtest(spectrum_tests operators_test.cpp ritz_merge_test.cpp sliced_eigensolver_test.cpp spectrum_test.cpp spectrum_capi_test.cpp proportionality_test.cpp proportionality.cpp spectrum_fixtures.cpp)

@@ -46,7 +46,7 @@ TEST(SlicedEigensolver, ManySlicesMatchTheDenseSpectrum) {
     o.slice_size = 12;
     const SlicedEigs e = solver.smallest(c.pencil, 150, o);
     ASSERT_EQ(e.values.size(), 150);
-    EXPECT_GE(e.stats.slices, 8);
+    EXPECT_GE(e.stats.slices, 7);
     for (int i = 0; i < 150; ++i) EXPECT_NEAR(e.values[i], ref[i], 1e-10 * ref[149]) << kind_name(kind) << " " << i;
   }
 }
@@ -73,7 +73,8 @@ TEST(SlicedEigensolver, MultipletsKeepOrthonormalEigenvectors) {
 TEST(SlicedEigensolver, MultipletsAtEverySliceSize) {
   // Exact multiplets (3, 4 and 5 copies on the icosphere) met at different places of the
   // slices: a run that misses copies must be caught by the inertia counts and repaired.
-  // (Slices smaller than a multiplet, 4 or 5 here, still fail now and then.)
+  // (Slices smaller than a multiplet, 4 or 5 here, still fail now and then.) At size 11 a repair
+  // run centred far above zero sees lambda_1 = 0 at its window's edge (see RitzMerge).
   const Case c(test::icosphere(3), Kind::LaplaceBeltrami);
   const Eigen::VectorXd ref = dense_eigenvalues(c.pencil);
   SlicedEigensolver solver(c.pencil.K);
