@@ -254,10 +254,11 @@ SlicedEigs SlicedEigensolver::smallest(const Pencil& pencil, int count, const Sl
       continue;
     }
     // The bottom window is one-sided (nothing below it to reach back to, no wasted half), and
-    // shift-invert at 0 separates the low eigenvalues well: it takes 11/5 of a slice, 70 values
-    // at s = 32 (measured on the body, k = 100: 2 slices and 228 solves against 3 and 273 at
-    // 5/3; 80 and more values make its run restart more often and cost more).
-    const int c = std::min(have == 0 && o.slicing ? s + 6 * s / 5 : s, target - have);
+    // shift-invert at 0 separates the low eigenvalues well: it takes 15/8 of a slice, 60 values
+    // at s = 32 (docs/spectrum.md, 2026-12-18: on the body 237 solves for k = 100 against 273 at
+    // 53 values; 70 values saved more on that body but restart a 141-wide basis on others,
+    // +43% time over 20 bodies).
+    const int c = std::min(have == 0 && o.slicing ? s + 7 * s / 8 : s, target - have);
     const double top = have > 0 ? found.values.back() : 0.0;
     const bool warm_ok = warm && slice < static_cast<int>(warm->shifts.size());
     double sigma;

@@ -21,7 +21,7 @@ namespace mnk::spectrum {
 
 struct SliceOptions {
   bool slicing = true;      // false: one shift below zero asking for all `count` values at once
-  // Eigenvalues aimed at per slice (slicing only; the first slice 11/5 of it), >= 4. Keep it
+  // Eigenvalues aimed at per slice (slicing only; the first slice 15/8 of it), >= 4. Keep it
   // above the largest multiplicity (symmetric meshes): smaller slices may fail to repair.
   int slice_size = 32;
   bool want_vectors = false;

@@ -46,7 +46,7 @@ TEST(SlicedEigensolver, ManySlicesMatchTheDenseSpectrum) {
     o.slice_size = 12;
     const SlicedEigs e = solver.smallest(c.pencil, 150, o);
     ASSERT_EQ(e.values.size(), 150);
-    EXPECT_GE(e.stats.slices, 7);
+    EXPECT_GE(e.stats.slices, 8);
     for (int i = 0; i < 150; ++i) EXPECT_NEAR(e.values[i], ref[i], 1e-10 * ref[149]) << kind_name(kind) << " " << i;
   }
 }
