@@ -73,7 +73,8 @@ TEST(SlicedEigensolver, MultipletsKeepOrthonormalEigenvectors) {
 TEST(SlicedEigensolver, MultipletsAtEverySliceSize) {
   // Exact multiplets (3, 4 and 5 copies on the icosphere) met at different places of the
   // slices: a run that misses copies must be caught by the inertia counts and repaired.
-  // (Slices smaller than a multiplet, 4 or 5 here, still fail now and then.)
+  // (Slices smaller than a multiplet, 4 or 5 here, still fail now and then.) At size 11 a repair
+  // run centred far above zero sees lambda_1 = 0 at its window's edge (see RitzMerge).
   const Case c(test::icosphere(3), Kind::LaplaceBeltrami);
   const Eigen::VectorXd ref = dense_eigenvalues(c.pencil);
   SlicedEigensolver solver(c.pencil.K);
