@@ -115,7 +115,7 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
 
   // Every row's request first, then the bodies of the good rows on `threads` threads (one
   // synthesizer each), then the summary in row order.
-  std::vector<std::string> errors(rows), genders(rows);
+  std::vector<std::string> errors(rows), genders(rows), files(rows);
   std::vector<BodyJob> jobs;
   std::vector<std::size_t> job_row;
   for (std::size_t r = 0; r < rows; ++r) {
@@ -124,10 +124,11 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
     errors[r] = row_request(raw, r + 1, header, gender, items);
     if (gender >= 0) genders[r] = gender_string(gender);
     if (!errors[r].empty()) continue;
+    files[r] = (std::filesystem::path(dir) / (std::to_string(r + 1) + "." + ext)).string();
     BodyJob job;
     job.gender = gender;
     for (const mnk_synth_item& item : items) job.ids.push_back(item.id), job.values.push_back(item.value);
-    job.file = (std::filesystem::path(dir) / (std::to_string(r + 1) + "." + ext)).string();
+    job.file = files[r];
     job.extrapolation = base.extrapolation;
     jobs.push_back(std::move(job));
     job_row.push_back(r);
@@ -149,8 +150,7 @@ int generate_batch(mnk_model* model, const mnk_synth_request& base, const std::s
   for (std::size_t r = 0; r < rows; ++r) {
     const std::string row = std::to_string(r + 1);
     const std::string line = std::to_string(mnk_table_line(raw, r + 1));
-    const std::string file = (std::filesystem::path(dir) / (row + "." + ext)).string();
-    summary += row + "," + line + "," + genders[r] + "," + (errors[r].empty() ? csv_field(file) : "");
+    summary += row + "," + line + "," + genders[r] + "," + (errors[r].empty() ? csv_field(files[r]) : "");
     for (double a : achieved[r]) {
       char buf[32] = "";
       if (!std::isnan(a)) std::snprintf(buf, sizeof buf, "%.2f", a);

@@ -17,8 +17,12 @@ MatrixX3d SampleBasis::decode(const Eigen::Ref<const Eigen::VectorXf>& c) const 
   return Eigen::Map<const MatrixX3d>(flat.data(), vertex_count(), 3);
 }
 
-MatrixX3d SampleBasis::body(Eigen::Index j) const {
+void SampleBasis::require_sample(Eigen::Index j) const {
   if (j < 0 || j >= sample_count()) throw InvalidInputError("sample " + std::to_string(j) + " does not exist");
+}
+
+MatrixX3d SampleBasis::body(Eigen::Index j) const {
+  require_sample(j);
   return decode(coefficients.matrix().row(j).transpose());
 }
 
@@ -26,7 +30,7 @@ std::vector<MatrixX3d> SampleBasis::bodies(const std::vector<Eigen::Index>& samp
   Eigen::MatrixXf codes(rank(), static_cast<Eigen::Index>(samples.size()));
   for (std::size_t j = 0; j < samples.size(); ++j) {
     const Eigen::Index s = samples[j];
-    if (s < 0 || s >= sample_count()) throw InvalidInputError("sample " + std::to_string(s) + " does not exist");
+    require_sample(s);
     codes.col(static_cast<Eigen::Index>(j)) = coefficients.matrix().row(s).transpose();
   }
   // The basis is the largest array of a model: read once for all samples, where decoding them
@@ -63,7 +67,7 @@ MatrixX3d SampleBasis::blend(const std::vector<Eigen::Index>& samples, const std
   double weight_sum = 0;
   for (std::size_t j = 0; j < samples.size(); ++j) {
     const Eigen::Index s = samples[j];
-    if (s < 0 || s >= sample_count()) throw InvalidInputError("sample " + std::to_string(s) + " does not exist");
+    require_sample(s);
     code += weights[j] * coefficients.matrix().row(s).transpose().cast<double>();
     weight_sum += weights[j];
   }

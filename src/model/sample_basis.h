@@ -43,6 +43,9 @@ struct SampleBasis {
   // largest array of a model, tens of MB). InvalidInputError for a sample out of range or
   // mismatched lengths.
   MatrixX3d blend(const std::vector<Eigen::Index>& samples, const std::vector<double>& weights) const;
+
+ private:
+  void require_sample(Eigen::Index j) const;  // InvalidInputError unless 0 <= j < sample_count()
 };
 
 // samples: N by 3 #V positions (row j = body j flattened like `mean`). The rank is the

@@ -171,13 +171,17 @@ TEST(SynthesizerStages, ReportReusesTheRefinementsFinalReading) {
       MatrixX3d V = s.blend_and_decode(gm, lw.samples, lw.weights, req.blend);
       measure::MeasureResult reading;
       const int steps = s.refine(gm, in, sizes, req, V, &reading);
-      if (steps == iterations) EXPECT_TRUE(reading.items.empty()) << "the last step was not measured";
+      if (steps == iterations) {
+        EXPECT_TRUE(reading.items.empty()) << "the last step was not measured";
+      }
       if (!reading.items.empty()) {
         ++reused;
         const measure::MeasureResult fresh = gm.tape->measure(V, reading.items);
         for (std::size_t j = 0; j < fresh.results.size(); ++j) {
           EXPECT_EQ(reading.results[j].status, fresh.results[j].status);
-          if (fresh.results[j].status == measure::ItemStatus::Ok) EXPECT_EQ(reading.results[j].value, fresh.results[j].value);
+          if (fresh.results[j].status == measure::ItemStatus::Ok) {
+            EXPECT_EQ(reading.results[j].value, fresh.results[j].value);
+          }
         }
       }
       const auto a = s.report(gm, in, sizes, V, &reading);
@@ -185,7 +189,9 @@ TEST(SynthesizerStages, ReportReusesTheRefinementsFinalReading) {
       ASSERT_EQ(a.size(), b.size());
       for (std::size_t t = 0; t < a.size(); ++t) {
         EXPECT_EQ(a[t].status, b[t].status) << a[t].id;
-        if (b[t].status == measure::ItemStatus::Ok) EXPECT_EQ(a[t].achieved, b[t].achieved) << a[t].id;
+        if (b[t].status == measure::ItemStatus::Ok) {
+          EXPECT_EQ(a[t].achieved, b[t].achieved) << a[t].id;
+        }
       }
     }
   }
