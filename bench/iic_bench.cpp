@@ -5,7 +5,9 @@
 // Run: build/bench/iic_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
+#include <string>
 #include <memory>
 
 #include "iic/blend.h"
@@ -132,7 +134,23 @@ void decode_warm(benchmark::State& state, const mnk::iic::DecodeOptions& opt) {
   mnk::iic::Decoder dec(d.topo);
   mnk::iic::DecodeReport rep;
   dec.decode(d.blended, opt, {}, &rep);  // warm-up: caches, scratch memory
-  for (auto _ : state) benchmark::DoNotOptimize(dec.decode(d.blended, opt, {}, &rep).data());
+  // The stages' CPU time summed over the timed decodes (DecodeReport::cpu), printed per decode
+  // in ms: where the time goes, and how each part grows from 1x to 4x to 16x faces.
+  std::map<std::string, double> stage_ms;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dec.decode(d.blended, opt, {}, &rep).data());
+    const mnk::iic::DecodeSeconds& c = rep.cpu;
+    const mnk::iic::FrameSolveSeconds& f = rep.frames.cpu;
+    for (const auto& [name, seconds] :
+         {std::pair<const char*, double>{"rotations_ms", c.rotations}, {"propagation_ms", f.propagation},
+          {"gauge_ms", f.gauge}, {"connections_ms", f.connections}, {"cg_ms", f.cg},
+          {"cg_precond_ms", f.preconditioner}, {"frames_out_ms", f.output},
+          {"orthonormalize_ms", c.orthonormalization}, {"vertices_ms", c.vertices},
+          {"refine_ms", c.refinement}})
+      stage_ms[name] += 1e3 * seconds;
+  }
+  for (const auto& [name, ms] : stage_ms)
+    state.counters[name] = ms / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
   set_size_label(state, d);
   state.counters["cg_iter"] = rep.frames.iterations;
   state.counters["gauge_steps"] = rep.frames.gauge_steps;

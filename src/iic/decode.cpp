@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "core/cpu_clock.h"
 #include "core/error.h"
 #include "iic/vertex_solve.h"
 
@@ -152,6 +153,7 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
           ? topo.default_vertices()
           : Cache::find(cache_->vertices, vp, [&] { return std::make_unique<VertexSystem>(top, vp); });
 
+  CpuLap lap;
   // Triangles from their lengths, and the relative rotations T_e of eq. 4.4.
   const MatrixX3i& FE = top.face_edges();
   std::vector<std::array<Eigen::Vector3d, 3>>& local = cache_->local;
@@ -193,11 +195,16 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
   };
 
   std::vector<Eigen::Matrix3d>& X = cache_->X;
+  lap(rep.cpu.rotations);
   solve_frames(fsys, ft, &rep.frames, X);
+  lap(rep.cpu.frames);
   orthonormalize_all(X);
   for (std::size_t h = 0; h < fp.hard.size(); ++h) X[at(fp.hard[h])] = ft.hard[h];
+  lap(rep.cpu.orthonormalization);
   MatrixX3d V = solve_vertices(top, vsys, X, local, pt);
+  lap(rep.cpu.vertices);
   double e = length_error(top, x, V);
+  lap(rep.cpu.length_error);
 
   if (opt.refine_max_iterations > 0) {
     Pattern rp = fp;
@@ -230,6 +237,7 @@ MatrixX3d Decoder::decode(const Coordinates& x, const DecodeOptions& opt, const 
       e = std::min(e, er);
       if (stalled) break;
     }
+    lap(rep.cpu.refinement);
   }
   rep.length_error = e;
   if (report) *report = rep;

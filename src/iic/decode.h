@@ -60,12 +60,20 @@ struct Handles {
   std::vector<PositionHandle> positions;
 };
 
+// Thread CPU seconds of a decode's stages: the relative rotations from the angles, the first
+// frame solve (split in DecodeReport::frames.cpu), the orthonormalization, the vertex solve,
+// the length error, and the refinement rounds together.
+struct DecodeSeconds {
+  double rotations = 0, frames = 0, orthonormalization = 0, vertices = 0, length_error = 0, refinement = 0;
+};
+
 struct DecodeReport {
   FrameSolveStats frames;            // of the first frame solve
   bool used_direct = false;          // the direct solver ran (chosen or as fallback)
   int refine_iterations = 0;
   double length_error = 0.0;         // e(k) of eq. 4.7 (relative) of the result
   Eigen::Index flat_triangles = 0;   // faces whose lengths broke the triangle inequality
+  DecodeSeconds cpu;
 };
 
 // Handles with the frame of face `face` and the position of vertex `vertex` taken from V:

@@ -3,6 +3,7 @@
 #include <Eigen/SparseCore>
 #include <cmath>
 
+#include "core/cpu_clock.h"
 #include "core/error.h"
 #include "iic/geometry.h"
 
@@ -138,6 +139,7 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   const std::vector<int32_t>& element_row = sys.element_row();
   auto slot = [&](int32_t face) { return element_row[at(face)]; };
   FrameSolveStats st;
+  CpuLap lap;
 
   // 1. Initial gauge by propagation from a constrained face (or face 0 with the identity).
   int32_t root = 0;
@@ -156,6 +158,7 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   // Until the first gauge step moves G, tree edges have no residual (unless a second hard face
   // overwrote a propagated frame), so that step visits only the other third of the edges.
   bool skip_tree = !targets.gauge && p.hard.size() <= 1;
+  lap(st.cpu.propagation);
 
   // Soft targets (sum of w * H per free face) and their rotation part for the gauge steps.
   const bool has_soft = p.uniform > 0 || !p.soft.empty();
@@ -194,6 +197,7 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
     }
     ++st.gauge_steps;
   }
+  lap(st.cpu.gauge);
 
   // 3. CG on the exact system in the gauge: unknowns Y (X_f = Y_f G_f), connections
   //    C_k = G_R T_k G_L^T; hard faces have Y = H G^T = I.
@@ -231,6 +235,8 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
     else ref(b, l) += C;
   }
 
+  lap(st.cpu.connections);
+
   // Preconditioned CG, with its vector updates fused into as few passes as possible: the
   // residual's update also writes its single-precision copy for the preconditioner, which
   // solves it in place, and z stays in single precision.
@@ -248,6 +254,12 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   const double goal = settings.tolerance * (bnorm > 0 ? bnorm : 1.0);
   // y += alpha dir (deferred from the step that computed alpha, so that it shares this pass over
   // dir), then dir = z + beta dir.
+  auto precondition = [&] {
+    const double start = thread_cpu_seconds();
+    const double rz = gs.precondition(z);
+    st.cpu.preconditioner += thread_cpu_seconds() - start;
+    return rz;
+  };
   auto step_and_update_direction = [&](double alpha, double beta) {
     for (Eigen::Index i = 0; i < n; ++i) {
       double* yi = y.data() + 9 * i;
@@ -262,7 +274,7 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   if (rnorm > goal) {
     for (Eigen::Index i = 0; i < n; ++i)
       for (int c = 0; c < 9; ++c) z.values[static_cast<std::size_t>(zs * i + c)] = static_cast<float>(res(i, c));
-    double rz = gs.precondition(z);
+    double rz = precondition();
     dir.setZero();
     step_and_update_direction(0.0, 0.0);
     while (st.iterations < settings.max_iterations) {
@@ -286,7 +298,7 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
         y += alpha * dir;
         break;
       }
-      const double rz_new = gs.precondition(z);
+      const double rz_new = precondition();
       const double beta = rz_new / rz;
       rz = rz_new;
       step_and_update_direction(alpha, beta);
@@ -294,7 +306,7 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
   }
   st.relative_residual = rnorm / (bnorm > 0 ? bnorm : 1.0);
   st.converged = rnorm <= goal;
-  if (stats) *stats = st;
+  lap(st.cpu.cg);
 
   X.resize(at(static_cast<int32_t>(nf)));
   for (Eigen::Index f = 0; f < nf; ++f) {
@@ -302,6 +314,8 @@ void solve_frames_gauged(const IicTopology& topo, const FaceSystem& sys, const F
     X[at(static_cast<int32_t>(f))] =
         j >= 0 ? Eigen::Matrix3d(get(y, j) * G[at(static_cast<int32_t>(f))]) : G[at(static_cast<int32_t>(f))];
   }
+  lap(st.cpu.output);
+  if (stats) *stats = st;
 }
 
 Frames DirectFrameSolver::solve(const IicTopology& topo, const FaceSystem& sys, const Frames& T,

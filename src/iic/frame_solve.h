@@ -44,11 +44,20 @@ struct FrameSolveSettings {
   int max_iterations = 300;
 };
 
+// Thread CPU seconds of the gauged solve's stages (what the decode's cost is made of; the
+// benchmark prints them): propagation of the gauge, the Gauss-Newton gauge steps, the
+// connections (the operator's blocks and right-hand side), the CG with its preconditioner
+// solves as a part, and the frames written out.
+struct FrameSolveSeconds {
+  double propagation = 0, gauge = 0, connections = 0, cg = 0, preconditioner = 0, output = 0;
+};
+
 struct FrameSolveStats {
   int gauge_steps = 0;
   int iterations = 0;
   double relative_residual = 0.0;
   bool converged = false;
+  FrameSolveSeconds cpu;
 };
 
 // Memory of the gauged solve (gauge rotations, connections, CG vectors), kept by a decoder so

@@ -379,12 +379,7 @@ std::vector<ItemOutcome> Synthesizer::report(const model::GenderModel& gm, const
 Result Synthesizer::synthesize(const Request& request) {
   Result out;
   StageSeconds& cpu = out.stage_cpu;
-  double clock = thread_cpu_seconds();
-  auto lap = [&clock](double& stage) {
-    const double now = thread_cpu_seconds();
-    stage = now - clock;
-    clock = now;
-  };
+  CpuLap lap;
   const model::GenderModel& gm = model_->gender(request.gender);
   const Checked in = check(request);
   out.gender = request.gender;

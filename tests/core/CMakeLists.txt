@@ -1,1 +1,1 @@
-manikin_add_gtest(core_tests retryable_once_test.cpp shared_matrix_test.cpp)
+manikin_add_gtest(core_tests cpu_clock_test.cpp retryable_once_test.cpp shared_matrix_test.cpp)

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "core/cpu_clock.h"
 #include "core/error.h"
 #include "iic/blend.h"
 #include "iic/decode.h"
@@ -83,6 +84,32 @@ TEST(IicDecode, OrthonormalizationsAgreeAndRefinementLowersTheLengthError) {
 // The SVD orthonormalization takes a Newton polar iteration where det X > 0: it must return
 // the SVD's U V^T to rounding, near rotations (what decodes produce) and far from them, and
 // keep the SVD's det fix-up and rank test where the SVD decides.
+// The stage times account for the decode: each stage of a warm decode with refinement took
+// time, the CG's preconditioner solves are a part of the CG, and the stages add up to at most the
+// thread's CPU time for the whole call.
+TEST(IicDecode, StageTimesAccountForTheDecode) {
+  const BodyBlend& b = body_blend();
+  iic::Decoder dec(b.topo);
+  iic::DecodeOptions opt;
+  opt.refine_max_iterations = 2;
+  opt.refine_epsilon = 1e-9;
+  iic::DecodeReport rep;
+  dec.decode(b.x, opt, {}, &rep);
+  const double start = thread_cpu_seconds();
+  dec.decode(b.x, opt, {}, &rep);
+  const double call = thread_cpu_seconds() - start;
+  const iic::DecodeSeconds& c = rep.cpu;
+  const iic::FrameSolveSeconds& f = rep.frames.cpu;
+  ASSERT_GT(rep.frames.iterations, 0);
+  ASSERT_GT(rep.refine_iterations, 0);
+  for (double stage : {c.rotations, c.frames, c.orthonormalization, c.vertices, c.refinement, f.propagation,
+                       f.gauge, f.connections, f.cg, f.preconditioner, f.output})
+    EXPECT_GT(stage, 0.0);
+  EXPECT_LE(f.preconditioner, f.cg);
+  EXPECT_LE(f.propagation + f.gauge + f.connections + f.cg + f.output, c.frames + 1e-6);
+  EXPECT_LE(c.rotations + c.frames + c.orthonormalization + c.vertices + c.length_error + c.refinement, call + 1e-6);
+}
+
 TEST(IicDecode, SvdOrthonormalizationIsTheSvdsNearestRotation) {
   auto svd_rotation = [](const Eigen::Matrix3d& X) {
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(X, Eigen::ComputeFullU | Eigen::ComputeFullV);
