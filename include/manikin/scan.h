@@ -34,7 +34,7 @@ typedef struct mnk_scan_fitter_options {
   uint32_t version;           /* MNK_SCAN_FITTER_OPTIONS_VERSION */
   int units;                  /* MNK_SCAN_UNITS_*; default AUTO */
   int shape_prior;            /* 1: fit the MakeHuman shape space first (default), 0: the template alone */
-  uint32_t prior_components;  /* principal components of the shape space; default 80, >= 1 */
+  uint32_t prior_components;  /* principal components of the shape space; default 120, >= 1 */
   int rough_registration;     /* 1: embedded deformation graph stage (needs the tetgen program); default 0 */
   const char *tetgen_program; /* NULL: "tetgen" on PATH */
   double max_median_mm;       /* the fit fails when the median vertex-to-scan distance exceeds this; default 6 */
@@ -44,7 +44,7 @@ typedef struct mnk_scan_fitter_options {
   void *payload;              /* passed to progress */
 } mnk_scan_fitter_options;
 #define MNK_SCAN_FITTER_OPTIONS_INIT \
-  { MNK_SCAN_FITTER_OPTIONS_VERSION, MNK_SCAN_UNITS_AUTO, 1, 80, 0, NULL, 6.0, 0.35, 2, NULL, NULL }
+  { MNK_SCAN_FITTER_OPTIONS_VERSION, MNK_SCAN_UNITS_AUTO, 1, 120, 0, NULL, 6.0, 0.35, 2, NULL, NULL }
 MNK_API int mnk_scan_fitter_options_init(mnk_scan_fitter_options *opts, uint32_t version);
 
 /* A fitter: loads the template and, with the shape prior, the MakeHuman targets from

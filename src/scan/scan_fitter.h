@@ -32,7 +32,11 @@ struct ScanFitOptions {
   std::optional<Units> units;            // forced; detected when empty
   bool shape_prior = true;               // stage 3
   int prior_samples = 300;               // MakeHuman compositions of the shape space
-  int prior_components = 80;
+  // 120 rather than 80 (2026-12-18, bench/scan_fit_eval, 10 scans per scenario): items within
+  // ISO for every scan 33 -> 45 of 96 (clean), 23 -> 34 (noisy), 21 -> 23 (holes), 28 -> 40
+  // (proxy), for 0.4 s more CPU per scan; 160 and 200 gained nothing more. The C API's
+  // MNK_SCAN_FITTER_OPTIONS_INIT repeats it (a test holds the two equal).
+  int prior_components = 120;
   uint64_t prior_seed = 0x5ca9;
   bool rough = false;                    // stage 4 (needs the tetgen program, graph.tetgen)
   GraphOptions graph;                    // the embedded deformation graph, built once

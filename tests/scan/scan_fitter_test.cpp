@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "body/template.h"
+#include "manikin/scan.h"
 #include "core/error.h"
 #include "core/run_program.h"
 #include "makehuman/proxy_binding.h"
@@ -20,6 +21,22 @@ namespace {
 const body::Template& tmpl() {
   static const body::Template t = body::load_template(test::shared_dir());
   return t;
+}
+
+// The C API's defaults (MNK_SCAN_FITTER_OPTIONS_INIT, a macro the C header has to spell out)
+// are the library's own.
+TEST(ScanFitter, CApiDefaultsAreTheLibrarys) {
+  mnk_scan_fitter_options c;
+  ASSERT_EQ(mnk_scan_fitter_options_init(&c, MNK_SCAN_FITTER_OPTIONS_VERSION), MNK_OK);
+  const ScanFitOptions cpp;
+  EXPECT_EQ(c.shape_prior != 0, cpp.shape_prior);
+  EXPECT_EQ(static_cast<int>(c.prior_components), cpp.prior_components);
+  EXPECT_EQ(c.rough_registration != 0, cpp.rough);
+  EXPECT_EQ(c.units, MNK_SCAN_UNITS_AUTO);
+  EXPECT_FALSE(cpp.units.has_value());
+  EXPECT_EQ(c.max_median_mm, cpp.max_median_mm);
+  EXPECT_EQ(c.max_unsupported, cpp.max_unsupported);
+  EXPECT_EQ(static_cast<int>(c.threads), cpp.threads);
 }
 
 ScanFitOptions no_prior() {
