@@ -17,6 +17,7 @@
 //
 // usage: scan_fit_eval [--count N] [--no-prior] [--no-fine] [--rough off|on|both] [--items]
 //                      [--graph-vertices N] [--graph-quality Q] [--scenario NAME] [--points N] [--components K] [--samples N] [--dump DIR]
+//                      [--prior-weight W] [--tangent-share MU]   (PriorFitOptions::prior_weight, FineOptions::tangent_share)
 
 #include <algorithm>
 #include <cmath>
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   int count = 10, points = 40000, components = 0, samples = 0;
   bool prior = true, no_fine = false, items_table = false;
   int graph_vertices = 0;
-  double graph_quality = -1;
+  double graph_quality = -1, prior_weight = -1, tangent_share = -1;
   std::string only, dump, rough = "off";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--count") && i + 1 < argc) count = std::atoi(argv[++i]);
@@ -74,11 +75,14 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--components") && i + 1 < argc) components = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--samples") && i + 1 < argc) samples = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--dump") && i + 1 < argc) dump = argv[++i];
+    else if (!std::strcmp(argv[i], "--prior-weight") && i + 1 < argc) prior_weight = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--tangent-share") && i + 1 < argc) tangent_share = std::atof(argv[++i]);
     else {
       std::fprintf(stderr,
                    "usage: scan_fit_eval [--count N] [--no-prior] [--no-fine] [--rough off|on|both] [--items]\n"
                    "                     [--graph-vertices N] [--graph-quality Q]\n"
-                   "                     [--scenario NAME] [--points N] [--components K] [--samples N] [--dump DIR]\n");
+                   "                     [--scenario NAME] [--points N] [--components K] [--samples N] [--dump DIR]\n"
+                   "                     [--prior-weight W] [--tangent-share MU]\n");
       return 2;
     }
   }
@@ -93,6 +97,8 @@ int main(int argc, char** argv) {
   if (no_fine) opt.fine.stages.clear();
   if (components > 0) opt.prior_components = components;
   if (samples > 0) opt.prior_samples = samples;
+  if (prior_weight >= 0) opt.prior.prior_weight = prior_weight;
+  if (tangent_share >= 0) opt.fine.tangent_share = tangent_share;
   opt.rough = rough == "on";
   if (graph_vertices > 0) opt.graph.surface_vertices = graph_vertices;
   if (graph_quality >= 0) opt.graph.tet_quality = graph_quality;
