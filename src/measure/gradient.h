@@ -34,6 +34,11 @@ class VertexGradient {
     e[axis] = g;
     add(v, e);
   }
+  // Room for n terms in all (a caller that knows how many it adds).
+  void reserve(std::size_t n) {
+    vertex_.reserve(n);
+    d_.reserve(n);
+  }
   void scale(double s);
   void append(const VertexGradient& other, double s = 1.0);
   // Sums repeated vertices and sorts by vertex (call before reading terms()).

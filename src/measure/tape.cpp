@@ -959,13 +959,23 @@ ItemResult evaluate_kind(Body& b, const ItemDef& item, const ResolvedItem& r, It
         // d(6 vol)/da = b x c for each face (a, b, c), relative to the centroid like the value.
         const double s = 1e-6 / 6.0 * (d.kind == Kind::Volume ? 1.0 : b.t.density.kg_per_litre);
         const Eigen::RowVector3d o = b.V.colwise().mean();
+        // Summed per vertex here, in face order as compress() would sum the three terms per
+        // face (the same values), instead of three terms per face in the gradient: the terms
+        // of a whole mesh made the gradient pass grow and fault ~80,000-entry vectors each time.
+        std::vector<Eigen::Vector3d> sum(static_cast<std::size_t>(b.V.rows()), Eigen::Vector3d::Zero());
+        std::vector<char> used(sum.size(), 0);
         for (Eigen::Index f = 0; f < F.rows(); ++f) {
           const Eigen::Vector3d p0 = (b.V.row(F(f, 0)) - o).transpose(), p1 = (b.V.row(F(f, 1)) - o).transpose(),
                                 p2 = (b.V.row(F(f, 2)) - o).transpose();
-          g->add(F(f, 0), s * p1.cross(p2));
-          g->add(F(f, 1), s * p2.cross(p0));
-          g->add(F(f, 2), s * p0.cross(p1));
+          sum[static_cast<std::size_t>(F(f, 0))] += s * p1.cross(p2);
+          sum[static_cast<std::size_t>(F(f, 1))] += s * p2.cross(p0);
+          sum[static_cast<std::size_t>(F(f, 2))] += s * p0.cross(p1);
+          used[static_cast<std::size_t>(F(f, 0))] = used[static_cast<std::size_t>(F(f, 1))] =
+              used[static_cast<std::size_t>(F(f, 2))] = 1;
         }
+        g->reserve(g->size() + sum.size());
+        for (std::size_t v = 0; v < sum.size(); ++v)
+          if (used[v]) g->add(static_cast<int32_t>(v), sum[v]);
       }
       return ok(d.kind == Kind::Volume ? litres : litres * b.t.density.kg_per_litre);
     }
