@@ -423,7 +423,9 @@ AdjustResult Adjuster::adjust(const MatrixX3d& V0, const AdjustRequest& request)
       exact = exact_try;
     }
     c += dc;
-    Dc = basis_->displacement(c);
+    // D(c + t step) = D(c) + t D(step), as the trial body was formed: one 13,380 x 600 product
+    // per step fewer (equal to D(c) up to rounding).
+    Dc += t * Dstep;
     m = m_try;
     V = std::move(V_try);
     out.iterations = it + 1;
